@@ -1,0 +1,28 @@
+# RStation: a C++ workbench for designing robots (see README.md, shared DESIGN.md).
+cmake_minimum_required(VERSION 3.25)
+project(rstation VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RSTATION_BUILD_TESTS "Build the unit tests" ON)
+option(RSTATION_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+add_subdirectory(engine)
+add_subdirectory(app)
+
+if(RSTATION_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

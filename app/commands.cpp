@@ -1,0 +1,343 @@
+// The commands of the `rstation` executable: info, check, fk, ik.
+#include "app/commands.hpp"
+
+#include "app/scene_loading.hpp"
+#include "app/text_format.hpp"
+#include "engine/solve/ik.hpp"
+#include "engine/solve/kinematics.hpp"
+#include "engine/solve/loops.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <iostream>
+
+namespace rs::app {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr double kDeg = M_PI / 180.0;
+
+/// Runs a command body, turning every failure into "rstation: error: …" and its exit status.
+int guarded(std::ostream& err, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const SceneError& e) {
+    for (const Diagnostic& d : e.diagnostics()) err << "rstation: error: " << d.str() << "\n";
+    return kBadInput;
+  } catch (const UsageError& e) {
+    err << "rstation: error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    err << "rstation: error: " << e.what() << "\n";
+    return kBadInput;
+  }
+}
+
+void printWarnings(const LoadedScene& s, std::ostream& err) {
+  for (const Diagnostic& d : s.graph.warnings) err << "rstation: warning: " << d.str() << "\n";
+}
+
+json warningsJson(const LoadedScene& s) {
+  json w = json::array();
+  for (const Diagnostic& d : s.graph.warnings) w.push_back(d.str());
+  return w;
+}
+
+/// What is present in a compiled model: bodies, joints, ports, transmission elements.
+struct Counts {
+  int links = 0, joints = 0, movable = 0, ports = 0, transmission = 0;
+};
+
+Counts countModel(const FlatGraph& g, const Model& m) {
+  Counts c;
+  c.links = m.nlinks - 1;
+  c.movable = m.nq;
+  c.joints = static_cast<int>(g.joints.size()) - m.dropped_joints;
+  for (int k = 0; k < m.nlinks; ++k) {
+    const FlatLink& l = g.links[m.link_flat[k]];
+    c.ports += static_cast<int>(l.ports.size());
+    c.transmission += l.role == Role::Transmission ? 1 : 0;
+  }
+  for (const FlatJoint& j : g.joints)
+    if (j.role == Role::Transmission && g.modules[j.module].level == Level::Low) ++c.transmission;
+  return c;
+}
+
+json countsJson(const Counts& c) {
+  return {{"links", c.links}, {"joints", c.joints}, {"movable_joints", c.movable}, {"ports", c.ports},
+          {"transmission_elements", c.transmission}};
+}
+
+const char* toString(Actuated a) {
+  switch (a) {
+    case Actuated::Exact: return "exact";
+    case Actuated::Under: return "under-actuated";
+    case Actuated::Redundant: return "redundant";
+  }
+  return "?";
+}
+
+std::vector<std::string> coordinateNames(const Model& m, const std::vector<int>& idx) {
+  std::vector<std::string> out;
+  for (int i : idx) out.push_back(m.q_name[i]);
+  return out;
+}
+
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s.empty() ? "(none)" : s;
+}
+
+/// Degrees for revolute and screw coordinates, unchanged for prismatic ones.
+double angleScale(const Model& m, int i, bool deg) { return deg && m.q_type[i] != JointType::Prismatic ? kDeg : 1.0; }
+
+/// Coordinates from the command line: all nq of them, or the independent ones (then the
+/// dependent coordinates start from the assembly configuration); loops are closed.
+VecX coordinatesFrom(const Model& m, Data& data, const std::string& text, bool deg, const std::string& option) {
+  VecX q = m.q_init;
+  if (!text.empty()) {
+    const std::vector<double> v = parseNumbers(text, option);
+    const int nu = static_cast<int>(m.independent.size());
+    if (static_cast<int>(v.size()) == m.nq) {
+      for (int i = 0; i < m.nq; ++i) q[i] = v[i] * angleScale(m, i, deg);
+    } else if (static_cast<int>(v.size()) == nu) {
+      for (int c = 0; c < nu; ++c) q[m.independent[c]] = v[c] * angleScale(m, m.independent[c], deg);
+    } else {
+      throw UsageError(option + " has " + std::to_string(v.size()) + " values; expected " + std::to_string(m.nq) +
+                       " (" + joinNames(coordinateNames(m, [&] {
+                         std::vector<int> all(m.nq);
+                         for (int i = 0; i < m.nq; ++i) all[i] = i;
+                         return all;
+                       }())) +
+                       ") or the " + std::to_string(nu) + " independent (" +
+                       joinNames(coordinateNames(m, m.independent)) + ")");
+    }
+  }
+  if (m.ncut > 0) {
+    const LoopSolveResult r = solveLoops(m, data, q);
+    if (!r.converged)
+      throw std::runtime_error("the loops do not close for these coordinates (residual " + number(r.residual) + ")");
+  }
+  return q;
+}
+
+int frameIndex(const Model& m, const std::string& name) {
+  const int f = m.findFrame(name);
+  if (f < 0) {
+    const std::string hint = didYouMean(name, m.frame_name);
+    throw UsageError("no frame '" + name + "' in the model" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+  }
+  return f;
+}
+
+json poseJson(const SE3& T, bool deg) {
+  const Vec3 rpy = rpyFromRotation(T.R) / (deg ? kDeg : 1.0);
+  json mat = json::array();
+  const Mat4 M = T.matrix();
+  for (int r = 0; r < 4; ++r) mat.push_back({M(r, 0), M(r, 1), M(r, 2), M(r, 3)});
+  return {{"position", {T.p.x(), T.p.y(), T.p.z()}}, {"rpy", {rpy.x(), rpy.y(), rpy.z()}}, {"matrix", mat}};
+}
+
+json coordinatesJson(const Model& m, const VecX& q, bool deg) {
+  json out = json::object();
+  for (int i = 0; i < m.nq; ++i) out[m.q_name[i]] = q[i] / angleScale(m, i, deg);
+  return out;
+}
+
+std::string coordinatesText(const Model& m, const VecX& q, bool deg) {
+  std::vector<std::vector<std::string>> rows{{"joint", deg ? "value [deg or m]" : "value [rad or m]", "role"}};
+  for (int i = 0; i < m.nq; ++i)
+    rows.push_back({m.q_name[i], number(q[i] / angleScale(m, i, deg), 10),
+                    std::find(m.independent.begin(), m.independent.end(), i) != m.independent.end() ? "independent"
+                                                                                                    : "dependent"});
+  return table(rows);
+}
+
+void printModuleTree(const FlatGraph& g, int module, int depth, std::ostream& out) {
+  const FlatModule& m = g.modules[module];
+  const std::string name = m.path.empty() ? "(top)" : m.path.substr(m.path.rfind('/') + 1);
+  out << std::string(2 + 2 * depth, ' ') << name << "  [" << toString(m.level) << "]";
+  if (!m.gateways.empty()) out << "  gateways: " << joinNames(m.gateways);
+  out << "\n";
+  for (size_t c = 0; c < g.modules.size(); ++c)
+    if (g.modules[c].parent == module) printModuleTree(g, static_cast<int>(c), depth + 1, out);
+}
+
+}  // namespace
+
+int runInfo(const SceneOptions& o, std::ostream& out, std::ostream& err) {
+  return guarded(err, [&] {
+    const LoadedScene s = loadCompiled(o.scene, parseLevelSets(o.sets));
+    const Model& m = s.model;
+    printWarnings(s, err);
+    const Counts now = countModel(s.graph, m);
+
+    // The same scene with every module at one level, for the per-level table.
+    json per_level = json::object();
+    std::vector<std::vector<std::string>> rows{
+        {"level", "links", "joints", "movable", "ports", "transmission", "loops", "dof"}};
+    for (Level level : {Level::Kinematic, Level::High, Level::Intermediate, Level::Low}) {
+      try {
+        const FlatGraph g = flatten(s.scene, uniformLevel(s.graph, level));
+        const Model ml = compile(g);
+        const Counts c = countModel(g, ml);
+        json j = countsJson(c);
+        j["loops"] = ml.ncut;
+        j["dof"] = ml.dof;
+        per_level[toString(level)] = j;
+        rows.push_back({toString(level), std::to_string(c.links), std::to_string(c.joints), std::to_string(c.movable),
+                        std::to_string(c.ports), std::to_string(c.transmission), std::to_string(ml.ncut),
+                        std::to_string(ml.dof)});
+      } catch (const SceneError& e) {
+        per_level[toString(level)] = {{"error", e.diagnostics().front().str()}};
+        rows.push_back({toString(level), "error: " + e.diagnostics().front().message});
+      }
+    }
+
+    json loops = json::array();
+    for (const LoopMap& l : m.loops) loops.push_back({{"cut_joint", s.graph.joints[m.cuts[l.cut].joint].name},
+                                                      {"coordinates", coordinateNames(m, l.q)}});
+    if (o.json) {
+      json modules = json::array();
+      for (const FlatModule& fm : s.graph.modules)
+        modules.push_back({{"path", fm.path},
+                           {"parent", fm.parent < 0 ? json(nullptr) : json(s.graph.modules[fm.parent].path)},
+                           {"level", toString(fm.level)},
+                           {"gateways", fm.gateways}});
+      json j = {{"scene", o.scene},
+                {"modules", modules},
+                {"counts", countsJson(now)},
+                {"levels", per_level},
+                {"loops", loops},
+                {"dof", m.dof},
+                {"constraint_rank", m.rank},
+                {"independent", coordinateNames(m, m.independent)},
+                {"dependent", coordinateNames(m, m.dependent)},
+                {"actuation", toString(m.actuated)},
+                {"warnings", warningsJson(s)}};
+      out << j.dump(2) << "\n";
+      return kDone;
+    }
+    out << "scene: " << o.scene << "\n";
+    out << "modules:\n";
+    printModuleTree(s.graph, 0, 0, out);
+    out << "at the levels in force: " << now.links << " links (ground not counted), " << now.joints << " joints ("
+        << now.movable << " movable), " << now.ports << " ports, " << now.transmission
+        << " transmission elements\n";
+    out << "\nwith every module at one level:\n" << table(rows);
+    out << "\nloops: " << m.ncut << "\n";
+    for (const LoopMap& l : m.loops)
+      out << "  cut joint " << s.graph.joints[m.cuts[l.cut].joint].name << ", closing "
+          << joinNames(coordinateNames(m, l.q)) << "\n";
+    out << "degrees of freedom: " << m.dof;
+    if (m.ncut > 0) out << " (" << m.nq << " coordinates − rank " << m.rank << " of the constraint Jacobian)";
+    out << "\nindependent coordinates: " << joinNames(coordinateNames(m, m.independent)) << "\n";
+    out << "dependent coordinates: " << joinNames(coordinateNames(m, m.dependent)) << "\n";
+    out << "actuation: " << toString(m.actuated) << "\n";
+    return kDone;
+  });
+}
+
+int runCheck(const SceneOptions& o, std::ostream& out, std::ostream& err) {
+  return guarded(err, [&] {
+    const LoadedScene s = loadCompiled(o.scene, parseLevelSets(o.sets));
+    printWarnings(s, err);
+    const Counts c = countModel(s.graph, s.model);
+    if (o.json) {
+      out << json{{"scene", o.scene}, {"ok", true}, {"counts", countsJson(c)}, {"warnings", warningsJson(s)}}.dump(2)
+          << "\n";
+    } else {
+      out << o.scene << ": ok (" << c.links << " links, " << c.joints << " joints, " << s.model.dof
+          << " degrees of freedom, " << s.graph.warnings.size() << " warnings)\n";
+    }
+    return kDone;
+  });
+}
+
+int runFk(const FkOptions& o, std::ostream& out, std::ostream& err) {
+  return guarded(err, [&] {
+    const LoadedScene s = loadCompiled(o.scene, parseLevelSets(o.sets));
+    const Model& m = s.model;
+    Data data(m);
+    const VecX q = coordinatesFrom(m, data, o.q, o.deg, "--q");
+    forwardKinematics(m, data, q);
+    std::vector<int> frames;
+    if (!o.frame.empty()) {
+      frames.push_back(frameIndex(m, o.frame));
+    } else {
+      for (int f = 0; f < static_cast<int>(m.frame_name.size()); ++f) frames.push_back(f);
+    }
+    if (o.json) {
+      json fr = json::array();
+      for (int f : frames) {
+        json p = poseJson(framePose(m, data, f), o.deg);
+        p["name"] = m.frame_name[f];
+        fr.push_back(p);
+      }
+      out << json{{"q", coordinatesJson(m, q, o.deg)}, {"angles", o.deg ? "deg" : "rad"}, {"frames", fr}}.dump(2)
+          << "\n";
+      return kDone;
+    }
+    out << coordinatesText(m, q, o.deg) << "\n";
+    std::vector<std::vector<std::string>> rows{
+        {"frame", "x [m]", "y [m]", "z [m]", o.deg ? "roll [deg]" : "roll [rad]", "pitch", "yaw"}};
+    for (int f : frames) {
+      const SE3 T = framePose(m, data, f);
+      const Vec3 rpy = rpyFromRotation(T.R) / (o.deg ? kDeg : 1.0);
+      rows.push_back({m.frame_name[f], number(T.p.x(), 9), number(T.p.y(), 9), number(T.p.z(), 9), number(rpy.x(), 9),
+                      number(rpy.y(), 9), number(rpy.z(), 9)});
+    }
+    out << table(rows);
+    return kDone;
+  });
+}
+
+int runIk(const IkCommandOptions& o, std::ostream& out, std::ostream& err) {
+  return guarded(err, [&] {
+    const LoadedScene s = loadCompiled(o.scene, parseLevelSets(o.sets));
+    const Model& m = s.model;
+    Data data(m);
+    if (o.frame.empty()) throw UsageError("ik needs --frame");
+    const int frame = frameIndex(m, o.frame);
+    const std::vector<double> t = parseNumbers(o.target, "--target");
+    if (t.size() != 6) throw UsageError("--target expects 6 numbers \"x y z roll pitch yaw\", got " + std::to_string(t.size()));
+    const double a = o.deg ? kDeg : 1.0;
+    const SE3 target = poseFromXyzRpy(Vec3(t[0], t[1], t[2]), Vec3(t[3], t[4], t[5]) * a);
+    VecX q = coordinatesFrom(m, data, o.seed, o.deg, "--seed");
+    IkOptions options;
+    options.restarts = o.restarts;
+    options.record_history = true;
+    const IkResult r = solveIk(m, data, frame, target, q, options);
+    if (o.json) {
+      out << json{{"converged", r.converged},
+                  {"iterations", r.iterations},
+                  {"attempts", r.attempts},
+                  {"error_position", r.error_position},
+                  {"error_rotation", r.error_rotation},
+                  {"angles", o.deg ? "deg" : "rad"},
+                  {"q", coordinatesJson(m, q, o.deg)}}
+                 .dump(2)
+          << "\n";
+    } else {
+      out << (r.converged ? "converged" : "did not converge") << " in " << r.iterations << " iterations ("
+          << r.attempts << " attempt" << (r.attempts == 1 ? "" : "s") << "), position error "
+          << number(r.error_position, 3) << " m, rotation error " << number(r.error_rotation, 3) << " rad\n";
+      out << coordinatesText(m, q, o.deg);
+    }
+    if (!r.converged) {
+      err << "rstation: error: inverse kinematics of '" << o.frame << "' did not converge (position error "
+          << number(r.error_position, 3) << " m, rotation error " << number(r.error_rotation, 3)
+          << " rad); the target may be out of reach or outside the joint limits\n";
+      return kAnalysisFailed;
+    }
+    return kDone;
+  });
+}
+
+}  // namespace rs::app

@@ -1,0 +1,63 @@
+// `rstation`: the command line. CLI11 is included here only (it is slow to compile).
+#include "app/commands.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+namespace {
+
+/// Adds the scene argument, --set and --json every scene command takes.
+void addSceneOptions(CLI::App* cmd, rs::app::SceneOptions& o) {
+  cmd->add_option("scene", o.scene, "scene file (YAML)")->required();
+  cmd->add_option("--set", o.sets, "MODULE=LEVEL: run a module at kinematic, high, intermediate or low level");
+  cmd->add_flag("--json", o.json, "print one JSON object");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"RStation: a workbench for designing robots"};
+  cli.require_subcommand(1);
+  cli.set_version_flag("--version", "rstation 0.1.0");
+
+  rs::app::SceneOptions info_opts, check_opts;
+  rs::app::FkOptions fk_opts;
+  rs::app::IkCommandOptions ik_opts;
+
+  auto* info = cli.add_subcommand("info", "modules, counts per level, loops and degrees of freedom");
+  addSceneOptions(info, info_opts);
+  auto* check = cli.add_subcommand("check", "load and compile a scene; exit 0 when it is sound");
+  addSceneOptions(check, check_opts);
+
+  auto* fk = cli.add_subcommand("fk", "forward kinematics: poses of frames for given joint coordinates");
+  addSceneOptions(fk, fk_opts);
+  fk->add_option("--q", fk_opts.q, "joint coordinates, all or the independent ones (rad, m)");
+  fk->add_flag("--deg", fk_opts.deg, "angles in degrees");
+  fk->add_option("--frame", fk_opts.frame, "one frame (link or link.port); default every frame");
+
+  auto* ik = cli.add_subcommand("ik", "inverse kinematics of a frame to a target pose");
+  addSceneOptions(ik, ik_opts);
+  ik->add_option("--frame", ik_opts.frame, "frame to move (link or link.port)")->required();
+  ik->add_option("--target", ik_opts.target, "\"x y z roll pitch yaw\" (m, rad; deg with --deg)")->required();
+  ik->add_option("--seed", ik_opts.seed, "starting coordinates (default: the assembly configuration)");
+  ik->add_flag("--deg", ik_opts.deg, "angles in degrees");
+  ik->add_option("--restarts", ik_opts.restarts, "random restarts allowed (default 50)");
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "rstation: error: " << e.what() << "\n" << "run 'rstation --help' for usage\n";
+    return rs::app::kBadInput;
+  }
+
+  if (*info) return rs::app::runInfo(info_opts, std::cout, std::cerr);
+  if (*check) return rs::app::runCheck(check_opts, std::cout, std::cerr);
+  if (*fk) return rs::app::runFk(fk_opts, std::cout, std::cerr);
+  if (*ik) return rs::app::runIk(ik_opts, std::cout, std::cerr);
+  return rs::app::kBadInput;
+}

@@ -1,0 +1,366 @@
+// The formatter: FlatGraph + a level per module → one immutable Model, or a SceneError.
+//
+// Steps (each a function below):
+//   1. presence   which links and joints are bodies at the levels in force (DESIGN.md §3)
+//   2. spanning   depth-first search from the ground: tree joints and cut joints
+//   3. screws     M_k and S_k of every tree joint, oriented from parent to child
+//   4. loops      cut joints and the signed coordinates on each loop
+//   5. inertia    per-link generalized inertia, transmission lumped at the intermediate level
+//   6. actuation  independent coordinates; assembly (loops closed at q_init); rank and dof
+#include "engine/format/model.hpp"
+
+#include "engine/solve/kinematics.hpp"
+#include "engine/solve/loops.hpp"
+
+#include <Eigen/SVD>
+
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+namespace rs {
+
+int Model::findFrame(const std::string& name) const {
+  for (size_t i = 0; i < frame_name.size(); ++i)
+    if (frame_name[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+int Model::findCoordinate(const std::string& name) const {
+  for (size_t i = 0; i < q_name.size(); ++i)
+    if (q_name[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+int Model::findModule(const std::string& path) const {
+  for (size_t i = 0; i < module_path.size(); ++i)
+    if (module_path[i] == path) return static_cast<int>(i);
+  return -1;
+}
+
+Data::Data(const Model& model)
+    : link_pose(model.nlinks),
+      link_twist(model.nlinks, Vec6::Zero()),
+      link_bias(model.nlinks, Vec6::Zero()),
+      jacobian(Mat6X::Zero(6, model.nq)),
+      constraint_jacobian(MatX::Zero(model.nc, model.nq)),
+      constraint_error(VecX::Zero(model.nc)),
+      constraint_bias(VecX::Zero(model.nc)),
+      gamma(MatX::Zero(model.dependent.size(), model.independent.size())),
+      dependent_pinv(MatX::Zero(model.dependent.size(), model.nc)),
+      q_work(VecX::Zero(model.nq)) {}
+
+namespace {
+
+/// The screw of a joint in its parent port's frame: revolute (a, 0), prismatic (0, a),
+/// screw (a, h·a), fixed 0.
+Vec6 portScrew(const FlatJoint& j) {
+  Vec6 S = Vec6::Zero();
+  switch (j.type) {
+    case JointType::Revolute: S.head<3>() = j.axis; break;
+    case JointType::Prismatic: S.tail<3>() = j.axis; break;
+    case JointType::Screw:
+      S.head<3>() = j.axis;
+      S.tail<3>() = j.pitch * j.axis;
+      break;
+    default: break;
+  }
+  return S;
+}
+
+bool isMovable(const FlatJoint& j) { return j.type != JointType::Fixed; }
+
+/// 1. A link or joint is a body of the model when it is main, or its module is at the low level.
+bool present(const FlatGraph& g, Role role, int module) {
+  return role == Role::Main || g.modules[module].level == Level::Low;
+}
+
+/// The spanning tree of a set of links and joints.
+struct Spanning {
+  std::vector<int> order;          ///< flat link indices in DFS preorder, ground first
+  std::vector<int> tree_joint;     ///< per flat link: its tree joint (-1: ground or absent)
+  std::vector<bool> reversed;      ///< per flat link: the tree joint is walked child → parent
+  std::vector<int> parent;         ///< per flat link: its tree parent (flat index)
+  std::vector<int> cuts;           ///< flat joint indices of cut joints, in discovery order
+};
+
+/// 2. Depth-first search from the ground over the present joints, in file order.
+Spanning spanningTree(const FlatGraph& g, const std::vector<bool>& link_on, const std::vector<bool>& joint_on) {
+  const int nl = static_cast<int>(g.links.size());
+  std::vector<std::vector<int>> incident(nl);
+  for (size_t j = 0; j < g.joints.size(); ++j) {
+    if (!joint_on[j]) continue;
+    incident[g.joints[j].parent_link].push_back(static_cast<int>(j));
+    if (g.joints[j].child_link != g.joints[j].parent_link) incident[g.joints[j].child_link].push_back(static_cast<int>(j));
+  }
+  Spanning s;
+  s.tree_joint.assign(nl, -1);
+  s.reversed.assign(nl, false);
+  s.parent.assign(nl, -1);
+  std::vector<bool> visited(nl, false), used(g.joints.size(), false);
+  std::function<void(int)> visit = [&](int link) {
+    visited[link] = true;
+    s.order.push_back(link);
+    for (int j : incident[link]) {
+      if (used[j]) continue;
+      used[j] = true;
+      const FlatJoint& fj = g.joints[j];
+      const int other = fj.parent_link == link ? fj.child_link : fj.parent_link;
+      if (visited[other]) {
+        s.cuts.push_back(j);
+        continue;
+      }
+      s.tree_joint[other] = j;
+      s.reversed[other] = fj.child_link == link;
+      s.parent[other] = link;
+      visit(other);
+    }
+  };
+  visit(g.ground);
+  (void)link_on;
+  return s;
+}
+
+/// Poses of the flat links on a spanning tree at the joints' `initial` values (ground = identity).
+std::vector<SE3> treePoses(const FlatGraph& g, const Spanning& s) {
+  std::vector<SE3> pose(g.links.size());
+  for (int link : s.order) {
+    const int j = s.tree_joint[link];
+    if (j < 0) continue;
+    const FlatJoint& fj = g.joints[j];
+    const SE3 motion = expScrew(portScrew(fj), fj.initial);
+    // Forward: T_child = T_parent P_p exp(S q) P_c⁻¹; reversed: T_parent' = T_child' P_c exp(−S q) P_p⁻¹.
+    const SE3 rel = s.reversed[link] ? fj.child_port * motion.inverse() * fj.parent_port.inverse()
+                                     : fj.parent_port * motion * fj.child_port.inverse();
+    pose[link] = pose[s.parent[link]] * rel;
+  }
+  return pose;
+}
+
+Diagnostic diag(const SourceMark& mark, const std::string& element, const std::string& message) {
+  return Diagnostic{mark, element, message};
+}
+
+}  // namespace
+
+Model compile(const FlatGraph& g) {
+  std::vector<Diagnostic> errors;
+  const int nflat_links = static_cast<int>(g.links.size());
+  const int nflat_joints = static_cast<int>(g.joints.size());
+
+  // ---- 1. presence
+  std::vector<bool> link_on(nflat_links), joint_on(nflat_joints);
+  for (int l = 0; l < nflat_links; ++l)
+    link_on[l] = l == g.ground || present(g, g.links[l].role, g.links[l].module);
+  Model m;
+  for (int j = 0; j < nflat_joints; ++j) {
+    const FlatJoint& fj = g.joints[j];
+    joint_on[j] = present(g, fj.role, fj.module);
+    if (!joint_on[j]) continue;
+    for (int l : {fj.parent_link, fj.child_link}) {
+      if (!link_on[l]) {
+        errors.push_back(diag(fj.mark, fj.name,
+                              "joint is present at level " + std::string(toString(g.modules[fj.module].level)) +
+                                  " but connects link '" + g.links[l].name + "', a transmission element of module '" +
+                                  g.modules[g.links[l].module].path + "' at level " +
+                                  toString(g.modules[g.links[l].module].level) +
+                                  "; make the joint a transmission joint or the link main"));
+        joint_on[j] = false;
+      }
+    }
+  }
+  for (int l = 0; l < nflat_links; ++l) m.dropped_links += link_on[l] ? 0 : 1;
+  for (int j = 0; j < nflat_joints; ++j) m.dropped_joints += joint_on[j] ? 0 : 1;
+
+  // ---- 2. spanning tree
+  const Spanning span = spanningTree(g, link_on, joint_on);
+  std::vector<int> compiled_index(nflat_links, -1);
+  for (size_t i = 0; i < span.order.size(); ++i) compiled_index[span.order[i]] = static_cast<int>(i);
+  for (int l = 0; l < nflat_links; ++l) {
+    if (link_on[l] && compiled_index[l] < 0)
+      errors.push_back(diag(g.links[l].mark, g.links[l].name,
+                            "link is not connected to the ground '" + g.links[g.ground].name +
+                                "' through the joints present at the levels in force"));
+  }
+  if (!errors.empty()) throw SceneError(errors);
+
+  // ---- 3. links and their tree joints: f_{parent,k} = M_k exp([S_k] q_k)
+  m.nlinks = static_cast<int>(span.order.size());
+  for (int k = 0; k < m.nlinks; ++k) {
+    const int l = span.order[k];
+    const FlatLink& fl = g.links[l];
+    m.link_name.push_back(fl.name);
+    m.link_flat.push_back(l);
+    m.link_module.push_back(fl.module);
+    m.link_role.push_back(fl.role);
+    m.link_parent.push_back(span.parent[l] < 0 ? -1 : compiled_index[span.parent[l]]);
+    const int j = span.tree_joint[l];
+    m.link_joint.push_back(j);
+    SE3 M;
+    Vec6 S = Vec6::Zero();
+    if (j >= 0) {
+      const FlatJoint& fj = g.joints[j];
+      if (!span.reversed[l]) {
+        // P_p exp(S q) P_c⁻¹ = (P_p P_c⁻¹) exp(Ad_{P_c} S q)
+        M = fj.parent_port * fj.child_port.inverse();
+        S = Ad(fj.child_port, portScrew(fj));
+      } else {
+        // P_c exp(−S q) P_p⁻¹ = (P_c P_p⁻¹) exp(−Ad_{P_p} S q)
+        M = fj.child_port * fj.parent_port.inverse();
+        S = -Ad(fj.parent_port, portScrew(fj));
+      }
+    }
+    m.link_M.push_back(M);
+    m.link_S.push_back(S);
+    m.link_q.push_back(-1);
+  }
+
+  // Coordinates: movable tree joints in link order, then movable cut joints.
+  auto addCoordinate = [&](int j, int link) {
+    const FlatJoint& fj = g.joints[j];
+    m.q_name.push_back(fj.name);
+    m.q_joint.push_back(j);
+    m.q_link.push_back(link);
+    m.q_type.push_back(fj.type);
+    m.q_role.push_back(fj.role);
+    return static_cast<int>(m.q_name.size()) - 1;
+  };
+  for (int k = 1; k < m.nlinks; ++k)
+    if (isMovable(g.joints[m.link_joint[k]])) m.link_q[k] = addCoordinate(m.link_joint[k], k);
+
+  // ---- 4. cut joints and loop maps
+  for (int j : span.cuts) {
+    const FlatJoint& fj = g.joints[j];
+    CutJoint c;
+    c.link_a = compiled_index[fj.parent_link];
+    c.port_a = fj.parent_port;
+    c.link_b = compiled_index[fj.child_link];
+    c.port_b = fj.child_port;
+    c.S = portScrew(fj);
+    c.joint = j;
+    c.q = isMovable(fj) ? addCoordinate(j, -1) : -1;
+    m.cuts.push_back(c);
+  }
+  m.nq = static_cast<int>(m.q_name.size());
+  m.ncut = static_cast<int>(m.cuts.size());
+  m.nc = 6 * m.ncut;
+  for (int c = 0; c < m.ncut; ++c) {
+    // Walk both ends up to their common ancestor; a-side joints count +1, b-side −1.
+    LoopMap loop;
+    loop.cut = c;
+    std::vector<int> path_a, path_b;
+    for (int k = m.cuts[c].link_a; k > 0; k = m.link_parent[k]) path_a.push_back(k);
+    for (int k = m.cuts[c].link_b; k > 0; k = m.link_parent[k]) path_b.push_back(k);
+    while (!path_a.empty() && !path_b.empty() && path_a.back() == path_b.back()) {
+      path_a.pop_back();
+      path_b.pop_back();
+    }
+    for (int k : path_a)
+      if (m.link_q[k] >= 0) loop.q.push_back(m.link_q[k]), loop.sign.push_back(+1.0);
+    for (int k : path_b)
+      if (m.link_q[k] >= 0) loop.q.push_back(m.link_q[k]), loop.sign.push_back(-1.0);
+    if (m.cuts[c].q >= 0) loop.q.push_back(m.cuts[c].q), loop.sign.push_back(+1.0);
+    m.loops.push_back(loop);
+  }
+
+  // Limits and the assembly guess.
+  m.q_lower.resize(m.nq);
+  m.q_upper.resize(m.nq);
+  m.q_velocity.resize(m.nq);
+  m.q_effort.resize(m.nq);
+  m.q_init.resize(m.nq);
+  for (int i = 0; i < m.nq; ++i) {
+    const FlatJoint& fj = g.joints[m.q_joint[i]];
+    m.q_lower[i] = fj.limits.lower;
+    m.q_upper[i] = fj.limits.upper;
+    m.q_velocity[i] = fj.limits.velocity;
+    m.q_effort[i] = fj.limits.effort;
+    m.q_init[i] = fj.initial;
+  }
+
+  // ---- 5. inertia at the level in force
+  // Lumping needs where each transmission link sits on its host: take the poses of the
+  // whole graph (every element present) at the joints' initial values.
+  std::vector<bool> all_links(nflat_links, true), all_joints(nflat_joints, true);
+  const Spanning full = spanningTree(g, all_links, all_joints);
+  const std::vector<SE3> full_pose = treePoses(g, full);
+  m.link_inertia.assign(m.nlinks, Mat6::Zero());
+  m.link_mass.assign(m.nlinks, 0.0);
+  for (int k = 0; k < m.nlinks; ++k) {
+    const FlatLink& fl = g.links[m.link_flat[k]];
+    if (fl.has_inertia) {
+      m.link_inertia[k] = spatialInertia(fl.inertia);
+      m.link_mass[k] = fl.inertia.mass;
+    }
+  }
+  for (int l = 0; l < nflat_links; ++l) {
+    const FlatLink& fl = g.links[l];
+    if (link_on[l] || !fl.has_inertia || fl.host < 0) continue;
+    if (g.modules[fl.module].level != Level::Intermediate) continue;
+    const int host = compiled_index[fl.host];
+    if (host < 0) continue;
+    // Rigidly lumped by the parallel-axis theorem: J_host += Ad_{T⁻¹}ᵀ J_l Ad_{T⁻¹}, T = T_host,l.
+    const SE3 T_host_l = full_pose[fl.host].inverseTimes(full_pose[l]);
+    m.link_inertia[host] += transformInertia(T_host_l, spatialInertia(fl.inertia));
+    m.link_mass[host] += fl.inertia.mass;
+  }
+
+  // Frames: every present link and its ports.
+  for (int k = 0; k < m.nlinks; ++k) {
+    const FlatLink& fl = g.links[m.link_flat[k]];
+    m.frame_name.push_back(fl.name);
+    m.frame_link.push_back(k);
+    m.frame_pose.push_back(SE3());
+    for (const Port& p : fl.ports) {
+      m.frame_name.push_back(fl.name + "." + p.name);
+      m.frame_link.push_back(k);
+      m.frame_pose.push_back(p.pose);
+    }
+  }
+  for (const FlatModule& mod : g.modules) {
+    m.module_path.push_back(mod.path);
+    m.module_level.push_back(mod.level);
+  }
+
+  // ---- 6. independent coordinates, assembly, rank and degrees of freedom
+  for (int i = 0; i < m.nq; ++i) {
+    const FlatJoint& fj = g.joints[m.q_joint[i]];
+    const bool low = g.modules[fj.module].level == Level::Low;
+    const bool driven = fj.actuation == Actuation::Direct || (fj.actuation == Actuation::Transmission && !low) ||
+                        (fj.actuation == Actuation::Motor && low);
+    (driven ? m.independent : m.dependent).push_back(i);
+  }
+  if (m.ncut == 0) {
+    m.dof = m.nq;
+    m.rank = 0;
+    m.actuated = static_cast<int>(m.independent.size()) == m.nq ? Actuated::Exact : Actuated::Under;
+    return m;
+  }
+  Data data(m);
+  VecX q = m.q_init;
+  const LoopSolveResult closed = solveLoops(m, data, q, 1e-12, 100);
+  if (!closed.converged) {
+    std::ostringstream msg;
+    msg << "the loop(s) closed by this joint cannot be assembled from the joints' initial values (residual "
+        << closed.residual << " after " << closed.iterations
+        << " Newton steps); give `initial` values near an assembled configuration";
+    const FlatJoint& fj = g.joints[m.cuts[0].joint];
+    throw SceneError({diag(fj.mark, fj.name, msg.str())});
+  }
+  m.q_init = q;
+  loopJacobian(m, data, q);
+  m.rank = numericalRank(data.constraint_jacobian);
+  m.dof = m.nq - m.rank;
+  MatX phi_v(m.nc, m.dependent.size());
+  for (size_t i = 0; i < m.dependent.size(); ++i) phi_v.col(i) = data.constraint_jacobian.col(m.dependent[i]);
+  const int rank_v = numericalRank(phi_v);
+  if (rank_v < static_cast<int>(m.dependent.size()))
+    m.actuated = Actuated::Under;
+  else if (rank_v < m.rank)
+    m.actuated = Actuated::Redundant;
+  else
+    m.actuated = Actuated::Exact;
+  return m;
+}
+
+}  // namespace rs

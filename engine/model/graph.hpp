@@ -1,0 +1,231 @@
+// The modeler: the editable graph of a robot (links are vertices, joints are edges, ports are
+// frames on links), grouped into modules that show the outside only their gateway ports.
+//
+//   Scene  ──flatten(levels)──►  FlatGraph  ──compile──►  Model (engine/format)
+//
+// A Scene is what a file says, module by module, with references as written ("L1.top",
+// "wrist.mount"). flatten() resolves every reference in its module's scope, enforces
+// encapsulation, expands library joints (spherical, universal) into revolutes, assigns each
+// module its level, and returns flat arrays with full names ("wrist/L1"). It returns a whole
+// graph or throws SceneError with every problem found; it never returns half of one.
+#pragma once
+
+#include "engine/lie/se3.hpp"
+
+#include <limits>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rs {
+
+/// What part a element plays (DESIGN.md §3): the arm itself, or its transmission.
+enum class Role { Main, Transmission };
+/// Resolution of the analysis for a module (DESIGN.md §3), coarsest first.
+enum class Level { Kinematic, High, Intermediate, Low };
+/// Joint kinds; Spherical and Universal are library modules expanded into revolutes.
+enum class JointType { Revolute, Prismatic, Screw, Fixed, Spherical, Universal };
+/// Who drives a joint: Direct (main joint, driven at every level), Transmission (main joint
+/// driven directly above the low level and through its module's transmission at the low
+/// level), Motor (transmission joint driven at the low level), Passive (never driven).
+enum class Actuation { Direct, Transmission, Motor, Passive };
+
+/// Name of a level as written in files ("kinematic", "high", "intermediate", "low").
+const char* toString(Level level);
+/// Name of a role as written in files ("main", "transmission").
+const char* toString(Role role);
+/// Name of a joint type as written in files ("revolute", ...).
+const char* toString(JointType type);
+/// Name of an actuation as written in files ("direct", ...).
+const char* toString(Actuation actuation);
+/// Parses a level name; nullopt when it is none of the four.
+std::optional<Level> parseLevel(const std::string& text);
+/// Parses a role name ("main", "transmission"); nullopt otherwise.
+std::optional<Role> parseRole(const std::string& text);
+/// Parses a joint type name ("revolute", ...); nullopt otherwise.
+std::optional<JointType> parseJointType(const std::string& text);
+/// Parses an actuation name ("direct", ...); nullopt otherwise.
+std::optional<Actuation> parseActuation(const std::string& text);
+
+/// Where an element was written: file, 1-based line and column (0 when not from a file).
+struct SourceMark {
+  std::string file;  ///< path of the file as opened
+  int line = 0;      ///< 1-based line
+  int column = 0;    ///< 1-based column
+};
+
+/// One problem found in a scene, with where it is and which element it concerns.
+struct Diagnostic {
+  SourceMark mark;      ///< where the offending text is
+  std::string element;  ///< the element's full name ("wrist/L1", "joint j2"), may be empty
+  std::string message;  ///< what is wrong, in a sentence
+  /// "FILE:LINE:COL: element: message".
+  std::string str() const;
+};
+
+/// A scene that could not be loaded or compiled: every problem found, none of the model.
+class SceneError : public std::runtime_error {
+ public:
+  /// Wraps a non-empty list of diagnostics; what() is their str() joined by newlines.
+  explicit SceneError(std::vector<Diagnostic> diagnostics);
+  /// Every problem found.
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::vector<Diagnostic> diagnostics_;
+};
+
+/// A frame on a link where joints and modules attach (the paper's port): an SE(3) element
+/// in the link frame; the wrench (dse(3)) through it is a result of analysis, not of the model.
+struct Port {
+  std::string name;  ///< unique within its link
+  SE3 pose;          ///< T_link_port
+  SourceMark mark;
+};
+
+/// A mesh drawn for and collided with a link, by path relative to the file that names it.
+struct MeshRef {
+  std::string file;                  ///< path as written in the file
+  std::string resolved;              ///< absolute or working-directory path, checked to exist
+  Vec3 scale = Vec3::Ones();         ///< per-axis scale applied to the mesh
+  SE3 offset;                        ///< pose of the mesh in the link frame
+};
+
+/// A rigid body of the robot.
+struct Link {
+  std::string name;                    ///< unique within its module
+  Role role = Role::Main;              ///< main or transmission
+  std::string host;                    ///< transmission only: the main link carrying it (reference in scope)
+  bool has_inertia = false;            ///< false: a massless, kinematic-only link (frames, library joints)
+  RigidInertia inertia;                ///< mass, centre of mass, inertia about the centre of mass
+  bool inertia_check_warn = false;     ///< opt-out: an unphysical inertia is a warning, not an error
+  std::vector<Port> ports;             ///< frames on this link
+  std::optional<MeshRef> mesh;         ///< shape, when it has one
+  SourceMark mark;
+};
+
+/// Position, velocity and effort limits of a joint (infinite when absent).
+struct JointLimits {
+  double lower = -std::numeric_limits<double>::infinity();    ///< [rad] or [m]
+  double upper = std::numeric_limits<double>::infinity();     ///< [rad] or [m]
+  double velocity = std::numeric_limits<double>::infinity();  ///< [rad/s] or [m/s]
+  double effort = std::numeric_limits<double>::infinity();    ///< [N·m] or [N]
+};
+
+/// A joint between two ports: child port coincides with parent port at q = 0, and the child
+/// moves by exp([S] q) about the axis given in the parent port's frame.
+struct Joint {
+  std::string name;                      ///< unique within its module
+  JointType type = JointType::Revolute;  ///< kind of motion
+  Role role = Role::Main;                ///< main or transmission
+  std::string host;                      ///< transmission only: the main link it belongs to
+  std::string parent;                    ///< port reference as written: "link", "link.port" or "module.gateway"
+  std::string child;                     ///< port reference as written
+  Vec3 axis = Vec3::UnitZ();             ///< unit axis in the parent port frame
+  double pitch = 0.0;                    ///< screw joints: translation per radian [m/rad]
+  JointLimits limits;                    ///< position, velocity, effort
+  std::optional<Actuation> actuation;    ///< unset: Direct for main joints, Passive for transmission
+  double initial = 0.0;                  ///< assembly guess for the closed-loop solver [rad] or [m]
+  SourceMark mark;
+};
+
+/// A port of an inner element that a module shows to the outside.
+struct Gateway {
+  std::string name;  ///< unique within its module
+  std::string port;  ///< port reference inside the module ("link.port" or "sub.gateway")
+  SourceMark mark;
+};
+
+/// A group of links, joints and sub-modules seen from outside only through its gateways.
+struct Module {
+  std::string name;                  ///< unique among its siblings (the including entry's name)
+  std::string declared_name;         ///< the name its own file declares (`module:`), "" when inline or unknown
+  std::string file;                  ///< file it was included from, as written ("" for the top or inline)
+  std::string source_path;           ///< the file it was read from, as opened
+  std::optional<Level> level;        ///< unset: inherits its parent's (the top defaults to high)
+  std::vector<Link> links;           ///< its own links
+  std::vector<Joint> joints;         ///< its own joints (may name its sub-modules' gateways)
+  std::vector<Gateway> gateways;     ///< what the outside may connect to
+  std::vector<Module> modules;       ///< sub-modules, recursively
+  SourceMark mark;
+};
+
+/// A whole scene: the top module, its ground link and what loading noticed.
+struct Scene {
+  Module top;                          ///< the file's module; includes hold the others
+  std::string ground;                  ///< name of the top module's ground (fixed) link
+  SourceMark ground_mark;              ///< where the ground was named (the top module's mark when absent)
+  std::string path;                    ///< file it was loaded from
+  std::vector<Diagnostic> warnings;    ///< accepted but worth saying (opt-outs, massless links)
+};
+
+/// Levels asked for on the command line: module path ("base", "base/gearbox") to level.
+using LevelOverrides = std::map<std::string, Level>;
+
+// ----------------------------------------------------------------------------------------
+// Flat graph: every reference resolved, full names, a level per module
+// ----------------------------------------------------------------------------------------
+
+/// A module after flattening.
+struct FlatModule {
+  std::string path;               ///< full path ("" for the top, "base", "base/gearbox")
+  int parent = -1;                ///< index of the parent module, -1 for the top
+  Level level = Level::High;      ///< level in force (own, inherited or overridden)
+  std::vector<std::string> gateways;  ///< full port names it exposes ("base/L3.flange")
+  SourceMark mark;
+};
+
+/// A link after flattening.
+struct FlatLink {
+  std::string name;               ///< full name ("wrist/L1"; top-module links have no prefix)
+  int module = 0;                 ///< index into FlatGraph::modules
+  Role role = Role::Main;
+  int host = -1;                  ///< transmission: index of the host main link
+  bool has_inertia = false;
+  RigidInertia inertia;
+  std::vector<Port> ports;
+  std::optional<MeshRef> mesh;
+  SourceMark mark;
+};
+
+/// A joint after flattening: revolute, prismatic, screw or fixed only.
+struct FlatJoint {
+  std::string name;               ///< full name
+  int module = 0;                 ///< index into FlatGraph::modules
+  JointType type = JointType::Revolute;
+  Role role = Role::Main;
+  int host = -1;                  ///< transmission: index of the host main link
+  int parent_link = -1;           ///< index into FlatGraph::links
+  int child_link = -1;
+  SE3 parent_port;                ///< T_parentlink_port
+  SE3 child_port;                 ///< T_childlink_port
+  Vec3 axis = Vec3::UnitZ();      ///< unit axis in the parent port frame
+  double pitch = 0.0;
+  JointLimits limits;
+  Actuation actuation = Actuation::Direct;
+  double initial = 0.0;
+  SourceMark mark;
+};
+
+/// The whole robot as flat arrays, ready for the formatter.
+struct FlatGraph {
+  std::vector<FlatModule> modules;  ///< [0] is the top module
+  std::vector<FlatLink> links;
+  std::vector<FlatJoint> joints;
+  int ground = 0;                   ///< index of the ground link
+  std::vector<Diagnostic> warnings;
+  /// Index of the link with this full name, or -1.
+  int findLink(const std::string& full_name) const;
+  /// Index of the module with this path, or -1.
+  int findModule(const std::string& path) const;
+};
+
+/// Resolves, checks and flattens a scene (see the header comment). Throws SceneError.
+FlatGraph flatten(const Scene& scene, const LevelOverrides& overrides = {});
+
+/// Closest candidate to a misspelt word by edit distance, or "" when none is close.
+std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace rs

@@ -1,0 +1,872 @@
+// Scene files: the loader (YAML -> Scene, every problem with file:line:col and element) and
+// the saver (Scene -> one YAML file per module, written to temporaries and renamed).
+//
+// [SECTION] keys and names
+// [SECTION] loader: files, modules, links, joints, gateways, includes
+// [SECTION] saver: emitting modules, atomic writes
+#include "engine/model/scene_io.hpp"
+
+#include "engine/model/yaml_util.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <sstream>
+
+namespace rs {
+
+namespace fs = std::filesystem;
+using yamlutil::formatNumber;
+using yamlutil::MapView;
+using yamlutil::Reader;
+
+namespace {
+
+// ----------------------------------------------------------------------------------------
+// [SECTION] keys and names
+// ----------------------------------------------------------------------------------------
+
+const std::vector<std::string> kModuleKeys = {"module", "ground", "level", "links", "joints", "gateways", "modules"};
+const std::vector<std::string> kLinkKeys = {"name", "role",          "host", "mass", "com",
+                                            "inertia", "inertia_check", "mesh", "ports"};
+const std::vector<std::string> kPortKeys = {"name", "xyz", "rpy", "rpy_deg"};
+const std::vector<std::string> kMeshKeys = {"file", "scale", "xyz", "rpy", "rpy_deg"};
+const std::vector<std::string> kJointKeys = {"name", "type", "parent",   "child",   "axis",        "pitch",
+                                             "role", "host", "actuation", "initial", "initial_deg", "limits"};
+const std::vector<std::string> kLimitKeys = {"lower", "upper", "lower_deg", "upper_deg", "velocity", "effort"};
+const std::vector<std::string> kGatewayKeys = {"name", "port"};
+// A sub-module entry: {name, file, level} or an inline module {name, level, links, ...}.
+const std::vector<std::string> kIncludeKeys = {"name", "file", "level", "links", "joints", "gateways", "modules"};
+
+const std::vector<std::string> kLevelNames = {"kinematic", "high", "intermediate", "low"};
+const std::vector<std::string> kRoleNames = {"main", "transmission"};
+const std::vector<std::string> kTypeNames = {"revolute", "prismatic", "screw", "fixed", "spherical", "universal"};
+const std::vector<std::string> kActuationNames = {"direct", "transmission", "motor", "passive"};
+const std::vector<std::string> kInertiaCheckNames = {"error", "warn"};
+
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+// ----------------------------------------------------------------------------------------
+// [SECTION] loader: files, modules, links, joints, gateways, includes
+// ----------------------------------------------------------------------------------------
+
+// The "name" of a map entry, read before its keys are checked, for messages.
+std::string peekName(const YAML::Node& node) {
+  if (node.IsMap()) {
+    for (auto it = node.begin(); it != node.end(); ++it)
+      if (it->first.IsScalar() && it->first.Scalar() == "name" && it->second.IsScalar()) return it->second.Scalar();
+  }
+  return {};
+}
+
+struct OpenFile {
+  std::string canonical;  // canonical path, for cycle detection
+  std::string shown;      // path as opened, for messages
+};
+
+class Loader {
+ public:
+  Scene load(const std::string& path) {
+    Scene scene;
+    scene.path = path;
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) {
+      SourceMark m;
+      m.file = path;
+      throw SceneError({{m, "", "cannot open scene file '" + path + "': no such file"}});
+    }
+    const std::optional<YAML::Node> root = parse(path);
+    if (root) {
+      stack_.push_back({fs::canonical(path, ec).string(), path});
+      Reader r(path, errors_);
+      readModuleFile(r, *root, scene.top, "", &scene);
+      stack_.pop_back();
+      scene.top.source_path = path;
+    }
+    if (!errors_.empty()) throw SceneError(errors_);
+    scene.warnings = warnings_;
+    // A loaded scene is always flattenable: validate once (throws SceneError).
+    flatten(scene);
+    return scene;
+  }
+
+ private:
+  // Reads and parses one file; a syntax error is recorded at yaml-cpp's mark.
+  std::optional<YAML::Node> parse(const std::string& shown) {
+    std::ifstream in(shown, std::ios::binary);
+    SourceMark m;
+    m.file = shown;
+    if (!in) {
+      errors_.push_back({m, "", "cannot open file '" + shown + "': " + std::strerror(errno)});
+      return std::nullopt;
+    }
+    std::stringstream text;
+    text << in.rdbuf();
+    try {
+      YAML::Node root = YAML::Load(text.str());
+      if (root.IsNull()) {
+        errors_.push_back({m, "", "file '" + shown + "' is empty; a module file is a map starting with 'module: NAME'"});
+        return std::nullopt;
+      }
+      return root;
+    } catch (const YAML::ParserException& e) {
+      m.line = e.mark.line + 1;
+      m.column = e.mark.column + 1;
+      errors_.push_back({m, "", "malformed YAML: " + e.msg});
+    } catch (const YAML::Exception& e) {
+      errors_.push_back({m, "", std::string("malformed YAML: ") + e.what()});
+    }
+    return std::nullopt;
+  }
+
+  // A module file's root map: name, ground (scenes), level and body.
+  void readModuleFile(Reader& r, const YAML::Node& root, Module& m, const std::string& path, Scene* scene) {
+    const bool top = scene != nullptr;
+    std::string declared;
+    if (root.IsMap()) {
+      for (auto it = root.begin(); it != root.end(); ++it)
+        if (it->first.IsScalar() && it->first.Scalar() == "module" && it->second.IsScalar()) declared = it->second.Scalar();
+    }
+    const std::string shown_name = top ? (declared.empty() ? fs::path(r.file()).stem().string() : declared) : path;
+    const std::string element = "module " + shown_name;
+    MapView v(r, root, kModuleKeys, "module '" + shown_name + "'", element);
+    if (!v.ok()) return;
+    if (const YAML::Node* n = v.find("module")) {
+      if (auto s = r.string(*n, "module name", element)) m.declared_name = *s;
+    }
+    if (top) {
+      m.name = m.declared_name.empty() ? shown_name : m.declared_name;
+      m.mark = r.mark(root);
+      scene->ground_mark = r.mark(root);
+      if (const YAML::Node* n = v.find("ground")) {
+        scene->ground_mark = r.mark(*n);
+        if (auto s = r.string(*n, "ground", element)) scene->ground = *s;
+      }
+    } else if (const YAML::Node* n = v.find("ground")) {
+      warnings_.push_back({r.mark(*n), element,
+                           "ground of included module '" + path + "' is ignored: only the scene's top module has a ground"});
+    }
+    if (const YAML::Node* n = v.find("level")) m.level = readLevel(r, *n, element, "module '" + shown_name + "'");
+    readBody(r, v, m, path, fs::path(r.file()).parent_path());
+  }
+
+  std::optional<Level> readLevel(Reader& r, const YAML::Node& n, const std::string& element, const std::string& of) {
+    const auto s = r.string(n, "level", element);
+    if (!s) return std::nullopt;
+    if (auto l = parseLevel(*s)) return l;
+    r.error(n, element, "unknown level '" + *s + "' of " + of + hint(*s, kLevelNames) + "; levels: " + joinNames(kLevelNames));
+    return std::nullopt;
+  }
+
+  static std::string hint(const std::string& word, const std::vector<std::string>& candidates) {
+    const std::string s = didYouMean(word, candidates);
+    return s.empty() ? std::string() : " (did you mean '" + s + "'?)";
+  }
+
+  // links, joints, gateways and modules of a module (file or inline).
+  void readBody(Reader& r, const MapView& v, Module& m, const std::string& path, const fs::path& dir) {
+    const std::string prefix = path.empty() ? "" : path + "/";
+    const std::string element = path.empty() ? "module " + m.name : "module " + path;
+    auto each = [&](const char* key, auto&& fn) {
+      const YAML::Node* n = v.find(key);
+      if (!n || n->IsNull()) return;
+      if (!n->IsSequence()) {
+        r.error(*n, element, std::string(key) + " must be a list");
+        return;
+      }
+      for (size_t i = 0; i < n->size(); ++i) fn((*n)[i]);
+    };
+    each("links", [&](const YAML::Node& n) { readLink(r, n, m, prefix, dir); });
+    each("joints", [&](const YAML::Node& n) { readJoint(r, n, m, prefix); });
+    each("gateways", [&](const YAML::Node& n) { readGateway(r, n, m, prefix); });
+    each("modules", [&](const YAML::Node& n) { readInclude(r, n, m, prefix, dir); });
+  }
+
+  // xyz and rpy | rpy_deg of a port or mesh.
+  SE3 readPose(Reader& r, const MapView& v, const std::string& element, const std::string& of) {
+    SE3 T;
+    if (const YAML::Node* n = v.find("xyz"))
+      if (auto p = r.vec3(*n, "xyz of " + of, element)) T.p = *p;
+    const YAML::Node* rad = v.find("rpy");
+    const YAML::Node* deg = v.find("rpy_deg");
+    if (rad && deg) {
+      r.error(*deg, element, of + " gives both rpy and rpy_deg; give one");
+    } else if (rad) {
+      if (auto a = r.angles3(*rad, "rpy of " + of, element)) T.R = rotationFromRpy(*a);
+    } else if (deg) {
+      if (auto a = r.angles3(*deg, "rpy_deg of " + of, element, true)) T.R = rotationFromRpy(*a);
+    }
+    return T;
+  }
+
+  std::optional<std::string> requiredString(Reader& r, const MapView& v, const char* key, const std::string& of,
+                                            const std::string& element) {
+    const YAML::Node* n = v.find(key);
+    if (!n) {
+      r.error(v.node(), element, of + " has no " + key);
+      return std::nullopt;
+    }
+    return r.string(*n, std::string(key) + " of " + of, element);
+  }
+
+  template <typename E>
+  std::optional<E> readEnum(Reader& r, const YAML::Node& n, const std::string& what, const std::string& of,
+                            const std::string& element, const std::vector<std::string>& names,
+                            std::optional<E> (*parse)(const std::string&)) {
+    const auto s = r.string(n, what + " of " + of, element);
+    if (!s) return std::nullopt;
+    if (auto e = parse(*s)) return e;
+    r.error(n, element, "unknown " + what + " '" + *s + "' of " + of + hint(*s, names) + "; " + what + "s: " + joinNames(names));
+    return std::nullopt;
+  }
+
+  void readLink(Reader& r, const YAML::Node& node, Module& m, const std::string& prefix, const fs::path& dir) {
+    const std::string full = prefix + peekName(node);
+    const std::string of = "link '" + full + "'";
+    const std::string el = "link " + full;
+    MapView v(r, node, kLinkKeys, of, el);
+    if (!v.ok()) return;
+    Link l;
+    l.mark = r.mark(node);
+    if (auto s = requiredString(r, v, "name", of, el)) l.name = *s;
+    if (const YAML::Node* n = v.find("role"))
+      if (auto e = readEnum<Role>(r, *n, "role", of, el, kRoleNames, parseRole)) l.role = *e;
+    if (const YAML::Node* n = v.find("host"))
+      if (auto s = r.string(*n, "host of " + of, el)) l.host = *s;
+    if (const YAML::Node* n = v.find("inertia_check")) {
+      const auto s = r.string(*n, "inertia_check of " + of, el);
+      if (s && *s == "warn") l.inertia_check_warn = true;
+      else if (s && *s != "error")
+        r.error(*n, el, "unknown inertia_check '" + *s + "' of " + of + hint(*s, kInertiaCheckNames) + "; write warn or error");
+    }
+
+    // Inertia: mass (required when com or inertia are given), com, tensor about the com.
+    const YAML::Node* mass = v.find("mass");
+    const YAML::Node* com = v.find("com");
+    const YAML::Node* inertia = v.find("inertia");
+    if (!mass && (com || inertia)) {
+      r.error(com ? *com : *inertia, el, of + " gives com or inertia but no mass (omit all three for a massless link)");
+    }
+    bool inertia_ok = true;
+    if (mass) {
+      l.has_inertia = true;
+      if (auto x = r.number(*mass, "mass of " + of, el)) {
+        l.inertia.mass = *x;
+        if (!(*x > 0.0) && !l.inertia_check_warn) {
+          r.error(*mass, el, of + " mass must be positive, got " + formatNumber(*x) +
+                                 " (omit mass, com and inertia for a massless link)");
+          inertia_ok = false;
+        }
+      } else {
+        inertia_ok = false;
+      }
+      if (com) {
+        if (auto c = r.vec3(*com, "com of " + of, el)) l.inertia.com = *c;
+      }
+      if (inertia) {
+        // [ixx iyy izz ixy ixz iyz] is the symmetric tensor [[ixx ixy ixz] [ixy iyy iyz] [ixz iyz izz]].
+        if (auto I = r.numbers(*inertia, 6, "inertia of " + of + " [ixx iyy izz ixy ixz iyz]", el)) {
+          const auto& x = *I;
+          l.inertia.I_com << x[0], x[3], x[4],  //
+              x[3], x[1], x[5],                 //
+              x[4], x[5], x[2];
+        } else {
+          inertia_ok = false;
+        }
+      }
+      if (inertia_ok && !l.inertia_check_warn) {
+        const std::string problem = inertiaProblem(l.inertia);
+        if (!problem.empty())
+          r.error(inertia ? *inertia : *mass, el, of + ": " + problem + " (inertia_check: warn accepts published data)");
+      }
+    }
+
+    if (const YAML::Node* n = v.find("mesh")) l.mesh = readMesh(r, *n, of, el, dir);
+    if (const YAML::Node* n = v.find("ports")) {
+      if (!n->IsSequence()) {
+        r.error(*n, el, "ports of " + of + " must be a list");
+      } else {
+        for (size_t i = 0; i < n->size(); ++i) {
+          const YAML::Node pn = (*n)[i];
+          const std::string pof = "port '" + peekName(pn) + "' of " + of;
+          MapView pv(r, pn, kPortKeys, pof, el);
+          if (!pv.ok()) continue;
+          Port p;
+          p.mark = r.mark(pn);
+          if (auto s = requiredString(r, pv, "name", pof, el)) p.name = *s;
+          p.pose = readPose(r, pv, el, pof);
+          l.ports.push_back(std::move(p));
+        }
+      }
+    }
+    m.links.push_back(std::move(l));
+  }
+
+  std::optional<MeshRef> readMesh(Reader& r, const YAML::Node& n, const std::string& of, const std::string& el,
+                                  const fs::path& dir) {
+    MeshRef mesh;
+    YAML::Node file_node = n;
+    if (n.IsScalar()) {
+      mesh.file = n.Scalar();  // shorthand: mesh: path
+    } else {
+      const std::string mof = "mesh of " + of;
+      MapView mv(r, n, kMeshKeys, mof, el);
+      if (!mv.ok()) return std::nullopt;
+      const YAML::Node* f = mv.find("file");
+      if (!f) {
+        r.error(n, el, mof + " has no file");
+        return std::nullopt;
+      }
+      file_node = *f;
+      if (auto s = r.string(*f, "file of " + mof, el)) mesh.file = *s;
+      else return std::nullopt;
+      if (const YAML::Node* s = mv.find("scale")) {
+        if (s->IsScalar()) {
+          if (auto x = r.number(*s, "scale of " + mof, el)) mesh.scale = Vec3::Constant(*x);
+        } else if (auto x = r.vec3(*s, "scale of " + mof, el)) {
+          mesh.scale = *x;
+        }
+      }
+      mesh.offset = readPose(r, mv, el, mof);
+    }
+    // Paths are relative to the file that names them.
+    const fs::path resolved = (dir / mesh.file).lexically_normal();
+    mesh.resolved = resolved.string();
+    std::error_code ec;
+    if (!fs::is_regular_file(resolved, ec))
+      r.error(file_node, el, "mesh file '" + mesh.file + "' of " + of + " does not exist (looked for '" + mesh.resolved + "')");
+    return mesh;
+  }
+
+  void readJoint(Reader& r, const YAML::Node& node, Module& m, const std::string& prefix) {
+    const std::string full = prefix + peekName(node);
+    const std::string of = "joint '" + full + "'";
+    const std::string el = "joint " + full;
+    MapView v(r, node, kJointKeys, of, el);
+    if (!v.ok()) return;
+    Joint j;
+    j.mark = r.mark(node);
+    if (auto s = requiredString(r, v, "name", of, el)) j.name = *s;
+    if (const YAML::Node* n = v.find("type")) {
+      if (auto e = readEnum<JointType>(r, *n, "joint type", of, el, kTypeNames, parseJointType)) j.type = *e;
+    } else {
+      r.error(node, el, of + " has no type (" + joinNames(kTypeNames) + ")");
+    }
+    if (auto s = requiredString(r, v, "parent", of, el)) j.parent = *s;
+    if (auto s = requiredString(r, v, "child", of, el)) j.child = *s;
+    if (const YAML::Node* n = v.find("axis")) {
+      if (auto a = r.vec3(*n, "axis of " + of, el)) {
+        const double len = a->norm();
+        if (!(len > 1e-12)) r.error(*n, el, "axis of " + of + " is zero; give a direction such as [0, 0, 1]");
+        // Normalised on load; an axis already unit to 1e-15 is kept bit for bit so that it round-trips.
+        else j.axis = std::abs(len - 1.0) > 1e-15 ? Vec3(*a / len) : *a;
+      }
+    }
+    if (const YAML::Node* n = v.find("pitch")) {
+      if (j.type != JointType::Screw) r.error(*n, el, of + " has a pitch, which only screw joints have");
+      else if (auto x = r.number(*n, "pitch of " + of, el)) j.pitch = *x;
+    }
+    if (const YAML::Node* n = v.find("role"))
+      if (auto e = readEnum<Role>(r, *n, "role", of, el, kRoleNames, parseRole)) j.role = *e;
+    if (const YAML::Node* n = v.find("host"))
+      if (auto s = r.string(*n, "host of " + of, el)) j.host = *s;
+    if (const YAML::Node* n = v.find("actuation"))
+      if (auto e = readEnum<Actuation>(r, *n, "actuation", of, el, kActuationNames, parseActuation)) j.actuation = *e;
+
+    // Angular joints take radians or degrees; a prismatic joint's positions are metres.
+    const bool angular = j.type != JointType::Prismatic;
+    auto position = [&](const MapView& mv, const std::string& key, const std::string& what, bool allow_inf,
+                        double& out) {
+      const YAML::Node* rad = mv.find(key);
+      const YAML::Node* deg = mv.find(key + "_deg");
+      if (rad && deg) {
+        r.error(*deg, el, what + " of " + of + " gives both " + key + " and " + key + "_deg; give one");
+      } else if (deg && !angular) {
+        r.error(*deg, el, key + "_deg of " + of + ": a prismatic joint's " + key + " is a length in metres");
+      } else if (rad && !angular) {
+        if (auto x = r.number(*rad, what + " of " + of, el, allow_inf)) out = *x;
+      } else if (rad || deg) {
+        if (auto x = r.angle(rad ? *rad : *deg, what + " of " + of, el, deg != nullptr, allow_inf)) out = *x;
+      }
+    };
+    position(v, "initial", "initial", false, j.initial);
+    if (const YAML::Node* n = v.find("limits")) {
+      MapView lv(r, *n, kLimitKeys, "limits of " + of, el);
+      if (lv.ok()) {
+        position(lv, "lower", "lower limit", true, j.limits.lower);
+        position(lv, "upper", "upper limit", true, j.limits.upper);
+        for (const char* key : {"velocity", "effort"}) {
+          if (const YAML::Node* x = lv.find(key)) {
+            if (auto val = r.number(*x, std::string(key) + " limit of " + of, el, true)) {
+              if (*val < 0) r.error(*x, el, std::string(key) + " limit of " + of + " must not be negative");
+              (std::string(key) == "velocity" ? j.limits.velocity : j.limits.effort) = *val;
+            }
+          }
+        }
+        if (j.limits.lower > j.limits.upper)
+          r.error(*n, el, "limits of " + of + ": lower " + formatNumber(j.limits.lower) + " exceeds upper " +
+                              formatNumber(j.limits.upper));
+      }
+    }
+    m.joints.push_back(std::move(j));
+  }
+
+  void readGateway(Reader& r, const YAML::Node& node, Module& m, const std::string& prefix) {
+    const std::string full = prefix + peekName(node);
+    const std::string of = "gateway '" + full + "'";
+    const std::string el = "gateway " + full;
+    MapView v(r, node, kGatewayKeys, of, el);
+    if (!v.ok()) return;
+    Gateway g;
+    g.mark = r.mark(node);
+    if (auto s = requiredString(r, v, "name", of, el)) g.name = *s;
+    if (auto s = requiredString(r, v, "port", of, el)) g.port = *s;
+    m.gateways.push_back(std::move(g));
+  }
+
+  // A sub-module: {name, file, level} read from its own file, or inline {name, level, links, ...}.
+  void readInclude(Reader& r, const YAML::Node& node, Module& parent, const std::string& prefix, const fs::path& dir) {
+    const std::string path = prefix + peekName(node);
+    const std::string of = "module '" + path + "'";
+    const std::string el = "module " + path;
+    MapView v(r, node, kIncludeKeys, "module entry " + of, el);
+    if (!v.ok()) return;
+    Module sub;
+    sub.mark = r.mark(node);
+    std::optional<Level> entry_level;
+    if (const YAML::Node* n = v.find("name")) {
+      if (auto s = r.string(*n, "name of " + of, el)) sub.name = *s;
+    }
+    if (const YAML::Node* n = v.find("level")) entry_level = readLevel(r, *n, el, of);
+    const YAML::Node* file = v.find("file");
+    if (!file) {
+      // Inline module: its body is in this entry.
+      if (sub.name.empty()) r.error(node, el, "an inline module entry needs a name");
+      sub.level = entry_level;
+      sub.source_path = r.file();
+      readBody(r, v, sub, path, dir);
+      parent.modules.push_back(std::move(sub));
+      return;
+    }
+    for (const char* key : {"links", "joints", "gateways", "modules"})
+      if (const YAML::Node* n = v.find(key))
+        r.error(*n, el, "module entry " + of + " names a file; its " + key + " belong in that file, not here");
+    const auto written = r.string(*file, "file of " + of, el);
+    if (!written) return;
+    sub.file = *written;
+    const std::string shown = (dir / *written).lexically_normal().string();
+    sub.source_path = shown;
+    std::error_code ec;
+    if (!fs::is_regular_file(shown, ec)) {
+      r.error(*file, el, "included module file '" + *written + "' of " + of + " not found (looked for '" + shown + "')");
+      return;
+    }
+    const std::string canonical = fs::canonical(shown, ec).string();
+    for (size_t i = 0; i < stack_.size(); ++i) {
+      if (stack_[i].canonical != canonical) continue;
+      std::string chain;
+      for (size_t k = i; k < stack_.size(); ++k) chain += stack_[k].shown + " -> ";
+      chain += shown;
+      r.error(*file, el, "module file '" + shown + "' is included recursively: " + chain);
+      return;
+    }
+    const std::optional<YAML::Node> root = parse(shown);
+    if (!root) return;
+    stack_.push_back({canonical, shown});
+    Reader sr(shown, errors_);
+    // The entry's name wins; without one the file's `module:` names it.
+    const std::string instance = sub.name.empty() ? peekModuleName(*root) : sub.name;
+    if (instance.empty()) r.error(node, el, "module entry with file '" + *written + "' needs a name");
+    sub.name = instance;
+    const std::string sub_path = prefix + instance;
+    readModuleFile(sr, *root, sub, sub_path, nullptr);
+    stack_.pop_back();
+    if (entry_level) sub.level = entry_level;  // the including entry's level overrides the file's own
+    parent.modules.push_back(std::move(sub));
+  }
+
+  static std::string peekModuleName(const YAML::Node& root) {
+    if (root.IsMap())
+      for (auto it = root.begin(); it != root.end(); ++it)
+        if (it->first.IsScalar() && it->first.Scalar() == "module" && it->second.IsScalar()) return it->second.Scalar();
+    return {};
+  }
+
+  std::vector<Diagnostic> errors_, warnings_;
+  std::vector<OpenFile> stack_;
+};
+
+// ----------------------------------------------------------------------------------------
+// [SECTION] saver: emitting modules, atomic writes
+// ----------------------------------------------------------------------------------------
+
+// Roll, pitch, yaw of R with R = Rz(y) Ry(p) Rx(r), stable near pitch = ±π/2: roll from the
+// last row, then pitch and yaw from M = R Rx(r)ᵀ = Rz(y) Ry(p), which is exact for any roll at
+// the singularity, so rotationFromRpy of the result reproduces R to rounding.
+Vec3 rpyEstimate(const Mat3& R) {
+  const double roll = std::atan2(R(2, 1), R(2, 2));
+  const double sr = std::sin(roll), cr = std::cos(roll);
+  const double m01 = R(0, 1) * cr - R(0, 2) * sr;  // −sin y
+  const double m11 = R(1, 1) * cr - R(1, 2) * sr;  //  cos y
+  const double m22 = R(2, 1) * sr + R(2, 2) * cr;  //  cos p
+  const double pitch = std::atan2(-R(2, 0), m22);
+  const double yaw = std::atan2(-m01, m11);
+  return Vec3(roll, pitch, yaw);
+}
+
+// Degrees to write for an angle: a decimal with at most 4 places whose degToRad is exactly
+// `rad` (so -160 is written for what `lower_deg: -160` read), or nullopt.
+std::optional<double> exactDegrees(double rad) {
+  if (!std::isfinite(rad)) return std::nullopt;
+  const double deg = rad * (180.0 / std::numbers::pi);
+  double scale = 1.0;
+  for (int places = 0; places <= 4; ++places, scale *= 10.0) {
+    const double d = std::round(deg * scale) / scale;
+    if (yamlutil::degToRad(d) == rad) return d == 0.0 ? 0.0 : d;
+  }
+  return std::nullopt;
+}
+
+// The angles written for R: among the doubles within 3 ulps of the estimate in each angle, those
+// whose rotationFromRpy is closest to R, and of those the one with the shortest text. A rotation
+// read from rpy is so reproduced bit for bit, and saving what was loaded writes the same numbers
+// again instead of drifting. `deg` is set when every angle is exactly a short number of degrees.
+Vec3 rpyForSave(const Mat3& R, std::optional<Vec3>* deg) {
+  const Vec3 est = rpyEstimate(R);
+  constexpr int kUlps = 3;
+  constexpr int kN = 2 * kUlps + 1;
+  std::array<std::array<double, kN>, 3> cand;
+  for (int i = 0; i < 3; ++i) {
+    cand[i][kUlps] = est[i];
+    for (int k = 1; k <= kUlps; ++k) {
+      cand[i][kUlps + k] = std::nextafter(cand[i][kUlps + k - 1], HUGE_VAL);
+      cand[i][kUlps - k] = std::nextafter(cand[i][kUlps - k + 1], -HUGE_VAL);
+    }
+  }
+  // Preference among equally close candidates: exact degrees, then the shortest text.
+  auto degreesOf = [](const Vec3& v) -> std::optional<Vec3> {
+    Vec3 d;
+    for (int i = 0; i < 3; ++i) {
+      const std::optional<double> x = exactDegrees(v[i]);
+      if (!x) return std::nullopt;
+      d[i] = *x;
+    }
+    return d;
+  };
+  auto textLength = [](const Vec3& v) {
+    size_t n = 0;
+    for (int i = 0; i < 3; ++i) n += formatNumber(v[i] == 0.0 ? 0.0 : v[i]).size();
+    return n;
+  };
+  Vec3 best = est;
+  double best_err = (rotationFromRpy(est) - R).cwiseAbs().sum();
+  std::optional<Vec3> best_deg = degreesOf(est);
+  size_t best_len = textLength(est);
+  for (int a = 0; a < kN; ++a)
+    for (int b = 0; b < kN; ++b)
+      for (int c = 0; c < kN; ++c) {
+        const Vec3 rpy(cand[0][a], cand[1][b], cand[2][c]);
+        const double err = (rotationFromRpy(rpy) - R).cwiseAbs().sum();
+        if (err > best_err) continue;
+        const std::optional<Vec3> d = degreesOf(rpy);
+        const size_t len = textLength(rpy);
+        const bool better = err < best_err || (d.has_value() && !best_deg.has_value()) ||
+                            (d.has_value() == best_deg.has_value() && len < best_len);
+        if (better) {
+          best = rpy;
+          best_err = err;
+          best_deg = d;
+          best_len = len;
+        }
+      }
+  for (int i = 0; i < 3; ++i)
+    if (best[i] == 0.0) best[i] = 0.0;  // write -0 as 0
+  if (deg) *deg = best_deg;
+  return best;
+}
+
+YAML::Emitter& num(YAML::Emitter& out, double x) { return out << formatNumber(x); }
+
+void vec(YAML::Emitter& out, const Vec3& v) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (int i = 0; i < 3; ++i) num(out, v[i]);
+  out << YAML::EndSeq;
+}
+
+// xyz, and rpy_deg (when exact) or rpy unless the rotation is the identity.
+void pose(YAML::Emitter& out, const SE3& T) {
+  out << YAML::Key << "xyz" << YAML::Value;
+  vec(out, T.p);
+  if (T.R != Mat3::Identity()) {
+    std::optional<Vec3> deg;
+    const Vec3 rpy = rpyForSave(T.R, &deg);
+    out << YAML::Key << (deg ? "rpy_deg" : "rpy") << YAML::Value;
+    vec(out, deg ? *deg : rpy);
+  }
+}
+
+struct PendingFile {
+  fs::path target;      // where it goes
+  std::string content;  // what it says
+  std::string module;   // which module, for messages
+};
+
+class Saver {
+ public:
+  explicit Saver(const Scene& scene) : scene_(scene) {}
+
+  void collect(const Module& m, const fs::path& target, bool top, const std::string& path) {
+    // The including file comes before the files it includes: a failure names the outermost.
+    const size_t slot = files.size();
+    files.push_back({target, "", path.empty() ? m.name : path});
+    YAML::Emitter out;
+    out.SetIndent(2);
+    out << YAML::BeginMap;
+    const std::string name = top ? m.name : (m.declared_name.empty() ? m.name : m.declared_name);
+    out << YAML::Key << "module" << YAML::Value << name;
+    if (top) {
+      if (!scene_.ground.empty()) out << YAML::Key << "ground" << YAML::Value << scene_.ground;
+      if (m.level) out << YAML::Key << "level" << YAML::Value << toString(*m.level);
+    }
+    body(out, m, target.parent_path(), path);
+    out << YAML::EndMap;
+    if (!out.good()) throw std::runtime_error("cannot write scene file '" + target.string() + "': " + out.GetLastError());
+    files[slot].content = spaced(out.c_str());
+  }
+
+  // Drops a module file written twice with the same text (one file included twice); two
+  // different texts for one file cannot both be saved.
+  void dedupe() {
+    std::vector<PendingFile> unique;
+    for (PendingFile& f : files) {
+      const fs::path key = fs::absolute(f.target).lexically_normal();
+      bool seen = false;
+      for (const PendingFile& g : unique) {
+        if (fs::absolute(g.target).lexically_normal() != key) continue;
+        if (g.content != f.content)
+          throw std::runtime_error("cannot write scene file '" + f.target.string() + "': modules '" + g.module +
+                                   "' and '" + f.module + "' would both be written there with different contents");
+        seen = true;
+      }
+      if (!seen) unique.push_back(std::move(f));
+    }
+    files = std::move(unique);
+  }
+
+  std::vector<PendingFile> files;
+
+ private:
+  // A blank line before each top-level list keeps the files readable and diff-friendly.
+  static std::string spaced(const std::string& text) {
+    std::string out;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+      for (const char* key : {"links:", "joints:", "gateways:", "modules:"})
+        if (line.rfind(key, 0) == 0) out += '\n';
+      out += line + '\n';
+    }
+    return out;
+  }
+
+  void body(YAML::Emitter& out, const Module& m, const fs::path& dir, const std::string& path) {
+    if (!m.links.empty()) {
+      out << YAML::Key << "links" << YAML::Value << YAML::BeginSeq;
+      for (const Link& l : m.links) link(out, l, dir);
+      out << YAML::EndSeq;
+    }
+    if (!m.joints.empty()) {
+      out << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;
+      for (const Joint& j : m.joints) joint(out, j);
+      out << YAML::EndSeq;
+    }
+    if (!m.gateways.empty()) {
+      out << YAML::Key << "gateways" << YAML::Value << YAML::BeginSeq;
+      for (const Gateway& g : m.gateways)
+        out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << g.name << YAML::Key << "port"
+            << YAML::Value << g.port << YAML::EndMap;
+      out << YAML::EndSeq;
+    }
+    if (!m.modules.empty()) {
+      out << YAML::Key << "modules" << YAML::Value << YAML::BeginSeq;
+      for (const Module& sub : m.modules) {
+        const std::string sub_path = path.empty() ? sub.name : path + "/" + sub.name;
+        if (!sub.file.empty()) {
+          out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << sub.name << YAML::Key << "file"
+              << YAML::Value << sub.file;
+          if (sub.level) out << YAML::Key << "level" << YAML::Value << toString(*sub.level);
+          out << YAML::EndMap;
+          collect(sub, dir / sub.file, false, sub_path);
+        } else {
+          out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << sub.name;
+          if (sub.level) out << YAML::Key << "level" << YAML::Value << toString(*sub.level);
+          body(out, sub, dir, sub_path);
+          out << YAML::EndMap;
+        }
+      }
+      out << YAML::EndSeq;
+    }
+  }
+
+  void link(YAML::Emitter& out, const Link& l, const fs::path& dir) {
+    out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << l.name;
+    if (l.role != Role::Main) out << YAML::Key << "role" << YAML::Value << toString(l.role);
+    if (!l.host.empty()) out << YAML::Key << "host" << YAML::Value << l.host;
+    if (l.has_inertia) {
+      out << YAML::Key << "mass" << YAML::Value;
+      num(out, l.inertia.mass);
+      out << YAML::Key << "com" << YAML::Value;
+      vec(out, l.inertia.com);
+      const Mat3& I = l.inertia.I_com;
+      out << YAML::Key << "inertia" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (double x : {I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)}) num(out, x);
+      out << YAML::EndSeq;
+    }
+    if (l.inertia_check_warn) out << YAML::Key << "inertia_check" << YAML::Value << "warn";
+    if (l.mesh) {
+      const MeshRef& mesh = *l.mesh;
+      out << YAML::Key << "mesh" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      out << YAML::Key << "file" << YAML::Value << meshPath(mesh, dir);
+      if (mesh.scale != Vec3::Ones()) {
+        out << YAML::Key << "scale" << YAML::Value;
+        vec(out, mesh.scale);
+      }
+      pose(out, mesh.offset);
+      out << YAML::EndMap;
+    }
+    if (!l.ports.empty()) {
+      out << YAML::Key << "ports" << YAML::Value << YAML::BeginSeq;
+      for (const Port& p : l.ports) {
+        out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << p.name;
+        pose(out, p.pose);
+        out << YAML::EndMap;
+      }
+      out << YAML::EndSeq;
+    }
+    out << YAML::EndMap;
+  }
+
+  // The mesh path as written when it still finds the same file from `dir`, else a path
+  // relative to `dir` that does.
+  static std::string meshPath(const MeshRef& mesh, const fs::path& dir) {
+    if (mesh.resolved.empty()) return mesh.file;
+    const fs::path base = fs::absolute(dir.empty() ? fs::path(".") : dir).lexically_normal();
+    const fs::path target = fs::absolute(mesh.resolved).lexically_normal();
+    if ((base / mesh.file).lexically_normal() == target) return mesh.file;
+    return target.lexically_proximate(base).generic_string();
+  }
+
+  void joint(YAML::Emitter& out, const Joint& j) {
+    out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << j.name;
+    out << YAML::Key << "type" << YAML::Value << toString(j.type);
+    out << YAML::Key << "parent" << YAML::Value << j.parent;
+    out << YAML::Key << "child" << YAML::Value << j.child;
+    if (j.type == JointType::Revolute || j.type == JointType::Prismatic || j.type == JointType::Screw) {
+      out << YAML::Key << "axis" << YAML::Value;
+      vec(out, j.axis);
+    }
+    if (j.type == JointType::Screw) {
+      out << YAML::Key << "pitch" << YAML::Value;
+      num(out, j.pitch);
+    }
+    if (j.role != Role::Main) out << YAML::Key << "role" << YAML::Value << toString(j.role);
+    if (!j.host.empty()) out << YAML::Key << "host" << YAML::Value << j.host;
+    if (j.actuation) out << YAML::Key << "actuation" << YAML::Value << toString(*j.actuation);
+    // Angular joints write degrees when the value is exactly a short number of degrees.
+    const bool angular = j.type != JointType::Prismatic;
+    auto degrees = [&](double rad) { return angular ? exactDegrees(rad) : std::nullopt; };
+    if (j.initial != 0.0) {
+      const std::optional<double> d = degrees(j.initial);
+      out << YAML::Key << (d ? "initial_deg" : "initial") << YAML::Value;
+      num(out, d.value_or(j.initial));
+    }
+    const JointLimits& lim = j.limits;
+    const bool any = std::isfinite(lim.lower) || std::isfinite(lim.upper) || std::isfinite(lim.velocity) ||
+                     std::isfinite(lim.effort);
+    if (any) {
+      out << YAML::Key << "limits" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      for (const auto& [key, value] : {std::pair<std::string, double>{"lower", lim.lower}, {"upper", lim.upper}}) {
+        if (!std::isfinite(value)) continue;
+        const std::optional<double> d = degrees(value);
+        out << YAML::Key << (d ? key + "_deg" : key) << YAML::Value;
+        num(out, d.value_or(value));
+      }
+      for (const auto& [key, value] : {std::pair<std::string, double>{"velocity", lim.velocity}, {"effort", lim.effort}}) {
+        if (!std::isfinite(value)) continue;
+        out << YAML::Key << key << YAML::Value;
+        num(out, value);
+      }
+      out << YAML::EndMap;
+    }
+    out << YAML::EndMap;
+  }
+
+  const Scene& scene_;
+};
+
+// Writes every file to a temporary beside it, then renames them all; on any failure the
+// temporaries are removed and the old files stay as they were.
+void writeAll(const std::vector<PendingFile>& files) {
+  static std::atomic<unsigned> counter{0};
+  std::vector<fs::path> temps;
+  auto cleanup = [&](size_t from) {
+    std::error_code ec;
+    for (size_t i = from; i < temps.size(); ++i) fs::remove(temps[i], ec);
+  };
+  for (const PendingFile& f : files) {
+    fs::path tmp = f.target;
+    tmp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) {
+      const std::string reason = std::strerror(errno);
+      cleanup(0);
+      throw std::runtime_error("cannot write scene file '" + f.target.string() + "': " + reason);
+    }
+    temps.push_back(tmp);
+    out << f.content;
+    out.flush();
+    out.close();
+    if (!out) {
+      cleanup(0);
+      throw std::runtime_error("cannot write scene file '" + f.target.string() + "': write failed");
+    }
+  }
+  for (size_t i = 0; i < files.size(); ++i) {
+    std::error_code ec;
+    fs::rename(temps[i], files[i].target, ec);
+    if (ec) {
+      cleanup(i);
+      throw std::runtime_error("cannot write scene file '" + files[i].target.string() + "': " + ec.message());
+    }
+  }
+}
+
+}  // namespace
+
+Scene loadScene(const std::string& path) {
+  Loader loader;
+  return loader.load(path);
+}
+
+void saveScene(const Scene& scene, const std::string& path) {
+  Saver saver(scene);
+  saver.collect(scene.top, fs::path(path), true, "");
+  saver.dedupe();
+  writeAll(saver.files);
+}
+
+}  // namespace rs

@@ -1,0 +1,22 @@
+// Scene files (scenes/FORMAT.md): loading a scene and the module files it includes into a
+// Scene, and saving a Scene back, one file per included module. yaml-cpp stays out of here.
+#pragma once
+
+#include "engine/model/graph.hpp"
+
+#include <string>
+
+namespace rs {
+
+/// Reads the scene file at `path` and every module file it includes, and checks that the
+/// result flattens. Throws SceneError listing every problem, each with file:line:col and the
+/// element; never returns half a scene.
+Scene loadScene(const std::string& path);
+
+/// Writes the top module to `path` and each module included from a file to that file,
+/// relative to its including file's directory, so that loading the result gives the same
+/// flattened graph. Every file is written to a temporary file in its directory and renamed
+/// into place only when all were written. Throws std::runtime_error naming the file on failure.
+void saveScene(const Scene& scene, const std::string& path);
+
+}  // namespace rs

@@ -1,0 +1,199 @@
+// Reading scene YAML with diagnostics, and writing numbers that read back exactly.
+#include "engine/model/yaml_util.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <system_error>
+
+namespace rs::yamlutil {
+
+SourceMark markOf(const YAML::Node& node, const std::string& file) {
+  SourceMark m;
+  m.file = file;
+  const YAML::Mark ym = node.Mark();
+  if (ym.line >= 0) {  // null_mark() is (-1, -1) for nodes not read from text
+    m.line = ym.line + 1;
+    m.column = ym.column + 1;
+  }
+  return m;
+}
+
+std::string formatNumber(double x) {
+  if (std::isnan(x)) return ".nan";
+  if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
+  if (x == 0.0) return std::signbit(x) ? "-0.0" : "0";
+  // Shortest representation that round-trips (to_chars without a precision).
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, res.ptr);
+}
+
+std::optional<double> parseNumber(const std::string& text) {
+  std::string t = text;
+  bool negative = false;
+  size_t start = 0;
+  if (!t.empty() && (t[0] == '+' || t[0] == '-')) {
+    negative = t[0] == '-';
+    start = 1;
+  }
+  const std::string body = t.substr(start);
+  if (body == ".inf" || body == ".Inf" || body == ".INF" || body == "inf") {
+    const double inf = std::numeric_limits<double>::infinity();
+    return negative ? -inf : inf;
+  }
+  if (body.empty() || body[0] == '+' || body[0] == '-') return std::nullopt;
+  double v = 0.0;
+  const char* first = body.data();
+  const char* last = body.data() + body.size();
+  const auto res = std::from_chars(first, last, v);
+  // from_chars also accepts "inf"/"nan" spellings; a number in a file must be decimal.
+  if (res.ec != std::errc() || res.ptr != last || !std::isfinite(v)) return std::nullopt;
+  return negative ? -v : v;
+}
+
+void Reader::error(const YAML::Node& at, const std::string& element, const std::string& message) {
+  errors_.push_back({mark(at), element, message});
+}
+
+std::optional<std::string> Reader::string(const YAML::Node& node, const std::string& what, const std::string& element) {
+  if (!node.IsScalar()) {
+    error(node, element, what + " must be a string");
+    return std::nullopt;
+  }
+  return node.Scalar();
+}
+
+std::optional<double> Reader::number(const YAML::Node& node, const std::string& what, const std::string& element,
+                                     bool allow_infinite) {
+  if (node.IsScalar()) {
+    const std::optional<double> v = parseNumber(node.Scalar());
+    if (v && (allow_infinite || std::isfinite(*v))) return v;
+    error(node, element, what + (v ? " must be finite" : " must be a number") + ", got '" + node.Scalar() + "'");
+    return std::nullopt;
+  }
+  error(node, element, what + " must be a number");
+  return std::nullopt;
+}
+
+std::optional<double> Reader::angle(const YAML::Node& node, const std::string& what, const std::string& element,
+                                    bool deg, bool allow_infinite) {
+  if (node.IsMap()) {
+    // {deg: x}: the only key allowed in an angle map.
+    MapView m(*this, node, {"deg"}, what, element);
+    const YAML::Node* d = m.find("deg");
+    if (!m.ok()) return std::nullopt;
+    if (!d) {
+      error(node, element, what + " written as a map must be {deg: NUMBER}");
+      return std::nullopt;
+    }
+    const std::optional<double> v = number(*d, what, element, allow_infinite);
+    if (!v) return std::nullopt;
+    return degToRad(*v);
+  }
+  const std::optional<double> v = number(node, what, element, allow_infinite);
+  if (!v) return std::nullopt;
+  return deg ? degToRad(*v) : *v;
+}
+
+std::optional<std::vector<double>> Reader::numbers(const YAML::Node& node, size_t n, const std::string& what,
+                                                   const std::string& element) {
+  if (!node.IsSequence() || node.size() != n) {
+    error(node, element, what + " must be a list of " + std::to_string(n) + " numbers");
+    return std::nullopt;
+  }
+  std::vector<double> out;
+  bool ok = true;
+  for (size_t i = 0; i < n; ++i) {
+    const std::optional<double> v = number(node[i], what, element);
+    ok = ok && v.has_value();
+    out.push_back(v.value_or(0.0));
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
+std::optional<Vec3> Reader::vec3(const YAML::Node& node, const std::string& what, const std::string& element) {
+  const auto v = numbers(node, 3, what, element);
+  if (!v) return std::nullopt;
+  return Vec3((*v)[0], (*v)[1], (*v)[2]);
+}
+
+std::optional<Vec3> Reader::angles3(const YAML::Node& node, const std::string& what, const std::string& element,
+                                    bool deg) {
+  if (node.IsMap()) {
+    // {deg: [a, b, c]}
+    MapView m(*this, node, {"deg"}, what, element);
+    const YAML::Node* d = m.find("deg");
+    if (!m.ok()) return std::nullopt;
+    if (!d) {
+      error(node, element, what + " written as a map must be {deg: [A, B, C]}");
+      return std::nullopt;
+    }
+    const std::optional<Vec3> v = vec3(*d, what, element);
+    if (!v) return std::nullopt;
+    return Vec3(degToRad(v->x()), degToRad(v->y()), degToRad(v->z()));
+  }
+  if (!node.IsSequence() || node.size() != 3) {
+    error(node, element, what + " must be a list of 3 angles");
+    return std::nullopt;
+  }
+  Vec3 out;
+  bool ok = true;
+  for (size_t i = 0; i < 3; ++i) {
+    const std::optional<double> a = angle(node[i], what, element, deg);
+    ok = ok && a.has_value();
+    out[static_cast<int>(i)] = a.value_or(0.0);
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
+std::optional<bool> Reader::boolean(const YAML::Node& node, const std::string& what, const std::string& element) {
+  if (node.IsScalar()) {
+    const std::string& s = node.Scalar();
+    if (s == "true" || s == "True" || s == "yes") return true;
+    if (s == "false" || s == "False" || s == "no") return false;
+  }
+  error(node, element, what + " must be true or false");
+  return std::nullopt;
+}
+
+MapView::MapView(Reader& reader, const YAML::Node& map, const std::vector<std::string>& allowed,
+                 const std::string& context, const std::string& element)
+    : map_(map) {
+  if (!map.IsMap()) {
+    reader.error(map, element, context + " must be a map of keys and values");
+    return;
+  }
+  ok_ = true;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const YAML::Node key = it->first;
+    if (!key.IsScalar()) {
+      reader.error(key, element, "a key in " + context + " must be a plain word");
+      continue;
+    }
+    const std::string& k = key.Scalar();
+    bool known = false;
+    for (const std::string& a : allowed) known = known || a == k;
+    if (!known) {
+      const std::string s = didYouMean(k, allowed);
+      reader.error(key, element,
+                   "unknown key '" + k + "' in " + context + (s.empty() ? std::string() : " (did you mean '" + s + "'?)"));
+      continue;
+    }
+    if (find(k)) {
+      reader.error(key, element, "key '" + k + "' given twice in " + context);
+      continue;
+    }
+    entries_.emplace_back(k, it->second);
+  }
+}
+
+const YAML::Node* MapView::find(const std::string& key) const {
+  for (const auto& [k, v] : entries_)
+    if (k == key) return &v;
+  return nullptr;
+}
+
+}  // namespace rs::yamlutil

@@ -1,0 +1,22 @@
+# Unit tests: tests/engine/x/y_test.cpp mirrors engine/x/y.cpp; one executable per file, run by CTest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB_RECURSE RSTATION_TEST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
+
+foreach(src ${RSTATION_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE rstation_engine GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    RSTATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RSTATION_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "RSTATION_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endforeach()
+
+if(RSTATION_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
