@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <cmath>
 #include <string>
 
 namespace rs {
@@ -87,6 +88,31 @@ Vec6 logSE3(const SE3& T);
 
 /// exp of a unit screw S times q, the joint motion of a revolute, prismatic or screw joint.
 inline SE3 expScrew(const Vec6& S, double q) { return expSE3(S * q); }
+
+/// exp([S] q) for a joint screw whose ω is a unit vector or zero (every compiled joint's):
+///   R = cos q·1 + sin q·[ω] + (1 − cos q) ωωᵀ,
+///   p = q v + (1 − cos q) ω × v + (q − sin q)(ω(ω·v) − v);   ω = 0: R = 1, p = q v.
+/// The fast path of forward kinematics; equal to expScrew for such screws.
+inline SE3 expUnitScrew(const Vec6& S, double q) {
+  const Vec3 w = S.head<3>();
+  const Vec3 v = S.tail<3>();
+  SE3 T;
+  if (w.squaredNorm() == 0.0) {
+    T.p = q * v;
+    return T;
+  }
+  const double s = std::sin(q), c = std::cos(q), k = 1.0 - c;
+  T.R.noalias() = k * (w * w.transpose());
+  T.R.diagonal().array() += c;
+  T.R(0, 1) -= s * w.z();
+  T.R(1, 0) += s * w.z();
+  T.R(0, 2) += s * w.y();
+  T.R(2, 0) -= s * w.y();
+  T.R(1, 2) -= s * w.x();
+  T.R(2, 1) += s * w.x();
+  T.p = q * v + k * w.cross(v) + (q - s) * (w * w.dot(v) - v);
+  return T;
+}
 
 // ----------------------------------------------------------------------------------------
 // Adjoint maps (matrix form and allocation-free application)

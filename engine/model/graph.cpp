@@ -89,8 +89,7 @@ std::optional<JointType> parseJointType(const std::string& text) {
 }
 
 std::optional<Actuation> parseActuation(const std::string& text) {
-  static const Actuation kAll[] = {Actuation::Direct, Actuation::Transmission, Actuation::Motor,
-                                   Actuation::Passive};
+  static const Actuation kAll[] = {Actuation::Direct, Actuation::Transmission, Actuation::Motor, Actuation::Passive};
   return parseEnum(text, kAll);
 }
 
@@ -129,8 +128,8 @@ size_t editDistance(const std::string& a, const std::string& b) {
   for (size_t i = 1; i <= a.size(); ++i) {
     cur[0] = i;
     for (size_t j = 1; j <= b.size(); ++j) {
-      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      const bool same =
+          std::tolower(static_cast<unsigned char>(a[i - 1])) == std::tolower(static_cast<unsigned char>(b[j - 1]));
       cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : 1)});
     }
     std::swap(prev, cur);
@@ -195,23 +194,23 @@ std::string quotedList(const std::vector<std::string>& names) {
 
 // A port reference resolved to a link and a frame on it.
 struct Resolved {
-  int link = -1;                                     // index into FlatGraph::links
-  SE3 pose;                                          // T_link_port
-  std::string port;                                  // full port name ("wrist/L6.tool"; "wrist/L6" = origin)
-  std::vector<std::pair<int, std::string>> gateways; // (scope, gateway) passed through, outermost first
+  int link = -1;                                      // index into FlatGraph::links
+  SE3 pose;                                           // T_link_port
+  std::string port;                                   // full port name ("wrist/L6.tool"; "wrist/L6" = origin)
+  std::vector<std::pair<int, std::string>> gateways;  // (scope, gateway) passed through, outermost first
 };
 
 // One module while flattening: its names and how to reach them.
 struct Scope {
   const Module* module = nullptr;
   int parent = -1;
-  std::string path;                          // "" for the top
-  std::string prefix;                        // "" or "path/"
-  std::string display;                       // for messages: path, or the top module's name
-  std::map<std::string, int> links;          // local link name -> flat link index
-  std::map<std::string, int> subs;           // sub-module name -> scope index
+  std::string path;                  // "" for the top
+  std::string prefix;                // "" or "path/"
+  std::string display;               // for messages: path, or the top module's name
+  std::map<std::string, int> links;  // local link name -> flat link index
+  std::map<std::string, int> subs;   // sub-module name -> scope index
   std::map<std::string, const Gateway*> gateways;
-  std::vector<std::string> gateway_names;    // in declaration order
+  std::vector<std::string> gateway_names;               // in declaration order
   std::map<std::string, std::optional<Resolved>> memo;  // resolved gateways
 };
 
@@ -303,7 +302,8 @@ class Flattener {
     for (const Joint& j : m.joints) {
       const std::string full = prefix + j.name;
       if (!validName(j.name))
-        error(j.mark, "joint " + full, "joint name '" + j.name + "' in " + where + " must be non-empty without '.' or '/'");
+        error(j.mark, "joint " + full,
+              "joint name '" + j.name + "' in " + where + " must be non-empty without '.' or '/'");
       else if (!joint_names.insert(j.name).second) {
         error(j.mark, "joint " + full, "duplicate joint name '" + j.name + "' in " + where);
         reported_dup_joints_.insert(full);
@@ -313,7 +313,8 @@ class Flattener {
     for (const Gateway& g : m.gateways) {
       const std::string full = prefix + g.name;
       if (!validName(g.name)) {
-        error(g.mark, "gateway " + full, "gateway name '" + g.name + "' in " + where + " must be non-empty without '.' or '/'");
+        error(g.mark, "gateway " + full,
+              "gateway name '" + g.name + "' in " + where + " must be non-empty without '.' or '/'");
         continue;
       }
       if (scopes_[idx].gateways.count(g.name)) {
@@ -327,7 +328,8 @@ class Flattener {
     for (const Module& sub : m.modules) {
       const std::string sub_path = prefix + sub.name;
       if (!validName(sub.name)) {
-        error(sub.mark, "module " + sub_path, "module name '" + sub.name + "' in " + where + " must be non-empty without '.' or '/'");
+        error(sub.mark, "module " + sub_path,
+              "module name '" + sub.name + "' in " + where + " must be non-empty without '.' or '/'");
         continue;
       }
       if (scopes_[idx].subs.count(sub.name)) {
@@ -428,16 +430,21 @@ class Flattener {
       const Scope& ss = scopes_[sub];
       const std::string gws = "gateways of module '" + ss.display + "': " + quotedList(ss.gateway_names);
       if (parts.size() == 1) {
-        error(mark, element, head + " names module '" + ss.display + "', not a port; connect to one of its gateways (" + gws + ")");
+        error(mark, element,
+              head + " names module '" + ss.display + "', not a port; connect to one of its gateways (" + gws + ")");
         return std::nullopt;
       }
       const bool is_gateway = ss.gateways.count(parts[1]) > 0;
       if (is_gateway && parts.size() == 2) return resolveGateway(sub, parts[1]);
       // Anything else names an inner element: the outside sees only the gateways.
       std::string inner;
-      if (is_gateway) inner = "'" + ref.substr(parts[0].size() + 1) + "' behind gateway '" + parts[1] + "'";
-      else if (ss.links.count(parts[1])) inner = parts.size() == 2 ? "link '" + parts[1] + "'" : "port '" + ref.substr(parts[0].size() + 1) + "' of link '" + parts[1] + "'";
-      else if (ss.subs.count(parts[1])) inner = "module '" + scopes_[ss.subs.at(parts[1])].display + "'";
+      if (is_gateway)
+        inner = "'" + ref.substr(parts[0].size() + 1) + "' behind gateway '" + parts[1] + "'";
+      else if (ss.links.count(parts[1]))
+        inner = parts.size() == 2 ? "link '" + parts[1] + "'"
+                                  : "port '" + ref.substr(parts[0].size() + 1) + "' of link '" + parts[1] + "'";
+      else if (ss.subs.count(parts[1]))
+        inner = "module '" + scopes_[ss.subs.at(parts[1])].display + "'";
       else if (std::any_of(ss.module->joints.begin(), ss.module->joints.end(),
                            [&](const Joint& j) { return j.name == parts[1]; }))
         inner = "joint '" + parts[1] + "'";
@@ -491,7 +498,8 @@ class Flattener {
       return -1;
     }
     if (h.role != Role::Main) {
-      error(mark, element, who + " host '" + host + "' is the transmission link '" + h.name + "'; a host must be a main link");
+      error(mark, element,
+            who + " host '" + host + "' is the transmission link '" + h.name + "'; a host must be a main link");
       return -1;
     }
     return r->link;
@@ -546,7 +554,8 @@ class Flattener {
     if (j.actuation == Actuation::Transmission && j.role != Role::Main)
       error(j.mark, el, who + " has actuation 'transmission', which is for main joints driven through a transmission");
 
-    const bool uses_axis = j.type == JointType::Revolute || j.type == JointType::Prismatic || j.type == JointType::Screw;
+    const bool uses_axis =
+        j.type == JointType::Revolute || j.type == JointType::Prismatic || j.type == JointType::Screw;
     fj.axis = j.axis;
     if (uses_axis) {
       const double n = j.axis.norm();
@@ -567,7 +576,8 @@ class Flattener {
     if (std::isnan(lim.lower) || std::isnan(lim.upper) || std::isnan(lim.velocity) || std::isnan(lim.effort))
       error(j.mark, el, who + " has a limit that is not a number");
     else if (lim.lower > lim.upper)
-      error(j.mark, el, who + " lower limit " + std::to_string(lim.lower) + " exceeds upper limit " + std::to_string(lim.upper));
+      error(j.mark, el,
+            who + " lower limit " + std::to_string(lim.lower) + " exceeds upper limit " + std::to_string(lim.upper));
     if (lim.velocity < 0 || lim.effort < 0) error(j.mark, el, who + " velocity and effort limits must not be negative");
 
     if (parent && child) {
@@ -576,7 +586,8 @@ class Flattener {
       // A port is the child of at most one joint.
       if (auto it = child_of_.find(child->port); it != child_of_.end()) {
         error(j.mark, el,
-              "port '" + child->port + "' connected twice: it is the child of joints '" + it->second + "' and '" + full + "'");
+              "port '" + child->port + "' connected twice: it is the child of joints '" + it->second + "' and '" +
+                  full + "'");
         reported_pairs_.insert({it->second, full});
       } else {
         child_of_[child->port] = full;
@@ -601,8 +612,10 @@ class Flattener {
       fj.child_port = child->pose;
     }
     if (errors_.size() != errors_before || !parent || !child) return;
-    if (isLibraryJoint(j.type)) expandLibraryJoint(fj, graph_);
-    else graph_.joints.push_back(std::move(fj));
+    if (isLibraryJoint(j.type))
+      expandLibraryJoint(fj, graph_);
+    else
+      graph_.joints.push_back(std::move(fj));
   }
 
   // Names made by library expansion ("J~1", "J~x") must not collide with written ones.
@@ -611,22 +624,26 @@ class Flattener {
     for (const FlatLink& l : graph_.links) {
       auto [it, fresh] = links.emplace(l.name, &l);
       if (!fresh && !reported_dup_links_.count(l.name))
-        error(l.mark, "link " + l.name, "link name '" + l.name + "' is used twice (a library joint's intermediate link has this name)");
+        error(l.mark, "link " + l.name,
+              "link name '" + l.name + "' is used twice (a library joint's intermediate link has this name)");
     }
     std::map<std::string, const FlatJoint*> joints;
     for (const FlatJoint& j : graph_.joints) {
       auto [it, fresh] = joints.emplace(j.name, &j);
       if (!fresh && !reported_dup_joints_.count(j.name))
-        error(j.mark, "joint " + j.name, "joint name '" + j.name + "' is used twice (a library joint's revolute has this name)");
+        error(j.mark, "joint " + j.name,
+              "joint name '" + j.name + "' is used twice (a library joint's revolute has this name)");
     }
   }
 
   void resolveGround() {
-    const SourceMark mark = scene_.ground_mark.file.empty() && scene_.ground_mark.line == 0 ? scene_.top.mark : scene_.ground_mark;
+    const SourceMark mark =
+        scene_.ground_mark.file.empty() && scene_.ground_mark.line == 0 ? scene_.top.mark : scene_.ground_mark;
     std::vector<std::string> names;
     for (const auto& [n, i] : scopes_[0].links) names.push_back(n);
     if (scene_.ground.empty()) {
-      error(mark, "ground", "the scene names no ground link (add 'ground: LINK' naming one of " + quotedList(names) + ")");
+      error(mark, "ground",
+            "the scene names no ground link (add 'ground: LINK' naming one of " + quotedList(names) + ")");
       return;
     }
     auto it = scopes_[0].links.find(scene_.ground);
@@ -644,9 +661,9 @@ class Flattener {
   FlatGraph graph_;
   std::vector<Scope> scopes_;
   std::vector<Diagnostic> errors_, warnings_;
-  std::map<std::string, std::string> child_of_;                    // full port name -> joint whose child it is
+  std::map<std::string, std::string> child_of_;                      // full port name -> joint whose child it is
   std::map<std::pair<int, std::string>, std::string> gateway_user_;  // gateway -> joint connecting it from outside
-  std::set<std::pair<std::string, std::string>> reported_pairs_;    // joint pairs already reported as double connections
+  std::set<std::pair<std::string, std::string>> reported_pairs_;  // joint pairs already reported as double connections
   std::set<std::string> reported_dup_links_, reported_dup_joints_;
 };
 

@@ -37,11 +37,11 @@ namespace {
 // ----------------------------------------------------------------------------------------
 
 const std::vector<std::string> kModuleKeys = {"module", "ground", "level", "links", "joints", "gateways", "modules"};
-const std::vector<std::string> kLinkKeys = {"name", "role",          "host", "mass", "com",
+const std::vector<std::string> kLinkKeys = {"name",    "role",          "host", "mass", "com",
                                             "inertia", "inertia_check", "mesh", "ports"};
 const std::vector<std::string> kPortKeys = {"name", "xyz", "rpy", "rpy_deg"};
 const std::vector<std::string> kMeshKeys = {"file", "scale", "xyz", "rpy", "rpy_deg"};
-const std::vector<std::string> kJointKeys = {"name", "type", "parent",   "child",   "axis",        "pitch",
+const std::vector<std::string> kJointKeys = {"name", "type", "parent",    "child",   "axis",        "pitch",
                                              "role", "host", "actuation", "initial", "initial_deg", "limits"};
 const std::vector<std::string> kLimitKeys = {"lower", "upper", "lower_deg", "upper_deg", "velocity", "effort"};
 const std::vector<std::string> kGatewayKeys = {"name", "port"};
@@ -119,7 +119,8 @@ class Loader {
     try {
       YAML::Node root = YAML::Load(text.str());
       if (root.IsNull()) {
-        errors_.push_back({m, "", "file '" + shown + "' is empty; a module file is a map starting with 'module: NAME'"});
+        errors_.push_back(
+            {m, "", "file '" + shown + "' is empty; a module file is a map starting with 'module: NAME'"});
         return std::nullopt;
       }
       return root;
@@ -139,7 +140,8 @@ class Loader {
     std::string declared;
     if (root.IsMap()) {
       for (auto it = root.begin(); it != root.end(); ++it)
-        if (it->first.IsScalar() && it->first.Scalar() == "module" && it->second.IsScalar()) declared = it->second.Scalar();
+        if (it->first.IsScalar() && it->first.Scalar() == "module" && it->second.IsScalar())
+          declared = it->second.Scalar();
     }
     const std::string shown_name = top ? (declared.empty() ? fs::path(r.file()).stem().string() : declared) : path;
     const std::string element = "module " + shown_name;
@@ -157,8 +159,9 @@ class Loader {
         if (auto s = r.string(*n, "ground", element)) scene->ground = *s;
       }
     } else if (const YAML::Node* n = v.find("ground")) {
-      warnings_.push_back({r.mark(*n), element,
-                           "ground of included module '" + path + "' is ignored: only the scene's top module has a ground"});
+      warnings_.push_back(
+          {r.mark(*n), element,
+           "ground of included module '" + path + "' is ignored: only the scene's top module has a ground"});
     }
     if (const YAML::Node* n = v.find("level")) m.level = readLevel(r, *n, element, "module '" + shown_name + "'");
     readBody(r, v, m, path, fs::path(r.file()).parent_path());
@@ -168,7 +171,8 @@ class Loader {
     const auto s = r.string(n, "level", element);
     if (!s) return std::nullopt;
     if (auto l = parseLevel(*s)) return l;
-    r.error(n, element, "unknown level '" + *s + "' of " + of + hint(*s, kLevelNames) + "; levels: " + joinNames(kLevelNames));
+    r.error(n, element,
+            "unknown level '" + *s + "' of " + of + hint(*s, kLevelNames) + "; levels: " + joinNames(kLevelNames));
     return std::nullopt;
   }
 
@@ -230,7 +234,8 @@ class Loader {
     const auto s = r.string(n, what + " of " + of, element);
     if (!s) return std::nullopt;
     if (auto e = parse(*s)) return e;
-    r.error(n, element, "unknown " + what + " '" + *s + "' of " + of + hint(*s, names) + "; " + what + "s: " + joinNames(names));
+    r.error(n, element,
+            "unknown " + what + " '" + *s + "' of " + of + hint(*s, names) + "; " + what + "s: " + joinNames(names));
     return std::nullopt;
   }
 
@@ -249,9 +254,11 @@ class Loader {
       if (auto s = r.string(*n, "host of " + of, el)) l.host = *s;
     if (const YAML::Node* n = v.find("inertia_check")) {
       const auto s = r.string(*n, "inertia_check of " + of, el);
-      if (s && *s == "warn") l.inertia_check_warn = true;
+      if (s && *s == "warn")
+        l.inertia_check_warn = true;
       else if (s && *s != "error")
-        r.error(*n, el, "unknown inertia_check '" + *s + "' of " + of + hint(*s, kInertiaCheckNames) + "; write warn or error");
+        r.error(*n, el,
+                "unknown inertia_check '" + *s + "' of " + of + hint(*s, kInertiaCheckNames) + "; write warn or error");
     }
 
     // Inertia: mass (required when com or inertia are given), com, tensor about the com.
@@ -267,8 +274,9 @@ class Loader {
       if (auto x = r.number(*mass, "mass of " + of, el)) {
         l.inertia.mass = *x;
         if (!(*x > 0.0) && !l.inertia_check_warn) {
-          r.error(*mass, el, of + " mass must be positive, got " + formatNumber(*x) +
-                                 " (omit mass, com and inertia for a massless link)");
+          r.error(*mass, el,
+                  of + " mass must be positive, got " + formatNumber(*x) +
+                      " (omit mass, com and inertia for a massless link)");
           inertia_ok = false;
         }
       } else {
@@ -291,7 +299,8 @@ class Loader {
       if (inertia_ok && !l.inertia_check_warn) {
         const std::string problem = inertiaProblem(l.inertia);
         if (!problem.empty())
-          r.error(inertia ? *inertia : *mass, el, of + ": " + problem + " (inertia_check: warn accepts published data)");
+          r.error(inertia ? *inertia : *mass, el,
+                  of + ": " + problem + " (inertia_check: warn accepts published data)");
       }
     }
 
@@ -332,8 +341,10 @@ class Loader {
         return std::nullopt;
       }
       file_node = *f;
-      if (auto s = r.string(*f, "file of " + mof, el)) mesh.file = *s;
-      else return std::nullopt;
+      if (auto s = r.string(*f, "file of " + mof, el))
+        mesh.file = *s;
+      else
+        return std::nullopt;
       if (const YAML::Node* s = mv.find("scale")) {
         if (s->IsScalar()) {
           if (auto x = r.number(*s, "scale of " + mof, el)) mesh.scale = Vec3::Constant(*x);
@@ -348,7 +359,8 @@ class Loader {
     mesh.resolved = resolved.string();
     std::error_code ec;
     if (!fs::is_regular_file(resolved, ec))
-      r.error(file_node, el, "mesh file '" + mesh.file + "' of " + of + " does not exist (looked for '" + mesh.resolved + "')");
+      r.error(file_node, el,
+              "mesh file '" + mesh.file + "' of " + of + " does not exist (looked for '" + mesh.resolved + "')");
     return mesh;
   }
 
@@ -373,12 +385,15 @@ class Loader {
         const double len = a->norm();
         if (!(len > 1e-12)) r.error(*n, el, "axis of " + of + " is zero; give a direction such as [0, 0, 1]");
         // Normalised on load; an axis already unit to 1e-15 is kept bit for bit so that it round-trips.
-        else j.axis = std::abs(len - 1.0) > 1e-15 ? Vec3(*a / len) : *a;
+        else
+          j.axis = std::abs(len - 1.0) > 1e-15 ? Vec3(*a / len) : *a;
       }
     }
     if (const YAML::Node* n = v.find("pitch")) {
-      if (j.type != JointType::Screw) r.error(*n, el, of + " has a pitch, which only screw joints have");
-      else if (auto x = r.number(*n, "pitch of " + of, el)) j.pitch = *x;
+      if (j.type != JointType::Screw)
+        r.error(*n, el, of + " has a pitch, which only screw joints have");
+      else if (auto x = r.number(*n, "pitch of " + of, el))
+        j.pitch = *x;
     }
     if (const YAML::Node* n = v.find("role"))
       if (auto e = readEnum<Role>(r, *n, "role", of, el, kRoleNames, parseRole)) j.role = *e;
@@ -418,8 +433,9 @@ class Loader {
           }
         }
         if (j.limits.lower > j.limits.upper)
-          r.error(*n, el, "limits of " + of + ": lower " + formatNumber(j.limits.lower) + " exceeds upper " +
-                              formatNumber(j.limits.upper));
+          r.error(*n, el,
+                  "limits of " + of + ": lower " + formatNumber(j.limits.lower) + " exceeds upper " +
+                      formatNumber(j.limits.upper));
       }
     }
     m.joints.push_back(std::move(j));
@@ -472,7 +488,8 @@ class Loader {
     sub.source_path = shown;
     std::error_code ec;
     if (!fs::is_regular_file(shown, ec)) {
-      r.error(*file, el, "included module file '" + *written + "' of " + of + " not found (looked for '" + shown + "')");
+      r.error(*file, el,
+              "included module file '" + *written + "' of " + of + " not found (looked for '" + shown + "')");
       return;
     }
     const std::string canonical = fs::canonical(shown, ec).string();
@@ -644,7 +661,8 @@ class Saver {
     }
     body(out, m, target.parent_path(), path);
     out << YAML::EndMap;
-    if (!out.good()) throw std::runtime_error("cannot write scene file '" + target.string() + "': " + out.GetLastError());
+    if (!out.good())
+      throw std::runtime_error("cannot write scene file '" + target.string() + "': " + out.GetLastError());
     files[slot].content = spaced(out.c_str());
   }
 
@@ -805,7 +823,8 @@ class Saver {
         out << YAML::Key << (d ? key + "_deg" : key) << YAML::Value;
         num(out, d.value_or(value));
       }
-      for (const auto& [key, value] : {std::pair<std::string, double>{"velocity", lim.velocity}, {"effort", lim.effort}}) {
+      for (const auto& [key, value] :
+           {std::pair<std::string, double>{"velocity", lim.velocity}, {"effort", lim.effort}}) {
         if (!std::isfinite(value)) continue;
         out << YAML::Key << key << YAML::Value;
         num(out, value);

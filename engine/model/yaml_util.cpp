@@ -149,16 +149,6 @@ std::optional<Vec3> Reader::angles3(const YAML::Node& node, const std::string& w
   return out;
 }
 
-std::optional<bool> Reader::boolean(const YAML::Node& node, const std::string& what, const std::string& element) {
-  if (node.IsScalar()) {
-    const std::string& s = node.Scalar();
-    if (s == "true" || s == "True" || s == "yes") return true;
-    if (s == "false" || s == "False" || s == "no") return false;
-  }
-  error(node, element, what + " must be true or false");
-  return std::nullopt;
-}
-
 MapView::MapView(Reader& reader, const YAML::Node& map, const std::vector<std::string>& allowed,
                  const std::string& context, const std::string& element)
     : map_(map) {
@@ -178,8 +168,9 @@ MapView::MapView(Reader& reader, const YAML::Node& map, const std::vector<std::s
     for (const std::string& a : allowed) known = known || a == k;
     if (!known) {
       const std::string s = didYouMean(k, allowed);
-      reader.error(key, element,
-                   "unknown key '" + k + "' in " + context + (s.empty() ? std::string() : " (did you mean '" + s + "'?)"));
+      reader.error(
+          key, element,
+          "unknown key '" + k + "' in " + context + (s.empty() ? std::string() : " (did you mean '" + s + "'?)"));
       continue;
     }
     if (find(k)) {

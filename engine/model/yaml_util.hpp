@@ -58,8 +58,6 @@ class Reader {
   /// Three angles: [a, b, c] whose entries may be {deg: x}, or {deg: [a, b, c]}; `deg` reads bare numbers as degrees.
   std::optional<Vec3> angles3(const YAML::Node& node, const std::string& what, const std::string& element,
                               bool deg = false);
-  /// A boolean (true/false).
-  std::optional<bool> boolean(const YAML::Node& node, const std::string& what, const std::string& element);
 
  private:
   std::string file_;

@@ -35,6 +35,18 @@ void poseErrors(const SE3& T, const SE3& target, IkResult& r) {
   r.error_rotation = logSO3(T.R.transpose() * target.R).norm();
 }
 
+/// Brings a coordinate within its limits: a revolute angle first by whole turns (the same
+/// pose), then by clamping.
+double intoLimits(const Model& model, int i, double value) {
+  const double lo = model.q_lower[i], hi = model.q_upper[i];
+  if (model.q_type[i] == JointType::Revolute) {
+    constexpr double turn = 2.0 * M_PI;
+    if (value > hi && value - turn >= lo) value -= turn * std::ceil((value - hi) / turn);
+    if (value < lo && value + turn <= hi) value += turn * std::ceil((lo - value) / turn);
+  }
+  return std::clamp(value, lo, hi);
+}
+
 }  // namespace
 
 void randomConfiguration(const Model& model, std::uint64_t& state, VecX& q) {
@@ -62,6 +74,7 @@ IkResult solveIk(const Model& model, Data& data, int frame, const SE3& target, V
     }
     ++result.attempts;
     if (options.record_history) result.history.clear();
+    double recent[4] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL};  // |e| of the last four steps
     for (int it = 0; it < options.max_iterations; ++it) {
       forwardKinematics(model, data, q);
       const SE3 T = framePose(model, data, frame);
@@ -72,7 +85,12 @@ IkResult solveIk(const Model& model, Data& data, int frame, const SE3& target, V
       }
       // e = log(T⁻¹ T_target), body twist of the remaining motion.
       const Vec6 e = logSE3(T.inverseTimes(target));
-      if (options.record_history) result.history.push_back(e.norm());
+      const double e_norm = e.norm();
+      if (options.record_history) result.history.push_back(e_norm);
+      // Stalled (against a limit, or circling a singularity): less than 10% gained in four
+      // steps; a fresh start is cheaper than waiting.
+      if (attempt < options.restarts && e_norm > 0.9 * recent[it % 4]) break;
+      recent[it % 4] = e_norm;
       frameJacobianBody(model, data, frame, data.jacobian);
       const Mat6X& J = open ? data.jacobian : Ju;
       if (!open) {
@@ -99,7 +117,7 @@ IkResult solveIk(const Model& model, Data& data, int frame, const SE3& target, V
         biggest = du.cwiseAbs().maxCoeff();
       }
       const double scale = biggest > options.max_step ? options.max_step / biggest : 1.0;
-      for (int i : model.independent) q[i] = std::clamp(q[i] + scale * step[i], model.q_lower[i], model.q_upper[i]);
+      for (int i : model.independent) q[i] = intoLimits(model, i, q[i] + scale * step[i]);
       if (!open) solveLoops(model, data, q);
       ++result.iterations;
     }

@@ -21,8 +21,8 @@ struct IkOptions {
   int restarts = 0;                 ///< extra attempts from random configurations within limits
   double tolerance_position = 1e-10;///< m
   double tolerance_rotation = 1e-10;///< rad
-  double damping = 1e-3;            ///< μ in λ² = μ |e|²
-  double max_step = 0.6;            ///< largest change of one coordinate per step [rad or m]
+  double damping = 1e-2;            ///< μ in λ² = μ |e|²
+  double max_step = 1.0;            ///< largest change of one coordinate per step [rad or m]
   std::uint64_t seed = 1;           ///< random restarts are repeatable for a given seed
   bool record_history = false;      ///< keep |e| after every step
 };

@@ -649,3 +649,27 @@ TEST(Rpy, GimbalLockPutsTheCombinedAngleInRoll) {
 
 }  // namespace
 }  // namespace rs
+
+namespace rs {
+namespace {
+
+TEST(ExpUnitScrew, EqualsTheGeneralExponentialForRevolutePrismaticAndScrewJoints) {
+  std::mt19937 gen(2024);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Vec3 w = Vec3(n(gen), n(gen), n(gen)).normalized();
+    const Vec3 point(n(gen), n(gen), n(gen));
+    const double pitch = trial % 3 == 0 ? 0.0 : 0.1 * n(gen);
+    Vec6 S;
+    if (trial % 5 == 4) {
+      S << Vec3::Zero(), w;  // prismatic
+    } else {
+      S << w, -w.cross(point) + pitch * w;  // revolute (pitch 0) or screw through `point`
+    }
+    const double q = 4.0 * n(gen);
+    EXPECT_TRUE(expUnitScrew(S, q).isApprox(expSE3(S * q), 1e-13 * (1.0 + point.norm() * std::abs(q))));
+  }
+}
+
+}  // namespace
+}  // namespace rs

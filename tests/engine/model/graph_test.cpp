@@ -145,7 +145,8 @@ TEST(Flatten, SphericalJointIsThreeRevolutesAboutOrthogonalAxesWithTwoMasslessLi
   s.ground = "base";
   s.top.name = "ball";
   const SE3 socket(rotationFromRpy(Vec3(0.3, -0.2, 1.1)), Vec3(0.1, 0.2, 0.3));
-  s.top.links = {link("base", {port("socket", socket)}), link("ball", {port("stem", SE3::Translation(Vec3(0, 0, -0.05)))}, 1.0)};
+  s.top.links = {link("base", {port("socket", socket)}),
+                 link("ball", {port("stem", SE3::Translation(Vec3(0, 0, -0.05)))}, 1.0)};
   s.top.joints = {joint("J", "base.socket", "ball.stem", JointType::Spherical)};
   const FlatGraph g = flatten(s);
   ASSERT_EQ(g.joints.size(), 3u);
@@ -197,6 +198,16 @@ TEST(Flatten, LibraryJointInsideAModuleExpandsUnderThatModulesPath) {
   const FlatGraph g = flatten(s);
   EXPECT_GE(g.findLink("arm/wrist/j6~1"), 0);
   EXPECT_EQ(jointNamed(g, "arm/wrist/j6~z").module, g.findModule("arm/wrist"));
+}
+
+TEST(Flatten, LibraryJointNamesThatCollideWithWrittenNamesAreAnError) {
+  Scene s;
+  s.ground = "base";
+  s.top.name = "m";
+  s.top.links = {link("base"), link("J~1"), link("ball", {}, 1.0)};
+  s.top.joints = {joint("J", "base", "ball", JointType::Spherical)};
+  const auto ds = problems(s);
+  EXPECT_TRUE(anyMessageHas(ds, {"link name 'J~1' is used twice"})) << all(ds);
 }
 
 TEST(Flatten, ModulesInheritTheirParentsLevelUnlessTheyOrAnOverrideSetOne) {
@@ -392,9 +403,10 @@ TEST(Diagnostic, FormatsFileLineColumnElementAndMessage) {
 }
 
 TEST(EnumNames, ParseTheNamesThatToStringWrites) {
-  for (Level l : {Level::Kinematic, Level::High, Level::Intermediate, Level::Low}) EXPECT_EQ(parseLevel(toString(l)), l);
-  for (JointType t : {JointType::Revolute, JointType::Prismatic, JointType::Screw, JointType::Fixed, JointType::Spherical,
-                      JointType::Universal})
+  for (Level l : {Level::Kinematic, Level::High, Level::Intermediate, Level::Low})
+    EXPECT_EQ(parseLevel(toString(l)), l);
+  for (JointType t : {JointType::Revolute, JointType::Prismatic, JointType::Screw, JointType::Fixed,
+                      JointType::Spherical, JointType::Universal})
     EXPECT_EQ(parseJointType(toString(t)), t);
   for (Actuation a : {Actuation::Direct, Actuation::Transmission, Actuation::Motor, Actuation::Passive})
     EXPECT_EQ(parseActuation(toString(a)), a);

@@ -76,31 +76,31 @@ std::string all(const std::vector<Diagnostic>& ds) {
 }
 
 // True when one diagnostic reads "FILE:LINE:COL: ELEMENT: ..." and its text holds every fragment.
-bool reported(const std::vector<Diagnostic>& ds, const std::string& file, int line, int column, const std::string& element,
-              const std::vector<std::string>& fragments) {
-  const std::string head = file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
-                           (element.empty() ? "" : element + ": ");
+bool reported(const std::vector<Diagnostic>& ds, const std::string& file, int line, int column,
+              const std::string& element, const std::vector<std::string>& fragments) {
+  const std::string head =
+      file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + (element.empty() ? "" : element + ": ");
   return std::any_of(ds.begin(), ds.end(), [&](const Diagnostic& d) {
     const std::string s = d.str();
-    return s.rfind(head, 0) == 0 &&
-           std::all_of(fragments.begin(), fragments.end(), [&](const std::string& f) { return s.find(f) != std::string::npos; });
+    return s.rfind(head, 0) == 0 && std::all_of(fragments.begin(), fragments.end(),
+                                                [&](const std::string& f) { return s.find(f) != std::string::npos; });
   });
 }
 
 // A small valid arm, one line per entry so that tests can point at lines.
 const char* const kArmHead =
-    "module: arm\n"                                              // 1
-    "ground: base\n"                                             // 2
-    "links:\n"                                                   // 3
-    "  - name: base\n"                                           // 4
-    "    ports:\n"                                               // 5
-    "      - {name: top, xyz: [0, 0, 0.5]}\n"                    // 6
-    "  - name: L1\n"                                             // 7
-    "    mass: 2\n"                                              // 8
-    "    com: [0, 0, 0.1]\n"                                     // 9
-    "    inertia: [0.02, 0.02, 0.01, 0, 0, 0]\n"                 // 10
-    "    ports:\n"                                               // 11
-    "      - {name: tip, xyz: [0.4, 0, 0]}\n";                   // 12
+    "module: arm\n"                               // 1
+    "ground: base\n"                              // 2
+    "links:\n"                                    // 3
+    "  - name: base\n"                            // 4
+    "    ports:\n"                                // 5
+    "      - {name: top, xyz: [0, 0, 0.5]}\n"     // 6
+    "  - name: L1\n"                              // 7
+    "    mass: 2\n"                               // 8
+    "    com: [0, 0, 0.1]\n"                      // 9
+    "    inertia: [0.02, 0.02, 0.01, 0, 0, 0]\n"  // 10
+    "    ports:\n"                                // 11
+    "      - {name: tip, xyz: [0.4, 0, 0]}\n";    // 12
 
 TEST(LoadScene, MalformedYamlReportsTheParsersLineAndColumn) {
   TempDir t;
@@ -117,28 +117,30 @@ TEST(LoadScene, MalformedYamlReportsTheParsersLineAndColumn) {
 TEST(LoadScene, UnknownKeyIsAnErrorSuggestingTheClosestKey) {
   TempDir t;
   const std::string p = t.write("s.yaml", std::string(kArmHead) +
-                                              "  - name: L2\n"     // 13
-                                              "    masss: 1\n");   // 14
+                                              "  - name: L2\n"    // 13
+                                              "    masss: 1\n");  // 14
   const auto ds = loadErrors(p);
-  EXPECT_TRUE(reported(ds, p, 14, 5, "link L2", {"unknown key 'masss' in link 'L2' (did you mean 'mass'?)"})) << all(ds);
+  EXPECT_TRUE(reported(ds, p, 14, 5, "link L2", {"unknown key 'masss' in link 'L2' (did you mean 'mass'?)"}))
+      << all(ds);
 }
 
 TEST(LoadScene, UnknownJointTypeIsAnErrorSuggestingTheClosestType) {
   TempDir t;
   const std::string p = t.write("s.yaml", std::string(kArmHead) +
-                                              "joints:\n"                                                  // 13
+                                              "joints:\n"                                                       // 13
                                               "  - {name: j1, type: revolut, parent: base.top, child: L1}\n");  // 14
   const auto ds = loadErrors(p);
-  EXPECT_TRUE(reported(ds, p, 14, 22, "joint j1", {"unknown joint type 'revolut'", "did you mean 'revolute'?"})) << all(ds);
+  EXPECT_TRUE(reported(ds, p, 14, 22, "joint j1", {"unknown joint type 'revolut'", "did you mean 'revolute'?"}))
+      << all(ds);
 }
 
 TEST(LoadScene, UnknownRoleActuationAndLevelAreErrorsWithSuggestions) {
   TempDir t;
   const std::string p = t.write("s.yaml", std::string(kArmHead) +
-                                              "joints:\n"                                                  // 13
+                                              "joints:\n"                                                      // 13
                                               "  - {name: j1, type: revolute, parent: base.top, child: L1,\n"  // 14
-                                              "     role: mian, actuation: moter}\n"                       // 15
-                                              "level: hihg\n");                                            // 16
+                                              "     role: mian, actuation: moter}\n"                           // 15
+                                              "level: hihg\n");                                                // 16
   const auto ds = loadErrors(p);
   EXPECT_TRUE(reported(ds, p, 15, 12, "joint j1", {"unknown role 'mian'", "did you mean 'main'?"})) << all(ds);
   EXPECT_TRUE(reported(ds, p, 15, 29, "joint j1", {"unknown actuation 'moter'", "did you mean 'motor'?"})) << all(ds);
@@ -148,8 +150,8 @@ TEST(LoadScene, UnknownRoleActuationAndLevelAreErrorsWithSuggestions) {
 TEST(LoadScene, ValueOfTheWrongTypeIsAnError) {
   TempDir t;
   const std::string p = t.write("s.yaml", std::string(kArmHead) +
-                                              "  - name: L2\n"           // 13
-                                              "    mass: heavy\n");      // 14
+                                              "  - name: L2\n"       // 13
+                                              "    mass: heavy\n");  // 14
   const auto ds = loadErrors(p);
   EXPECT_TRUE(reported(ds, p, 14, 11, "link L2", {"mass of link 'L2' must be a number", "'heavy'"})) << all(ds);
 }
@@ -157,7 +159,7 @@ TEST(LoadScene, ValueOfTheWrongTypeIsAnError) {
 TEST(LoadScene, DanglingLinkReferenceIsAnErrorSuggestingTheClosestLink) {
   TempDir t;
   const std::string p = t.write("s.yaml", std::string(kArmHead) +
-                                              "joints:\n"                                                 // 13
+                                              "joints:\n"                                                    // 13
                                               "  - {name: j1, type: revolute, parent: bsae, child: L1}\n");  // 14
   const auto ds = loadErrors(p);
   EXPECT_TRUE(reported(ds, p, 14, 5, "joint j1", {"joint 'j1' parent 'bsae'", "did you mean 'base'?"})) << all(ds);
@@ -166,7 +168,7 @@ TEST(LoadScene, DanglingLinkReferenceIsAnErrorSuggestingTheClosestLink) {
 TEST(LoadScene, DanglingPortReferenceIsAnErrorSuggestingTheClosestPort) {
   TempDir t;
   const std::string p = t.write("s.yaml", std::string(kArmHead) +
-                                              "joints:\n"                                                    // 13
+                                              "joints:\n"                                                        // 13
                                               "  - {name: j1, type: revolute, parent: base.tpo, child: L1}\n");  // 14
   const auto ds = loadErrors(p);
   EXPECT_TRUE(reported(ds, p, 14, 5, "joint j1", {"link 'base' has no port 'tpo'", "did you mean 'top'?"})) << all(ds);
@@ -175,10 +177,10 @@ TEST(LoadScene, DanglingPortReferenceIsAnErrorSuggestingTheClosestPort) {
 TEST(LoadScene, PortConnectedTwiceIsAnErrorNamingBothJoints) {
   TempDir t;
   const std::string p = t.write("s.yaml", std::string(kArmHead) +
-                                              "  - {name: L2, mass: 1, inertia: [0.01, 0.01, 0.01, 0, 0, 0]}\n"  // 13
-                                              "joints:\n"                                                       // 14
+                                              "  - {name: L2, mass: 1, inertia: [0.01, 0.01, 0.01, 0, 0, 0]}\n"    // 13
+                                              "joints:\n"                                                          // 14
                                               "  - {name: j1, type: revolute, parent: base.top, child: L1.tip}\n"  // 15
-                                              "  - {name: j2, type: revolute, parent: L2, child: L1.tip}\n");     // 16
+                                              "  - {name: j2, type: revolute, parent: L2, child: L1.tip}\n");      // 16
   const auto ds = loadErrors(p);
   EXPECT_TRUE(reported(ds, p, 16, 5, "joint j2", {"port 'L1.tip' connected twice", "'j1'", "'j2'"})) << all(ds);
 }
@@ -220,11 +222,11 @@ TEST(LoadScene, MissingIncludedFileIsAnError) {
 TEST(LoadScene, DuplicateNamesAreErrors) {
   TempDir t;
   const std::string p = t.write("s.yaml", std::string(kArmHead) +
-                                              "  - name: L1\n"                                                  // 13
-                                              "    ports: [{name: a}, {name: a}]\n"                             // 14
-                                              "joints:\n"                                                       // 15
-                                              "  - {name: j1, type: revolute, parent: base.top, child: L1}\n"   // 16
-                                              "  - {name: j1, type: fixed, parent: L1.tip, child: base}\n");    // 17
+                                              "  - name: L1\n"                                                 // 13
+                                              "    ports: [{name: a}, {name: a}]\n"                            // 14
+                                              "joints:\n"                                                      // 15
+                                              "  - {name: j1, type: revolute, parent: base.top, child: L1}\n"  // 16
+                                              "  - {name: j1, type: fixed, parent: L1.tip, child: base}\n");   // 17
   const auto ds = loadErrors(p);
   EXPECT_TRUE(reported(ds, p, 13, 5, "link L1", {"duplicate link name 'L1'"})) << all(ds);
   EXPECT_TRUE(reported(ds, p, 17, 5, "joint j1", {"duplicate joint name 'j1'"})) << all(ds);
@@ -233,8 +235,8 @@ TEST(LoadScene, DuplicateNamesAreErrors) {
 TEST(LoadScene, DuplicatePortNamesOnOneLinkAreAnError) {
   TempDir t;
   const std::string p = t.write("s.yaml", std::string(kArmHead) +
-                                              "  - name: L2\n"                                 // 13
-                                              "    ports: [{name: a}, {name: a}]\n");          // 14
+                                              "  - name: L2\n"                         // 13
+                                              "    ports: [{name: a}, {name: a}]\n");  // 14
   const auto ds = loadErrors(p);
   EXPECT_TRUE(reported(ds, p, 14, 24, "port L2.a", {"duplicate port name 'a' on link 'L2'"})) << all(ds);
 }
@@ -242,8 +244,8 @@ TEST(LoadScene, DuplicatePortNamesOnOneLinkAreAnError) {
 TEST(LoadScene, NonPositiveMassIsAnError) {
   TempDir t;
   const std::string p = t.write("s.yaml", std::string(kArmHead) +
-                                              "  - {name: L2, mass: 0}\n"                                        // 13
-                                              "  - {name: L3, mass: -1.5, inertia: [1, 1, 1, 0, 0, 0]}\n");      // 14
+                                              "  - {name: L2, mass: 0}\n"                                    // 13
+                                              "  - {name: L3, mass: -1.5, inertia: [1, 1, 1, 0, 0, 0]}\n");  // 14
   const auto ds = loadErrors(p);
   EXPECT_TRUE(reported(ds, p, 13, 22, "link L2", {"mass must be positive", "got 0"})) << all(ds);
   EXPECT_TRUE(reported(ds, p, 14, 22, "link L3", {"mass must be positive", "got -1.5"})) << all(ds);
@@ -252,9 +254,9 @@ TEST(LoadScene, NonPositiveMassIsAnError) {
 TEST(LoadScene, InertiaThatIsNotPositiveDefiniteIsAnError) {
   TempDir t;
   const std::string p = t.write("s.yaml", std::string(kArmHead) +
-                                              "  - name: L2\n"                           // 13
-                                              "    mass: 1\n"                            // 14
-                                              "    inertia: [1, 1, 1, 2, 0, 0]\n");      // 15
+                                              "  - name: L2\n"                       // 13
+                                              "    mass: 1\n"                        // 14
+                                              "    inertia: [1, 1, 1, 2, 0, 0]\n");  // 15
   const auto ds = loadErrors(p);
   EXPECT_TRUE(reported(ds, p, 15, 14, "link L2", {"link 'L2'", "not positive definite"})) << all(ds);
 }
@@ -262,9 +264,9 @@ TEST(LoadScene, InertiaThatIsNotPositiveDefiniteIsAnError) {
 TEST(LoadScene, InertiaBreakingTheTriangleInequalityIsAnError) {
   TempDir t;
   const std::string p = t.write("s.yaml", std::string(kArmHead) +
-                                              "  - name: L2\n"                           // 13
-                                              "    mass: 1\n"                            // 14
-                                              "    inertia: [1, 1, 3, 0, 0, 0]\n");      // 15
+                                              "  - name: L2\n"                       // 13
+                                              "    mass: 1\n"                        // 14
+                                              "    inertia: [1, 1, 3, 0, 0, 0]\n");  // 15
   const auto ds = loadErrors(p);
   EXPECT_TRUE(reported(ds, p, 15, 14, "link L2", {"link 'L2'", "triangle inequality"})) << all(ds);
 }
@@ -272,10 +274,10 @@ TEST(LoadScene, InertiaBreakingTheTriangleInequalityIsAnError) {
 TEST(LoadScene, InertiaCheckWarnTurnsATriangleInequalityViolationIntoAWarning) {
   TempDir t;
   const std::string p = t.write("s.yaml", std::string(kArmHead) +
-                                              "  - name: L2\n"                           // 13
-                                              "    mass: 1\n"                            // 14
-                                              "    inertia: [1, 1, 3, 0, 0, 0]\n"        // 15
-                                              "    inertia_check: warn\n");              // 16
+                                              "  - name: L2\n"                     // 13
+                                              "    mass: 1\n"                      // 14
+                                              "    inertia: [1, 1, 3, 0, 0, 0]\n"  // 15
+                                              "    inertia_check: warn\n");        // 16
   const Scene s = loadScene(p);
   const FlatGraph g = flatten(s);
   ASSERT_EQ(g.warnings.size(), 1u);
@@ -286,20 +288,19 @@ TEST(LoadScene, InertiaCheckWarnTurnsATriangleInequalityViolationIntoAWarning) {
 TEST(LoadScene, ZeroAxisIsAnError) {
   TempDir t;
   const std::string p = t.write("s.yaml", std::string(kArmHead) +
-                                              "joints:\n"                                                     // 13
-                                              "  - name: j1\n"                                                // 14
-                                              "    type: revolute\n"                                          // 15
-                                              "    parent: base.top\n"                                        // 16
-                                              "    child: L1\n"                                               // 17
-                                              "    axis: [0, 0, 0]\n");                                       // 18
+                                              "joints:\n"                // 13
+                                              "  - name: j1\n"           // 14
+                                              "    type: revolute\n"     // 15
+                                              "    parent: base.top\n"   // 16
+                                              "    child: L1\n"          // 17
+                                              "    axis: [0, 0, 0]\n");  // 18
   const auto ds = loadErrors(p);
   EXPECT_TRUE(reported(ds, p, 18, 11, "joint j1", {"axis of joint 'j1' is zero"})) << all(ds);
 }
 
 TEST(LoadScene, MeshWhoseFileDoesNotExistIsAnError) {
   TempDir t;
-  const std::string p = t.write("scenes/s.yaml", std::string(kArmHead) +
-                                                     "    mesh: {file: ../assets/l1.stl}\n");  // 13
+  const std::string p = t.write("scenes/s.yaml", std::string(kArmHead) + "    mesh: {file: ../assets/l1.stl}\n");  // 13
   const auto ds = loadErrors(p);
   EXPECT_TRUE(reported(ds, p, 13, 18, "link L1", {"mesh file '../assets/l1.stl'", "does not exist"})) << all(ds);
   // Resolved against the including file's directory, the same text finds the file.
@@ -318,18 +319,20 @@ void writeWristScene(const TempDir& t, const std::string& child) {
           "gateways:\n"
           "  - {name: flange, port: L1.top}\n");
   t.write("s.yaml", std::string(kArmHead) +
-                        "modules:\n"                                                        // 13
-                        "  - {name: wrist, file: wrist.yaml}\n"                             // 14
-                        "joints:\n"                                                         // 15
-                        "  - {name: j2, type: revolute, parent: L1.tip, child: " + child + "}\n");  // 16
+                        "modules:\n"                             // 13
+                        "  - {name: wrist, file: wrist.yaml}\n"  // 14
+                        "joints:\n"                              // 15
+                        "  - {name: j2, type: revolute, parent: L1.tip, child: " +
+                        child + "}\n");  // 16
 }
 
 TEST(LoadScene, ReferenceFromOutsideToAnInnerElementOfAModuleNamesBoth) {
   TempDir t;
   writeWristScene(t, "wrist.L1");
   auto ds = loadErrors(t.path("s.yaml"));
-  EXPECT_TRUE(reported(ds, t.path("s.yaml"), 16, 5, "joint j2",
-                       {"joint 'j2' child 'wrist.L1'", "inner link 'L1'", "module 'wrist'", "gateways of module 'wrist': 'flange'"}))
+  EXPECT_TRUE(reported(
+      ds, t.path("s.yaml"), 16, 5, "joint j2",
+      {"joint 'j2' child 'wrist.L1'", "inner link 'L1'", "module 'wrist'", "gateways of module 'wrist': 'flange'"}))
       << all(ds);
   writeWristScene(t, "wrist.L1.top");
   ds = loadErrors(t.path("s.yaml"));
@@ -343,20 +346,21 @@ TEST(LoadScene, ReferenceFromOutsideToAnInnerElementOfAModuleNamesBoth) {
 
 TEST(LoadScene, AnglesAreReadFromDegKeysAndDegMapsAndAxesAreNormalised) {
   TempDir t;
-  const std::string p = t.write("s.yaml",
-                                "module: m\n"
-                                "ground: base\n"
-                                "links:\n"
-                                "  - name: base\n"
-                                "    ports:\n"
-                                "      - {name: a, rpy_deg: [0, 0, 90]}\n"
-                                "      - {name: b, rpy: [0, 0, {deg: 90}]}\n"
-                                "      - {name: c, rpy: {deg: [0, 0, 90]}}\n"
-                                "      - {name: d, rpy: [0, 0, 1.5707963267948966]}\n"
-                                "  - {name: L1, mass: 1, inertia: [0.3, 0.2, 0.4, 0.01, 0.02, 0.03]}\n"
-                                "joints:\n"
-                                "  - {name: j1, type: revolute, parent: base, child: L1, axis: [0, 3, 4],\n"
-                                "     initial: {deg: 30}, limits: {lower_deg: -90, upper: 1, velocity: 2, effort: 10}}\n");
+  const std::string p =
+      t.write("s.yaml",
+              "module: m\n"
+              "ground: base\n"
+              "links:\n"
+              "  - name: base\n"
+              "    ports:\n"
+              "      - {name: a, rpy_deg: [0, 0, 90]}\n"
+              "      - {name: b, rpy: [0, 0, {deg: 90}]}\n"
+              "      - {name: c, rpy: {deg: [0, 0, 90]}}\n"
+              "      - {name: d, rpy: [0, 0, 1.5707963267948966]}\n"
+              "  - {name: L1, mass: 1, inertia: [0.3, 0.2, 0.4, 0.01, 0.02, 0.03]}\n"
+              "joints:\n"
+              "  - {name: j1, type: revolute, parent: base, child: L1, axis: [0, 3, 4],\n"
+              "     initial: {deg: 30}, limits: {lower_deg: -90, upper: 1, velocity: 2, effort: 10}}\n");
   const Scene s = loadScene(p);
   const auto& ports = s.top.links[0].ports;
   ASSERT_EQ(ports.size(), 4u);
