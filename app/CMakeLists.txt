@@ -2,6 +2,8 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_library(rstation_app STATIC
   commands.cpp
+  dynamics_command.cpp
+  atomic_file.cpp
   scene_loading.cpp
   text_format.cpp
 )

@@ -1,5 +1,6 @@
 // `rstation`: the command line. CLI11 is included here only (it is slow to compile).
 #include "app/commands.hpp"
+#include "app/dynamics_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -44,6 +45,16 @@ int main(int argc, char** argv) {
   ik->add_flag("--deg", ik_opts.deg, "angles in degrees");
   ik->add_option("--restarts", ik_opts.restarts, "random restarts allowed (default 50)");
 
+  rs::app::DynamicsOptions dyn_opts;
+  auto* dyn = cli.add_subcommand("dynamics", "inverse dynamics along a motion, on the main joints at every level");
+  addSceneOptions(dyn, dyn_opts);
+  dyn->add_option("--motion", dyn_opts.motion, "a motion the scene names");
+  dyn->add_option("--traj", dyn_opts.traj, "CSV: t, then one column per joint (NAME or NAME_deg)");
+  dyn->add_option("--profile", dyn_opts.profile, "YAML: point-to-point segments with quintic time scaling");
+  dyn->add_option("--level", dyn_opts.level, "every module at this level (then --set)");
+  dyn->add_option("--samples", dyn_opts.samples, "evenly spaced samples (default 101)");
+  dyn->add_option("--csv", dyn_opts.csv, "write t, q_, qd_, qdd_, tau_ per main joint (tau_motor_ per motor)");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -59,5 +70,6 @@ int main(int argc, char** argv) {
   if (*check) return rs::app::runCheck(check_opts, std::cout, std::cerr);
   if (*fk) return rs::app::runFk(fk_opts, std::cout, std::cerr);
   if (*ik) return rs::app::runIk(ik_opts, std::cout, std::cerr);
+  if (*dyn) return rs::app::runDynamics(dyn_opts, std::cout, std::cerr);
   return rs::app::kBadInput;
 }

@@ -9,6 +9,10 @@ add_library(rstation_engine STATIC
   solve/kinematics.cpp
   solve/ik.cpp
   solve/loops.cpp
+  solve/rnea.cpp
+  solve/motion.cpp
+  solve/dynamics.cpp
+  model/motion_io.cpp
 )
 target_include_directories(rstation_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(rstation_engine PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)

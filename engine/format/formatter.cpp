@@ -48,7 +48,12 @@ Data::Data(const Model& model)
       constraint_bias(VecX::Zero(model.nc)),
       gamma(MatX::Zero(model.dependent.size(), model.independent.size())),
       dependent_pinv(MatX::Zero(model.dependent.size(), model.nc)),
-      q_work(VecX::Zero(model.nq)) {}
+      q_work(VecX::Zero(model.nq)),
+      link_rel(model.nlinks),
+      body_twist(model.nlinks, Vec6::Zero()),
+      body_accel(model.nlinks, Vec6::Zero()),
+      body_wrench(model.nlinks, Vec6::Zero()),
+      tau(VecX::Zero(model.nq)) {}
 
 namespace {
 
@@ -223,6 +228,7 @@ Model compile(const FlatGraph& g) {
     m.q_link.push_back(link);
     m.q_type.push_back(fj.type);
     m.q_role.push_back(fj.role);
+    m.q_actuation.push_back(fj.actuation);
     return static_cast<int>(m.q_name.size()) - 1;
   };
   for (int k = 1; k < m.nlinks; ++k)

@@ -76,6 +76,7 @@ struct Model {
   std::vector<int> q_link;              ///< link whose tree joint it is, -1 for a cut joint
   std::vector<JointType> q_type;        ///< revolute, prismatic or screw
   std::vector<Role> q_role;             ///< main or transmission
+  std::vector<Actuation> q_actuation;   ///< who drives it (direct, transmission, motor, passive)
   VecX q_lower, q_upper;                ///< position limits
   VecX q_velocity, q_effort;            ///< velocity and effort limits
   VecX q_init;                          ///< assembly configuration (loops closed when dof > 0)
@@ -95,6 +96,9 @@ struct Model {
   // ---- modules
   std::vector<std::string> module_path; ///< "" for the top
   std::vector<Level> module_level;      ///< level in force
+
+  // ---- dynamics
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81); ///< gravitational acceleration in the ground frame [m/s²]
 
   // ---- what was left out at the levels in force
   int dropped_links = 0;                ///< transmission links not present as bodies
@@ -123,6 +127,13 @@ struct Data {
   MatX dependent_pinv;          ///< nv × nc: Φ_v⁺, from loopVelocityMap
   VecX gamma_bias;              ///< nv: q̈_v = Γ q̈_u + γ
   VecX q_work;                  ///< nq scratch
+
+  // ---- dynamics (engine/solve/rnea): body-frame quantities per link, [0] the ground
+  std::vector<SE3> link_rel;    ///< T_parent,k = M_k exp([S_k] q_k)
+  std::vector<Vec6> body_twist; ///< V_k in link k's frame
+  std::vector<Vec6> body_accel; ///< V̇_k in link k's frame (gravity included as base acceleration)
+  std::vector<Vec6> body_wrench;///< F_k: wrench the tree joint of k transmits to k, in k's frame
+  VecX tau;                     ///< nq: joint forces and torques of the spanning tree
 };
 
 /// Compiles a flattened graph at its module levels into a Model. Throws SceneError when the

@@ -1,0 +1,141 @@
+// `rstation dynamics`: inverse dynamics along a motion at the chosen levels.
+#include "app/dynamics_command.hpp"
+
+#include "app/atomic_file.hpp"
+#include "app/scene_loading.hpp"
+#include "app/text_format.hpp"
+#include "engine/model/motion_io.hpp"
+#include "engine/model/scene_io.hpp"
+#include "engine/solve/dynamics.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace rs::app {
+
+namespace {
+
+using nlohmann::json;
+
+/// The samples as CSV: t, then q_, qd_, qdd_, tau_ per main joint, then tau_motor_ per motor.
+std::string csvText(const DynamicsRun& run, const Model& model) {
+  std::ostringstream s;
+  s.precision(12);
+  s << "t";
+  for (const auto& j : run.main_joints) s << ",q_" << j << ",qd_" << j << ",qdd_" << j << ",tau_" << j;
+  std::vector<int> motors;
+  for (size_t c = 0; c < run.actuators.size(); ++c)
+    if (model.q_actuation[model.independent[c]] == Actuation::Motor) {
+      motors.push_back(static_cast<int>(c));
+      s << ",tau_motor_" << run.actuators[c];
+    }
+  s << "\n";
+  for (size_t k = 0; k < run.t.size(); ++k) {
+    s << run.t[k];
+    for (size_t j = 0; j < run.main_joints.size(); ++j)
+      s << "," << run.q[k][j] << "," << run.qd[k][j] << "," << run.qdd[k][j] << "," << run.tau[k][j];
+    for (int c : motors) s << "," << run.tau_actuator[k][c];
+    s << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace
+
+int runDynamics(const DynamicsOptions& o, std::ostream& out, std::ostream& err) {
+  try {
+    const int sources = !o.motion.empty() + !o.traj.empty() + !o.profile.empty();
+    if (sources != 1) throw UsageError("dynamics needs exactly one of --motion NAME, --traj FILE.csv, --profile FILE.yaml");
+    if (!o.motion.empty())
+      throw UsageError("--motion " + o.motion + ": scene files do not name motions yet; use --traj or --profile");
+    if (o.samples < 2) throw UsageError("--samples must be at least 2");
+    const Scene scene = loadScene(o.scene);
+    LevelOverrides levels;
+    if (!o.level.empty()) {
+      const auto l = parseLevel(o.level);
+      if (!l) throw UsageError("--level: unknown level '" + o.level + "' (one of kinematic, high, intermediate, low)");
+      levels = uniformLevel(flatten(scene), *l);
+    }
+    for (const auto& [path, l] : parseLevelSets(o.sets)) levels[path] = l;
+    const FlatGraph graph = flatten(scene, levels);
+    const Model model = compile(graph);
+    for (const Diagnostic& d : graph.warnings) err << "rstation: warning: " << d.str() << "\n";
+    const Motion motion = o.traj.empty() ? loadMotionProfile(o.profile) : loadMotionCsv(o.traj);
+    const DynamicsRun run = inverseDynamicsAlong(model, motion, o.samples);
+    if (!o.csv.empty()) writeFileAtomically(o.csv, csvText(run, model));
+
+    // Peak and RMS per main joint and per actuator.
+    auto stats = [&](const std::vector<VecX>& series, size_t j, double& peak, double& rms) {
+      peak = 0.0;
+      rms = 0.0;
+      for (const VecX& v : series) {
+        peak = std::max(peak, std::abs(v[j]));
+        rms += v[j] * v[j];
+      }
+      rms = std::sqrt(rms / series.size());
+    };
+    json levels_json = json::object();
+    for (size_t m = 0; m < graph.modules.size(); ++m)
+      levels_json[graph.modules[m].path.empty() ? scene.top.name : graph.modules[m].path] =
+          toString(graph.modules[m].level);
+    if (o.json) {
+      json joints = json::object(), actuators = json::object();
+      for (size_t j = 0; j < run.main_joints.size(); ++j) {
+        double peak, rms;
+        stats(run.tau, j, peak, rms);
+        joints[run.main_joints[j]] = {{"peak_torque", peak}, {"rms_torque", rms}};
+      }
+      for (size_t c = 0; c < run.actuators.size(); ++c) {
+        double peak, rms;
+        stats(run.tau_actuator, c, peak, rms);
+        actuators[run.actuators[c]] = {{"peak_torque", peak}, {"rms_torque", rms}};
+      }
+      out << json{{"scene", o.scene},
+                  {"levels", levels_json},
+                  {"samples", run.t.size()},
+                  {"duration", motion.duration()},
+                  {"main_joints", joints},
+                  {"actuators", actuators},
+                  {"seconds_per_sample", run.seconds_per_sample}}
+                 .dump(2)
+          << "\n";
+      return kDone;
+    }
+    out << "levels:";
+    for (const auto& [name, level] : levels_json.items()) out << " " << name << "=" << level.get<std::string>();
+    out << "\n" << run.t.size() << " samples over " << number(motion.duration()) << " s, "
+        << number(run.seconds_per_sample * 1e6, 3) << " µs of dynamics per sample\n\n";
+    std::vector<std::vector<std::string>> rows{{"main joint", "peak torque [N·m]", "RMS torque [N·m]"}};
+    for (size_t j = 0; j < run.main_joints.size(); ++j) {
+      double peak, rms;
+      stats(run.tau, j, peak, rms);
+      rows.push_back({run.main_joints[j], number(peak, 6), number(rms, 6)});
+    }
+    out << table(rows);
+    if (run.actuators != run.main_joints) {
+      std::vector<std::vector<std::string>> arows{{"actuator", "peak torque [N·m]", "RMS torque [N·m]"}};
+      for (size_t c = 0; c < run.actuators.size(); ++c) {
+        double peak, rms;
+        stats(run.tau_actuator, c, peak, rms);
+        arows.push_back({run.actuators[c], number(peak, 6), number(rms, 6)});
+      }
+      out << "\n" << table(arows);
+    }
+    if (!o.csv.empty()) out << "\nwrote " << o.csv << "\n";
+    return kDone;
+  } catch (const SceneError& e) {
+    for (const Diagnostic& d : e.diagnostics()) err << "rstation: error: " << d.str() << "\n";
+    return kBadInput;
+  } catch (const UsageError& e) {
+    err << "rstation: error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    err << "rstation: error: " << e.what() << "\n";
+    return kAnalysisFailed;
+  }
+}
+
+}  // namespace rs::app

@@ -1,0 +1,136 @@
+// Inverse dynamics along a motion: prescribed coordinates, constraints, RNEA, main-joint torques.
+#include "engine/solve/dynamics.hpp"
+
+#include "engine/solve/kinematics.hpp"
+#include "engine/solve/loops.hpp"
+#include "engine/solve/rnea.hpp"
+
+#include <Eigen/QR>
+
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+#include <stdexcept>
+
+namespace rs {
+
+namespace {
+
+std::string names(const Model& m, const std::vector<int>& idx) {
+  std::string s;
+  for (int i : idx) s += (s.empty() ? "" : ", ") + m.q_name[i];
+  return s;
+}
+
+bool contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+
+}  // namespace
+
+DynamicsRun inverseDynamicsAlong(const Model& model, const Motion& motion, int samples) {
+  if (samples < 2) throw std::runtime_error("a dynamics run needs at least 2 samples");
+  // The motion's joints become the independent set of a copy of the model; the rest follow.
+  std::vector<int> prescribed;
+  for (const std::string& name : motion.joints()) {
+    const int i = model.findCoordinate(name);
+    if (i < 0) {
+      std::vector<int> all(model.nq);
+      for (int k = 0; k < model.nq; ++k) all[k] = k;
+      throw std::runtime_error("the motion moves '" + name + "', which is not a joint coordinate at the levels in force (" +
+                               names(model, all) + ")");
+    }
+    prescribed.push_back(i);
+  }
+  Model driven = model;
+  driven.independent = prescribed;
+  driven.dependent.clear();
+  for (int i = 0; i < model.nq; ++i)
+    if (!contains(prescribed, i)) driven.dependent.push_back(i);
+  Data ddata(driven), data(model);
+
+  DynamicsRun run;
+  std::vector<int> D;  // driven main joints, reported at every level
+  for (int i = 0; i < model.nq; ++i)
+    if (model.q_role[i] == Role::Main &&
+        (model.q_actuation[i] == Actuation::Direct || model.q_actuation[i] == Actuation::Transmission))
+      D.push_back(i);
+  for (int i : D) run.main_joints.push_back(model.q_name[i]);
+  for (int i : model.independent) run.actuators.push_back(model.q_name[i]);
+
+  const int nu = static_cast<int>(model.independent.size());
+  const int np = static_cast<int>(prescribed.size());
+  VecX q = model.q_init, qd = VecX::Zero(model.nq), qdd = VecX::Zero(model.nq);
+  VecX qp, qdp, qddp, tau_u(nu);
+  MatX GammaD(D.size(), nu);
+  double seconds = 0.0;
+  for (int k = 0; k < samples; ++k) {
+    const double t = motion.start_time() + motion.duration() * k / (samples - 1);
+    motion.sample(t, qp, qdp, qddp);
+    const auto start = std::chrono::steady_clock::now();
+    // Positions, rates and accelerations of every coordinate from the prescribed ones.
+    for (int c = 0; c < np; ++c) q[prescribed[c]] = qp[c];
+    if (driven.nc > 0) {
+      const LoopSolveResult closed = solveLoops(driven, ddata, q, 1e-12, 50);
+      if (!closed.converged) {
+        std::ostringstream msg;
+        msg << "at t = " << t << " s the constraints do not close for the motion's joints (residual " << closed.residual
+            << "); the motion leaves the mechanism's reach or the joints do not determine it";
+        throw std::runtime_error(msg.str());
+      }
+      if (k == 0) {
+        loopJacobian(driven, ddata, q);
+        MatX phi_v(driven.nc, driven.dependent.size());
+        for (size_t c = 0; c < driven.dependent.size(); ++c) phi_v.col(c) = ddata.constraint_jacobian.col(driven.dependent[c]);
+        if (numericalRank(phi_v) < static_cast<int>(driven.dependent.size()))
+          throw std::runtime_error("the motion's joints (" + names(model, prescribed) +
+                                   ") do not determine the motion: some of " + names(model, driven.dependent) +
+                                   " are free");
+      }
+    }
+    for (int c = 0; c < np; ++c) {
+      qd[prescribed[c]] = qdp[c];
+      qdd[prescribed[c]] = qddp[c];
+    }
+    if (driven.nc > 0) {
+      loopVelocityMap(driven, ddata, q);
+      completeVelocity(driven, ddata, qd);
+      loopAccelerationBias(driven, ddata, q, qd);
+      const VecX qdd_v = ddata.gamma * qddp + ddata.gamma_bias;
+      for (size_t r = 0; r < driven.dependent.size(); ++r) qdd[driven.dependent[r]] = qdd_v[r];
+    } else if (!driven.dependent.empty()) {
+      throw std::runtime_error("the motion does not move " + names(model, driven.dependent) +
+                               ", and no constraint determines them");
+    }
+    // Actuator forces by RNEA and d'Alembert, then the main-joint torques of equal power.
+    if (model.nc > 0) loopVelocityMap(model, data, q);
+    closedChainInverseDynamics(model, data, q, qd, qdd, tau_u);
+    for (size_t r = 0; r < D.size(); ++r) {
+      for (int c = 0; c < nu; ++c) {
+        if (D[r] == model.independent[c]) {
+          GammaD(r, c) = 1.0;
+          continue;
+        }
+        const auto it = std::find(model.dependent.begin(), model.dependent.end(), D[r]);
+        GammaD(r, c) = it == model.dependent.end() ? 0.0 : data.gamma(it - model.dependent.begin(), c);
+      }
+    }
+    const VecX tau_D = GammaD.transpose().completeOrthogonalDecomposition().solve(tau_u);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    run.t.push_back(t);
+    VecX qD(D.size()), qdD(D.size()), qddD(D.size());
+    for (size_t r = 0; r < D.size(); ++r) {
+      qD[r] = q[D[r]];
+      qdD[r] = qd[D[r]];
+      qddD[r] = qdd[D[r]];
+    }
+    run.q.push_back(qD);
+    run.qd.push_back(qdD);
+    run.qdd.push_back(qddD);
+    run.tau.push_back(tau_D);
+    run.tau_actuator.push_back(tau_u);
+  }
+  run.seconds_per_sample = seconds / samples;
+  return run;
+}
+
+}  // namespace rs

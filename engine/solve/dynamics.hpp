@@ -1,0 +1,37 @@
+// Inverse dynamics along a motion, reported on the main joints at every level.
+//
+// The motion prescribes some coordinates (main joints, or motors at the low level). The
+// others follow from the constraints (joint loops, gear loops): with the prescribed set P,
+//   q̇_rest = Γ_P q̇_P,  q̈_rest = Γ_P q̈_P + γ_P.
+// RNEA on the spanning tree gives τ_r; the actuators' forces are τ_u = τ_ru + Γᵀ τ_rv.
+// Main-joint torques are those of equal power on the driven main joints D (actuation direct
+// or transmission): with q̇_D = Γ_D q̇_u, τ_u = Γ_Dᵀ τ_D, so τ_D = (Γ_Dᵀ)⁺ τ_u. Above the low
+// level D is the independent set and τ_D = τ_u; at the low level τ_D is the torque each main
+// joint receives through its transmission, and τ_u are the motor torques.
+#pragma once
+
+#include "engine/format/model.hpp"
+#include "engine/solve/motion.hpp"
+
+#include <string>
+#include <vector>
+
+namespace rs {
+
+/// Every sample of an inverse-dynamics run.
+struct DynamicsRun {
+  std::vector<std::string> main_joints;   ///< driven main joints D, reported at every level
+  std::vector<std::string> actuators;     ///< independent coordinates u (motors at the low level)
+  std::vector<double> t;                  ///< sample times [s]
+  std::vector<VecX> q, qd, qdd;           ///< per sample, of the main joints D
+  std::vector<VecX> tau;                  ///< per sample, τ_D on the main joints [N·m or N]
+  std::vector<VecX> tau_actuator;         ///< per sample, τ_u on the actuators
+  double seconds_per_sample = 0.0;        ///< wall time of the dynamics per sample
+};
+
+/// Runs inverse dynamics at `samples` evenly spaced times over the motion (at least 2).
+/// The motion's joints must be coordinates of the model and must determine its motion.
+/// Throws std::runtime_error naming the joint or time when they do not.
+DynamicsRun inverseDynamicsAlong(const Model& model, const Motion& motion, int samples);
+
+}  // namespace rs

@@ -1,0 +1,60 @@
+// Motions: joint positions over time with their first two derivatives, for inverse dynamics.
+//   - a C2 cubic spline through sampled positions (not-a-knot ends), one per joint;
+//   - point-to-point segments with quintic time scaling s(τ) = 10τ³ − 15τ⁴ + 6τ⁵, τ = t/T,
+//     which starts and ends each segment at rest (zero velocity and acceleration).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace rs {
+
+/// A C2 cubic spline y(t) through (t_i, y_i), not-a-knot at both ends (natural below 4 points).
+class CubicSpline {
+ public:
+  CubicSpline() = default;
+  /// Fits the spline; t strictly increasing, at least two points.
+  CubicSpline(const std::vector<double>& t, const std::vector<double>& y);
+  /// y, y′ and y″ at time t (clamped to the first and last sample).
+  void evaluate(double t, double& y, double& dy, double& ddy) const;
+
+ private:
+  std::vector<double> t_, y_, m_;  // knots, values, second derivatives at the knots
+};
+
+/// One point-to-point move of every joint, at rest at both ends.
+struct MotionSegment {
+  Eigen::VectorXd target;  ///< joint positions at the end of the segment
+  double duration = 1.0;   ///< T [s]
+};
+
+/// Joint positions q(t), rates q̇(t) and accelerations q̈(t) of named joints.
+class Motion {
+ public:
+  /// A motion through sampled positions: times (increasing) and one column per joint.
+  static Motion fromSamples(std::vector<std::string> joints, const std::vector<double>& times,
+                            const std::vector<std::vector<double>>& columns);
+  /// A motion of quintic point-to-point segments from a start configuration.
+  static Motion fromSegments(std::vector<std::string> joints, const Eigen::VectorXd& start,
+                             const std::vector<MotionSegment>& segments);
+
+  /// The joints it moves, in column order.
+  const std::vector<std::string>& joints() const { return joints_; }
+  /// Total duration [s]; sampling starts at t = start_time().
+  double duration() const { return end_ - begin_; }
+  /// First time of the motion [s].
+  double start_time() const { return begin_; }
+  /// q, q̇, q̈ (sized to joints()) at time t.
+  void sample(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) const;
+
+ private:
+  std::vector<std::string> joints_;
+  double begin_ = 0.0, end_ = 0.0;
+  std::vector<CubicSpline> splines_;        // sampled motions
+  Eigen::VectorXd start_;                   // segment motions
+  std::vector<MotionSegment> segments_;
+};
+
+}  // namespace rs

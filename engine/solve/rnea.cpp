@@ -1,0 +1,61 @@
+// Recursive Newton–Euler inverse dynamics in Lie-group form, and its closed-chain projection.
+#include "engine/solve/rnea.hpp"
+
+namespace rs {
+
+void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const VecX& qdd,
+          const std::vector<Vec6>* f_ext) {
+  // Gravity enters as an upward acceleration of the ground: V̇_0 = (0, −g).
+  data.body_twist[0].setZero();
+  data.body_accel[0].head<3>().setZero();
+  data.body_accel[0].tail<3>() = -model.gravity;
+
+  // Forward pass: twists and accelerations from the ground outwards.
+  for (int k = 1; k < model.nlinks; ++k) {
+    const int p = model.link_parent[k];
+    const int i = model.link_q[k];
+    const Vec6& S = model.link_S[k];
+    if (i < 0) {
+      data.link_rel[k] = model.link_M[k];
+      data.body_twist[k] = AdInv(data.link_rel[k], data.body_twist[p]);
+      data.body_accel[k] = AdInv(data.link_rel[k], data.body_accel[p]);
+      continue;
+    }
+    data.link_rel[k] = model.link_M[k] * expUnitScrew(S, q[i]);
+    // V_k = Ad_{T⁻¹} V_p + S q̇;  V̇_k = Ad_{T⁻¹} V̇_p + ad_{V_k} S q̇ + S q̈
+    data.body_twist[k] = AdInv(data.link_rel[k], data.body_twist[p]) + S * qd[i];
+    data.body_accel[k] = AdInv(data.link_rel[k], data.body_accel[p]) + ad(data.body_twist[k], S) * qd[i] + S * qdd[i];
+  }
+
+  // Backward pass: wrenches from the tips inwards; each child's wrench is carried to its parent.
+  for (int k = 0; k < model.nlinks; ++k) {
+    const Mat6& J = model.link_inertia[k];
+    const Vec6 momentum = J * data.body_twist[k];
+    // F_k = J V̇ − ad*_V (J V) − F_ext  (Eigen's vectorized 6×6 product beats the structured one here)
+    data.body_wrench[k].noalias() = J * data.body_accel[k];
+    data.body_wrench[k] -= dad(data.body_twist[k], momentum);
+    if (f_ext) data.body_wrench[k] -= (*f_ext)[k];
+  }
+  data.tau.setZero();
+  for (int k = model.nlinks - 1; k > 0; --k) {
+    const int i = model.link_q[k];
+    if (i >= 0) data.tau[i] = model.link_S[k].dot(data.body_wrench[k]);
+    // F_p += Ad*_{T_pk⁻¹} F_k: the child's wrench re-expressed in the parent's frame.
+    data.body_wrench[model.link_parent[k]] += dAdInv(data.link_rel[k], data.body_wrench[k]);
+  }
+}
+
+void closedChainInverseDynamics(const Model& model, Data& data, const VecX& q, const VecX& qd, const VecX& qdd,
+                                VecX& tau_u, const std::vector<Vec6>* f_ext) {
+  rnea(model, data, q, qd, qdd, f_ext);
+  const int nu = static_cast<int>(model.independent.size());
+  tau_u.resize(nu);
+  // d'Alembert: the virtual work of the tree's torques over δq = [δq_u; Γ δq_u] is that of τ_u.
+  for (int c = 0; c < nu; ++c) {
+    double t = data.tau[model.independent[c]];
+    for (size_t r = 0; r < model.dependent.size(); ++r) t += data.gamma(r, c) * data.tau[model.dependent[r]];
+    tau_u[c] = t;
+  }
+}
+
+}  // namespace rs

@@ -1,0 +1,32 @@
+// Inverse dynamics by the recursive Newton–Euler algorithm in Lie-group form
+// (Park, Bobrow & Ploen 1995; the paper's eqs. 8–12), on the spanning tree of a Model.
+//
+// Forward pass, for each link k with parent p (T_pk = M_k exp([S_k] q_k)):
+//   V_k = Ad_{T_pk⁻¹} V_p + S_k q̇_k
+//   V̇_k = Ad_{T_pk⁻¹} V̇_p + ad_{V_k} S_k q̇_k + S_k q̈_k,     V̇_0 = (0, −g)  (gravity)
+// Backward pass, children before parents:
+//   F_k = J_k V̇_k − ad*_{V_k}(J_k V_k) − F_ext,k + Σ_{c child of k} Ad*_{T_kc⁻¹} F_c
+//   τ_k = S_kᵀ F_k
+// Closed chains (DESIGN.md §4): the tree's τ_r projected by d'Alembert,
+//   τ_u = τ_ru + Γᵀ τ_rv.
+#pragma once
+
+#include "engine/format/model.hpp"
+
+#include <vector>
+
+namespace rs {
+
+/// Tree inverse dynamics: writes data.tau (size nq; zero for cut joints) for the motion
+/// (q, q̇, q̈) of every coordinate, with gravity model.gravity. f_ext, when given, holds one
+/// wrench per link (nlinks) acting on the link, in the link's frame. Allocation-free.
+void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const VecX& qdd,
+          const std::vector<Vec6>* f_ext = nullptr);
+
+/// Generalized forces on the independent coordinates of a closed chain,
+/// τ_u = τ_ru + Γᵀ τ_rv, for a motion that satisfies the loops (q̇, q̈ complete, e.g. from
+/// loopVelocityMap, completeVelocity and γ). Writes tau_u (size nu). Needs data.gamma at q.
+void closedChainInverseDynamics(const Model& model, Data& data, const VecX& q, const VecX& qd, const VecX& qdd,
+                                VecX& tau_u, const std::vector<Vec6>* f_ext = nullptr);
+
+}  // namespace rs
