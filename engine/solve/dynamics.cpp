@@ -28,6 +28,13 @@ bool contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.
 
 DynamicsRun inverseDynamicsAlong(const Model& model, const Motion& motion, int samples) {
   if (samples < 2) throw std::runtime_error("a dynamics run needs at least 2 samples");
+  std::vector<double> times(samples);
+  for (int k = 0; k < samples; ++k) times[k] = motion.start_time() + motion.duration() * k / (samples - 1);
+  return inverseDynamicsAt(model, motion, times);
+}
+
+DynamicsRun inverseDynamicsAt(const Model& model, const Motion& motion, const std::vector<double>& times) {
+  const int samples = static_cast<int>(times.size());
   // The motion's joints become the independent set of a copy of the model; the rest follow.
   std::vector<int> prescribed;
   for (const std::string& name : motion.joints()) {
@@ -63,7 +70,7 @@ DynamicsRun inverseDynamicsAlong(const Model& model, const Motion& motion, int s
   MatX GammaD(D.size(), nu);
   double seconds = 0.0;
   for (int k = 0; k < samples; ++k) {
-    const double t = motion.start_time() + motion.duration() * k / (samples - 1);
+    const double t = times[k];
     motion.sample(t, qp, qdp, qddp);
     const auto start = std::chrono::steady_clock::now();
     // Positions, rates and accelerations of every coordinate from the prescribed ones.
@@ -128,8 +135,13 @@ DynamicsRun inverseDynamicsAlong(const Model& model, const Motion& motion, int s
     run.qdd.push_back(qddD);
     run.tau.push_back(tau_D);
     run.tau_actuator.push_back(tau_u);
+    VecX qd_u(nu);
+    for (int c = 0; c < nu; ++c) qd_u[c] = qd[model.independent[c]];
+    run.qd_actuator.push_back(qd_u);
+    run.q_all.push_back(q);
+    run.qd_all.push_back(qd);
   }
-  run.seconds_per_sample = seconds / samples;
+  run.seconds_per_sample = samples > 0 ? seconds / samples : 0.0;
   return run;
 }
 

@@ -26,6 +26,8 @@ struct DynamicsRun {
   std::vector<VecX> q, qd, qdd;           ///< per sample, of the main joints D
   std::vector<VecX> tau;                  ///< per sample, τ_D on the main joints [N·m or N]
   std::vector<VecX> tau_actuator;         ///< per sample, τ_u on the actuators
+  std::vector<VecX> qd_actuator;          ///< per sample, q̇_u of the actuators
+  std::vector<VecX> q_all, qd_all;        ///< per sample, every coordinate (nq)
   double seconds_per_sample = 0.0;        ///< wall time of the dynamics per sample
 };
 
@@ -33,5 +35,8 @@ struct DynamicsRun {
 /// The motion's joints must be coordinates of the model and must determine its motion.
 /// Throws std::runtime_error naming the joint or time when they do not.
 DynamicsRun inverseDynamicsAlong(const Model& model, const Motion& motion, int samples);
+
+/// The same at given times (in order; the constraint solve warm-starts from the previous one).
+DynamicsRun inverseDynamicsAt(const Model& model, const Motion& motion, const std::vector<double>& times);
 
 }  // namespace rs

@@ -1,0 +1,162 @@
+// Inverse dynamics along motions: the power balance at every level, and the gyroscopic
+// torque of a spinning rotor, which exists at the low level and not at the intermediate one.
+#include "engine/solve/dynamics.hpp"
+
+#include "engine/model/scene_io.hpp"
+#include "engine/solve/kinematics.hpp"
+#include "engine/solve/loops.hpp"
+#include "tests/engine/solve/lagrangian.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace rs {
+namespace {
+
+Model loadModel(const std::string& name, const LevelOverrides& levels = {}) {
+  return compile(flatten(loadScene(std::string(RSTATION_SOURCE_DIR) + "/scenes/" + name), levels));
+}
+
+/// Kinetic plus gravitational energy of the whole tree at (q, q̇): ½ Σ V_kᵀ G_k V_k − Σ m_k g·c_k,
+/// with body twists V_k = J_k q̇ from the body Jacobians.
+double energy(const Model& m, Data& data, const VecX& q, const VecX& qd) {
+  forwardKinematics(m, data, q);
+  Mat6X J(6, m.nq);
+  double kinetic = 0.0;
+  for (int k = 1; k < m.nlinks; ++k) {
+    frameJacobianBody(m, data, m.findFrame(m.link_name[k]), J);
+    const Vec6 V = J * qd;
+    kinetic += 0.5 * V.dot(m.link_inertia[k] * V);
+  }
+  return kinetic + testing::potentialEnergy(m, data, q);
+}
+
+/// Σ τ_u·q̇_u = dE/dt at interior times of the motion, dE/dt by the five-point stencil.
+void checkPowerBalance(const Model& m, const Motion& motion) {
+  Data data(m);
+  const double h = 1e-4;
+  for (int c = 0; c < 8; ++c) {
+    // Off the segment junctions, where the quintic's jerk jumps and the stencil would not hold.
+    const double t = motion.start_time() + motion.duration() * (c + 0.37) / 8.0;
+    const DynamicsRun run = inverseDynamicsAt(m, motion, {t - 2 * h, t - h, t, t + h, t + 2 * h});
+    double E[5];
+    for (int k = 0; k < 5; ++k) E[k] = energy(m, data, run.q_all[k], run.qd_all[k]);
+    const double dEdt = (-E[4] + 8 * E[3] - 8 * E[1] + E[0]) / (12 * h);
+    const double power = run.tau_actuator[2].dot(run.qd_actuator[2]);
+    // Scale: the largest single actuator power, so that cancelling terms do not hide an error.
+    double scale = 1e-3;
+    for (int i = 0; i < run.tau_actuator[2].size(); ++i)
+      scale = std::max(scale, std::abs(run.tau_actuator[2][i] * run.qd_actuator[2][i]));
+    EXPECT_NEAR(power, dEdt, 1e-6 * scale) << "t = " << t;
+  }
+}
+
+Motion segments(std::vector<std::string> joints, const VecX& start, const std::vector<VecX>& targets) {
+  std::vector<MotionSegment> segs;
+  for (const VecX& t : targets) segs.push_back({t, 0.8});
+  return Motion::fromSegments(std::move(joints), start, segs);
+}
+
+TEST(PowerBalance, PumaActuatorPowerEqualsTheRateOfEnergyAtTheHighLevel) {
+  const Model m = loadModel("puma560.yaml");
+  VecX a(6), b(6), c(6);
+  a << 0.0, -0.8, 0.8, 0.0, 0.5, 0.0;
+  b << 1.0, -0.3, 0.2, 0.8, -0.5, 1.5;
+  c << -0.5, -1.0, 1.5, -1.0, 0.9, -1.0;
+  checkPowerBalance(m, segments({"j1", "j2", "j3", "j4", "j5", "j6"}, a, {b, c}));
+}
+
+TEST(PowerBalance, FourBarCrankPowerEqualsTheRateOfEnergyOfTheWholeLoop) {
+  const Model m = loadModel("fourbar.yaml");
+  VecX a(1), b(1), c(1);
+  a << 0.0;
+  b << 2.5;
+  c << 6.0;
+  checkPowerBalance(m, segments({"crank"}, a, {b, c}));
+}
+
+class ParallelogramPowerBalance : public ::testing::TestWithParam<Level> {};
+
+TEST_P(ParallelogramPowerBalance, ActuatorPowerEqualsTheRateOfEnergyAtEveryLevel) {
+  const Model m = loadModel("parallelogram_arm.yaml", {{"", GetParam()}});
+  VecX a(2), b(2), c(2);
+  a << 0.0, 0.0;
+  b << 0.5, -0.7;
+  c << -0.3, 0.5;
+  checkPowerBalance(m, segments({"shoulder", "elbow"}, a, {b, c}));
+}
+
+INSTANTIATE_TEST_SUITE_P(Levels, ParallelogramPowerBalance,
+                         ::testing::Values(Level::High, Level::Intermediate, Level::Low));
+
+// A turntable (yaw about z) carrying a fork (pitch about y) that carries a rotor spinning
+// about x. Rotor: I_a = 0.01 kg·m² about its axis, 0.006 transverse, centre on the axes.
+const char* kGyroscope = R"(
+module: gyro
+ground: base
+links:
+  - {name: base}
+  - {name: turntable, mass: 2.0, com: [0, 0, 0], inertia: [0.05, 0.05, 0.08, 0, 0, 0]}
+  - {name: fork, mass: 1.0, com: [0, 0, 0], inertia: [0.01, 0.012, 0.015, 0, 0, 0]}
+  - {name: rotor, role: transmission, host: fork, mass: 0.8, com: [0, 0, 0], inertia: [0.01, 0.006, 0.006, 0, 0, 0]}
+joints:
+  - {name: yaw, type: revolute, parent: base, child: turntable, axis: [0, 0, 1]}
+  - {name: pitch, type: revolute, parent: turntable, child: fork, axis: [0, 1, 0]}
+  - {name: spin, type: revolute, role: transmission, host: fork, actuation: motor, parent: fork, child: rotor, axis: [1, 0, 0]}
+)";
+
+Model gyroscope(Level level) {
+  const auto path = std::filesystem::temp_directory_path() / "rstation_dynamics_test_gyro.yaml";
+  std::ofstream(path) << kGyroscope;
+  Model m = compile(flatten(loadScene(path.string()), {{"", level}}));
+  m.gravity.setZero();
+  return m;
+}
+
+/// Constant rates: straight lines through samples (the spline reproduces them exactly).
+Motion constantRates(const std::vector<std::string>& joints, const std::vector<double>& rates) {
+  std::vector<double> times{0.0, 0.5, 1.0, 1.5, 2.0};
+  std::vector<std::vector<double>> columns;
+  for (double r : rates) {
+    std::vector<double> col;
+    for (double t : times) col.push_back(r * t);
+    columns.push_back(col);
+  }
+  return Motion::fromSamples(joints, times, columns);
+}
+
+TEST(Gyroscopic, ASpinningRotorOnATurningLinkNeedsIaOmegaOmegaAtTheLowLevel) {
+  const double Omega = 1.5, omega = 120.0, Ia = 0.01;
+  const Model m = gyroscope(Level::Low);
+  const DynamicsRun run = inverseDynamicsAlong(m, constantRates({"yaw", "pitch", "spin"}, {Omega, 0.0, omega}), 9);
+  ASSERT_EQ(run.main_joints, (std::vector<std::string>{"yaw", "pitch"}));
+  for (size_t k = 0; k < run.t.size(); ++k) {
+    // dh/dt = Ω ẑ × I_a ω x̂ = I_a ω Ω ŷ: the fork's pitch joint supplies it.
+    EXPECT_NEAR(run.tau[k][1], Ia * omega * Omega, 1e-9) << "t = " << run.t[k];
+    EXPECT_NEAR(run.tau[k][0], 0.0, 1e-9);
+  }
+}
+
+TEST(Gyroscopic, TheLumpedRotorOfTheIntermediateLevelHasNoGyroscopicTorque) {
+  const Model m = gyroscope(Level::Intermediate);
+  const DynamicsRun run = inverseDynamicsAlong(m, constantRates({"yaw", "pitch"}, {1.5, 0.0}), 9);
+  for (size_t k = 0; k < run.t.size(); ++k) {
+    EXPECT_NEAR(run.tau[k][0], 0.0, 1e-12);
+    EXPECT_NEAR(run.tau[k][1], 0.0, 1e-12);
+  }
+}
+
+TEST(DynamicsRun, AMotionNamingAJointThatIsNotACoordinateIsRejectedByName) {
+  const Model m = gyroscope(Level::High);
+  try {
+    inverseDynamicsAlong(m, constantRates({"yaw", "spin"}, {1.0, 1.0}), 3);
+    FAIL() << "accepted a motion of a joint absent at the high level";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'spin'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rs
