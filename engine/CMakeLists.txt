@@ -12,6 +12,7 @@ add_library(rstation_engine STATIC
   solve/rnea.cpp
   solve/motion.cpp
   solve/dynamics.cpp
+  solve/forces.cpp
   model/motion_io.cpp
 )
 target_include_directories(rstation_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -12,6 +12,7 @@
 // Data: every buffer a solver touches, allocated once by Data(model).
 #pragma once
 
+#include "engine/format/force_elements.hpp"
 #include "engine/lie/se3.hpp"
 #include "engine/model/graph.hpp"
 
@@ -98,6 +99,7 @@ struct Model {
   std::vector<Level> module_level;      ///< level in force
 
   // ---- dynamics
+  std::vector<SpringDamper> springs;   ///< spring-dampers present at the levels in force
   Vec3 gravity = Vec3(0.0, 0.0, -9.81); ///< gravitational acceleration in the ground frame [m/s²]
 
   // ---- what was left out at the levels in force

@@ -1,6 +1,7 @@
 // Inverse dynamics along a motion: prescribed coordinates, constraints, RNEA, main-joint torques.
 #include "engine/solve/dynamics.hpp"
 
+#include "engine/solve/forces.hpp"
 #include "engine/solve/kinematics.hpp"
 #include "engine/solve/loops.hpp"
 #include "engine/solve/rnea.hpp"
@@ -68,6 +69,8 @@ DynamicsRun inverseDynamicsAt(const Model& model, const Motion& motion, const st
   VecX q = model.q_init, qd = VecX::Zero(model.nq), qdd = VecX::Zero(model.nq);
   VecX qp, qdp, qddp, tau_u(nu);
   MatX GammaD(D.size(), nu);
+  std::vector<Vec6> f_ext(model.nlinks, Vec6::Zero());
+  VecX q_force = VecX::Zero(model.nq);
   double seconds = 0.0;
   for (int k = 0; k < samples; ++k) {
     const double t = times[k];
@@ -108,8 +111,14 @@ DynamicsRun inverseDynamicsAt(const Model& model, const Motion& motion, const st
                                ", and no constraint determines them");
     }
     // Actuator forces by RNEA and d'Alembert, then the main-joint torques of equal power.
+    // Springs and dampers: link wrenches enter RNEA; torsional ones act on their coordinates.
+    std::fill(f_ext.begin(), f_ext.end(), Vec6::Zero());
+    q_force.setZero();
+    springDamperForces(model, data, q, qd, f_ext, q_force);
     if (model.nc > 0) loopVelocityMap(model, data, q);
-    closedChainInverseDynamics(model, data, q, qd, qdd, tau_u);
+    rnea(model, data, q, qd, qdd, &f_ext);
+    data.tau -= q_force;  // the actuators must overcome the torsional elements
+    projectTreeForces(model, data, tau_u);
     for (size_t r = 0; r < D.size(); ++r) {
       for (int c = 0; c < nu; ++c) {
         if (D[r] == model.independent[c]) {

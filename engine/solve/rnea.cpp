@@ -48,6 +48,10 @@ void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const V
 void closedChainInverseDynamics(const Model& model, Data& data, const VecX& q, const VecX& qd, const VecX& qdd,
                                 VecX& tau_u, const std::vector<Vec6>* f_ext) {
   rnea(model, data, q, qd, qdd, f_ext);
+  projectTreeForces(model, data, tau_u);
+}
+
+void projectTreeForces(const Model& model, const Data& data, VecX& tau_u) {
   const int nu = static_cast<int>(model.independent.size());
   tau_u.resize(nu);
   // d'Alembert: the virtual work of the tree's torques over δq = [δq_u; Γ δq_u] is that of τ_u.

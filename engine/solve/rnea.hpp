@@ -23,6 +23,10 @@ namespace rs {
 void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const VecX& qdd,
           const std::vector<Vec6>* f_ext = nullptr);
 
+/// τ_u = τ_ru + Γᵀ τ_rv from the tree forces in data.tau (size nq) and data.gamma; writes
+/// tau_u (size nu). The projection step of closedChainInverseDynamics.
+void projectTreeForces(const Model& model, const Data& data, VecX& tau_u);
+
 /// Generalized forces on the independent coordinates of a closed chain,
 /// τ_u = τ_ru + Γᵀ τ_rv, for a motion that satisfies the loops (q̇, q̈ complete, e.g. from
 /// loopVelocityMap, completeVelocity and γ). Writes tau_u (size nu). Needs data.gamma at q.

@@ -3,6 +3,7 @@
 #include "engine/solve/dynamics.hpp"
 
 #include "engine/model/scene_io.hpp"
+#include "engine/solve/forces.hpp"
 #include "engine/solve/kinematics.hpp"
 #include "engine/solve/loops.hpp"
 #include "tests/engine/solve/lagrangian.hpp"
@@ -33,7 +34,8 @@ double energy(const Model& m, Data& data, const VecX& q, const VecX& qd) {
   return kinetic + testing::potentialEnergy(m, data, q);
 }
 
-/// Σ τ_u·q̇_u = dE/dt at interior times of the motion, dE/dt by the five-point stencil.
+/// Σ τ_u·q̇_u = dE/dt + dissipation at interior times of the motion (E: kinetic, gravity and
+/// spring energy), dE/dt by the five-point stencil.
 void checkPowerBalance(const Model& m, const Motion& motion) {
   Data data(m);
   const double h = 1e-4;
@@ -42,9 +44,10 @@ void checkPowerBalance(const Model& m, const Motion& motion) {
     const double t = motion.start_time() + motion.duration() * (c + 0.37) / 8.0;
     const DynamicsRun run = inverseDynamicsAt(m, motion, {t - 2 * h, t - h, t, t + h, t + 2 * h});
     double E[5];
-    for (int k = 0; k < 5; ++k) E[k] = energy(m, data, run.q_all[k], run.qd_all[k]);
+    for (int k = 0; k < 5; ++k) E[k] = energy(m, data, run.q_all[k], run.qd_all[k]) + springEnergy(m, data, run.q_all[k]);
     const double dEdt = (-E[4] + 8 * E[3] - 8 * E[1] + E[0]) / (12 * h);
-    const double power = run.tau_actuator[2].dot(run.qd_actuator[2]);
+    const double dissipated = damperDissipation(m, data, run.q_all[2], run.qd_all[2]);
+    const double power = run.tau_actuator[2].dot(run.qd_actuator[2]) - dissipated;
     // Scale: the largest single actuator power, so that cancelling terms do not hide an error.
     double scale = 1e-3;
     for (int i = 0; i < run.tau_actuator[2].size(); ++i)
@@ -81,6 +84,41 @@ class ParallelogramPowerBalance : public ::testing::TestWithParam<Level> {};
 
 TEST_P(ParallelogramPowerBalance, ActuatorPowerEqualsTheRateOfEnergyAtEveryLevel) {
   const Model m = loadModel("parallelogram_arm.yaml", {{"", GetParam()}});
+  VecX a(2), b(2), c(2);
+  a << 0.0, 0.0;
+  b << 0.5, -0.7;
+  c << -0.3, 0.5;
+  checkPowerBalance(m, segments({"shoulder", "elbow"}, a, {b, c}));
+}
+
+TEST_P(ParallelogramPowerBalance, HoldsWithABalancerSpringDamperAGasSpringAndATorsionalSpring) {
+  Model m = loadModel("parallelogram_arm.yaml", {{"", GetParam()}});
+  const int base = 0, lower = 1;
+  ASSERT_EQ(m.link_name[lower], "lower_arm");
+  SpringDamper balancer;  // from behind the shoulder on the base to the lower arm
+  balancer.name = "balancer";
+  balancer.link_a = base;
+  balancer.point_a = Vec3(-0.25, 0.0, 0.3);
+  balancer.link_b = lower;
+  balancer.point_b = Vec3(0.0, 0.0, 0.25);
+  balancer.stiffness = 4000.0;
+  balancer.damping = 150.0;
+  balancer.rest = 0.3;
+  balancer.preload = 200.0;
+  SpringDamper gas = balancer;  // the same mount with a force–stroke table
+  gas.name = "gas";
+  gas.stiffness = 0.0;
+  gas.table_length = {0.2, 0.35, 0.5, 0.7};
+  gas.table_force = {900.0, 700.0, 650.0, 400.0};
+  SpringDamper torsion;
+  torsion.name = "elbow_spring";
+  torsion.torsional = true;
+  torsion.q = m.findCoordinate("elbow");
+  torsion.stiffness = 80.0;
+  torsion.damping = 2.5;
+  torsion.rest = 0.2;
+  torsion.preload = 5.0;
+  m.springs = {balancer, gas, torsion};
   VecX a(2), b(2), c(2);
   a << 0.0, 0.0;
   b << 0.5, -0.7;
