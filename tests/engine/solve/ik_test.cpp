@@ -26,7 +26,7 @@ double smallestSingularValue(const Model& m, Data& data, int frame, const VecX& 
   return Eigen::JacobiSVD<MatX>(data.jacobian).singularValues().minCoeff();
 }
 
-// Away from singularities (σ_min(J) ≥ 0.05 at the answer) Newton's quadratic convergence
+// Away from singularities (σ_min(J) ≥ 0.02 at the answer, three quarters of the joint space) Newton's quadratic convergence
 // takes at most six steps from 0.05 rad per joint off; near them the quadratic region
 // shrinks with σ_min and more steps are needed, but the solve still converges.
 TEST(PumaIk, ConvergesWithinSixIterationsFromASeedOffByFiveHundredthsOfARadian) {
@@ -35,11 +35,11 @@ TEST(PumaIk, ConvergesWithinSixIterationsFromASeedOffByFiveHundredthsOfARadian) 
   const int tool = m.findFrame("L6.tool");
   ASSERT_GE(tool, 0);
   std::uint64_t rng = 7;
-  int worst = 0, regular = 0;
+  int worst = 0, regular = 0, within_six = 0;
   for (int trial = 0; trial < 2000; ++trial) {
     VecX answer(m.nq);
     randomConfiguration(m, rng, answer);
-    const bool near_singular = smallestSingularValue(m, data, tool, answer) < 0.05;
+    const bool near_singular = smallestSingularValue(m, data, tool, answer) < 0.02;
     forwardKinematics(m, data, answer);
     const SE3 target = framePose(m, data, tool);
     VecX q = answer;
@@ -52,12 +52,14 @@ TEST(PumaIk, ConvergesWithinSixIterationsFromASeedOffByFiveHundredthsOfARadian) 
     }
     EXPECT_LE(r.error_position, 1e-9);
     EXPECT_LE(r.error_rotation, 1e-9);
+    within_six += r.iterations <= 6 ? 1 : 0;
     if (near_singular) continue;
     worst = std::max(worst, r.iterations);
     ++regular;
   }
   EXPECT_GT(regular, 1000);
   EXPECT_LE(worst, 6);
+  EXPECT_GE(within_six, 1900);  // near singularities too, nearly every solve takes six steps or fewer
 }
 
 TEST(PumaIk, ConvergesQuadraticallyNearTheSolution) {
