@@ -20,6 +20,7 @@ find_package(CLI11 REQUIRED)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 add_subdirectory(engine)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(RSTATION_BUILD_TESTS)

@@ -48,9 +48,10 @@ json warningsJson(const LoadedScene& s) {
   return w;
 }
 
-/// What is present in a compiled model: bodies, joints, ports, transmission elements.
+/// What is present in a compiled model: bodies, joints, ports, transmission elements (links,
+/// joints and gear meshes).
 struct Counts {
-  int links = 0, joints = 0, movable = 0, ports = 0, transmission = 0;
+  int links = 0, joints = 0, movable = 0, ports = 0, transmission = 0, meshes = 0;
 };
 
 Counts countModel(const FlatGraph& g, const Model& m) {
@@ -63,14 +64,17 @@ Counts countModel(const FlatGraph& g, const Model& m) {
     c.ports += static_cast<int>(l.ports.size());
     c.transmission += l.role == Role::Transmission ? 1 : 0;
   }
-  for (const FlatJoint& j : g.joints)
-    if (j.role == Role::Transmission && g.modules[j.module].level == Level::Low) ++c.transmission;
+  // Present joints: the tree joint of every link but the ground, and the cut joints.
+  for (int k = 1; k < m.nlinks; ++k) c.transmission += g.joints[m.link_joint[k]].role == Role::Transmission ? 1 : 0;
+  for (const CutJoint& cut : m.cuts) c.transmission += g.joints[cut.joint].role == Role::Transmission ? 1 : 0;
+  c.meshes = m.ngear;  // every mesh present is a gear loop
+  c.transmission += c.meshes;
   return c;
 }
 
 json countsJson(const Counts& c) {
   return {{"links", c.links}, {"joints", c.joints}, {"movable_joints", c.movable}, {"ports", c.ports},
-          {"transmission_elements", c.transmission}};
+          {"transmission_elements", c.transmission}, {"gear_meshes", c.meshes}};
 }
 
 const char* toString(Actuated a) {
@@ -119,7 +123,7 @@ VecX coordinatesFrom(const Model& m, Data& data, const std::string& text, bool d
                        joinNames(coordinateNames(m, m.independent)) + ")");
     }
   }
-  if (m.ncut > 0) {
+  if (m.nc > 0) {  // joint loops and gear loops
     const LoopSolveResult r = solveLoops(m, data, q);
     if (!r.converged)
       throw std::runtime_error("the loops do not close for these coordinates (residual " + number(r.residual) + ")");
@@ -181,7 +185,7 @@ int runInfo(const SceneOptions& o, std::ostream& out, std::ostream& err) {
     // The same scene with every module at one level, for the per-level table.
     json per_level = json::object();
     std::vector<std::vector<std::string>> rows{
-        {"level", "links", "joints", "movable", "ports", "transmission", "loops", "dof"}};
+        {"level", "links", "joints", "movable", "ports", "transmission", "loops", "gears", "dof"}};
     for (Level level : {Level::Kinematic, Level::High, Level::Intermediate, Level::Low}) {
       try {
         const FlatGraph g = flatten(s.scene, uniformLevel(s.graph, level));
@@ -189,11 +193,12 @@ int runInfo(const SceneOptions& o, std::ostream& out, std::ostream& err) {
         const Counts c = countModel(g, ml);
         json j = countsJson(c);
         j["loops"] = ml.ncut;
+        j["gear_loops"] = ml.ngear;
         j["dof"] = ml.dof;
         per_level[toString(level)] = j;
         rows.push_back({toString(level), std::to_string(c.links), std::to_string(c.joints), std::to_string(c.movable),
                         std::to_string(c.ports), std::to_string(c.transmission), std::to_string(ml.ncut),
-                        std::to_string(ml.dof)});
+                        std::to_string(ml.ngear), std::to_string(ml.dof)});
       } catch (const SceneError& e) {
         per_level[toString(level)] = {{"error", e.diagnostics().front().str()}};
         rows.push_back({toString(level), "error: " + e.diagnostics().front().message});
@@ -203,6 +208,10 @@ int runInfo(const SceneOptions& o, std::ostream& out, std::ostream& err) {
     json loops = json::array();
     for (const LoopMap& l : m.loops) loops.push_back({{"cut_joint", s.graph.joints[m.cuts[l.cut].joint].name},
                                                       {"coordinates", coordinateNames(m, l.q)}});
+    json gear_loops = json::array();
+    for (const GearLoop& gl : m.gear_loops)
+      gear_loops.push_back(
+          {{"mesh", gl.name}, {"carrier", m.link_name[gl.carrier]}, {"coordinates", coordinateNames(m, gl.q)}});
     if (o.json) {
       json modules = json::array();
       for (const FlatModule& fm : s.graph.modules)
@@ -215,6 +224,7 @@ int runInfo(const SceneOptions& o, std::ostream& out, std::ostream& err) {
                 {"counts", countsJson(now)},
                 {"levels", per_level},
                 {"loops", loops},
+                {"gear_loops", gear_loops},
                 {"dof", m.dof},
                 {"constraint_rank", m.rank},
                 {"independent", coordinateNames(m, m.independent)},
@@ -229,14 +239,18 @@ int runInfo(const SceneOptions& o, std::ostream& out, std::ostream& err) {
     printModuleTree(s.graph, 0, 0, out);
     out << "at the levels in force: " << now.links << " links (ground not counted), " << now.joints << " joints ("
         << now.movable << " movable), " << now.ports << " ports, " << now.transmission
-        << " transmission elements\n";
+        << " transmission elements (" << now.meshes << " gear meshes)\n";
     out << "\nwith every module at one level:\n" << table(rows);
     out << "\nloops: " << m.ncut << "\n";
     for (const LoopMap& l : m.loops)
       out << "  cut joint " << s.graph.joints[m.cuts[l.cut].joint].name << ", closing "
           << joinNames(coordinateNames(m, l.q)) << "\n";
+    out << "gear loops: " << m.ngear << (m.ngear > 0 ? " (rstation gears lists them)" : "") << "\n";
+    for (const GearLoop& gl : m.gear_loops)
+      out << "  mesh " << gl.name << " on carrier " << m.link_name[gl.carrier] << ", coupling "
+          << joinNames(coordinateNames(m, gl.q)) << "\n";
     out << "degrees of freedom: " << m.dof;
-    if (m.ncut > 0) out << " (" << m.nq << " coordinates − rank " << m.rank << " of the constraint Jacobian)";
+    if (m.nc > 0) out << " (" << m.nq << " coordinates − rank " << m.rank << " of the constraint Jacobian)";
     out << "\nindependent coordinates: " << joinNames(coordinateNames(m, m.independent)) << "\n";
     out << "dependent coordinates: " << joinNames(coordinateNames(m, m.dependent)) << "\n";
     out << "actuation: " << toString(m.actuated) << "\n";

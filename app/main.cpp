@@ -1,6 +1,9 @@
 // `rstation`: the command line. CLI11 is included here only (it is slow to compile).
 #include "app/commands.hpp"
+#include "app/render_commands.hpp"
 #include "app/dynamics_command.hpp"
+#include "app/report_command.hpp"
+#include "app/gears_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -55,6 +58,47 @@ int main(int argc, char** argv) {
   dyn->add_option("--samples", dyn_opts.samples, "evenly spaced samples (default 101)");
   dyn->add_option("--csv", dyn_opts.csv, "write t, q_, qd_, qdd_, tau_ per main joint (tau_motor_ per motor)");
 
+  rs::app::RenderCommandOptions render_opts;
+  auto* render = cli.add_subcommand("render", "draw the scene at a pose (or a sequence of poses) to PNG");
+  addSceneOptions(render, render_opts);
+  render->add_option("--q", render_opts.q,
+                     "joint coordinates, all or the independent ones (rad, m); \"a b c; d e f\" for a numbered sequence");
+  render->add_flag("--deg", render_opts.deg, "angles in degrees");
+  render->add_option("--camera", render_opts.camera,
+                     "iso, front, side, top (fitted to the scene) or \"ex ey ez tx ty tz [ux uy uz]\" (default iso)");
+  render->add_option("--size", render_opts.size, "WIDTHxHEIGHT in pixels (default 1280x720)");
+  render->add_option("--show", render_opts.show, "frames, ports, labels (comma-separated)");
+  render->add_option("--color-by", render_opts.color_by, "module or level (default module)");
+  render->add_option("--highlight", render_opts.highlight, "links drawn in red (full names, comma-separated)");
+  render->add_flag("--stand-in", render_opts.stand_in, "draw a procedural shape for a mesh that cannot be loaded");
+  render->add_flag("--no-grid", render_opts.no_grid, "leave out the ground grid");
+  render->add_option("--samples", render_opts.samples, "multisampling samples (default 4; 0: none)");
+  render->add_option("-o,--output", render_opts.output, "PNG file (OUT_0000.png, ... for a sequence)")->required();
+
+  rs::app::PlotCommandOptions plot_opts;
+  auto* plot = cli.add_subcommand("plot", "line plot of CSV columns to PNG");
+  plot->add_option("csv", plot_opts.csv, "CSV file: a header row (\"t [s]\", ...), then numbers")->required();
+  plot->add_option("--y", plot_opts.y, "columns to plot, comma-separated")->required();
+  plot->add_option("--y2", plot_opts.y2, "columns for a second panel below, comma-separated");
+  plot->add_option("--x", plot_opts.x, "abscissa column (default t)");
+  plot->add_option("--title", plot_opts.title, "figure title");
+  plot->add_option("--size", plot_opts.size, "WIDTHxHEIGHT in pixels (default 800x500)");
+  plot->add_flag("--json", plot_opts.json, "print one JSON object");
+  plot->add_option("-o,--output", plot_opts.output, "PNG file")->required();
+
+  rs::app::SceneOptions gears_opts;
+  auto* gears = cli.add_subcommand("gears", "gear loops: carriers, joints and coefficients; actuated-to-main coupling");
+  addSceneOptions(gears, gears_opts);
+
+  rs::app::ReportOptions report_opts;
+  auto* report = cli.add_subcommand("report", "the analysis report: pictures, torque plots per level, timing, CSVs");
+  report->add_option("scene", report_opts.scene, "scene file (YAML)")->required();
+  report->add_option("-o,--output", report_opts.output, "directory to write (default: report)");
+  report->add_option("--motion", report_opts.motion, "a motion the scene names");
+  report->add_option("--profile", report_opts.profile, "YAML point-to-point profile");
+  report->add_option("--traj", report_opts.traj, "CSV of time and joint positions");
+  report->add_option("--samples", report_opts.samples, "samples of the motion for the plots (default 201)");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -70,6 +114,10 @@ int main(int argc, char** argv) {
   if (*check) return rs::app::runCheck(check_opts, std::cout, std::cerr);
   if (*fk) return rs::app::runFk(fk_opts, std::cout, std::cerr);
   if (*ik) return rs::app::runIk(ik_opts, std::cout, std::cerr);
+  if (*report) return rs::app::runReport(report_opts, std::cout, std::cerr);
+  if (*render) return rs::app::runRender(render_opts, std::cout, std::cerr);
+  if (*plot) return rs::app::runPlot(plot_opts, std::cout, std::cerr);
   if (*dyn) return rs::app::runDynamics(dyn_opts, std::cout, std::cerr);
+  if (*gears) return rs::app::runGears(gears_opts, std::cout, std::cerr);
   return rs::app::kBadInput;
 }

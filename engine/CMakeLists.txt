@@ -6,6 +6,7 @@ add_library(rstation_engine STATIC
   model/scene_io.cpp
   model/yaml_util.cpp
   format/formatter.cpp
+  format/gears.cpp
   solve/kinematics.cpp
   solve/ik.cpp
   solve/loops.cpp

@@ -17,6 +17,20 @@ foreach(src ${RSTATION_TEST_SOURCES})
     PROPERTIES ENVIRONMENT "RSTATION_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()
 
+# Render tests: tests/render/*_test.cpp, linked with the renderer and the app (they need an
+# OSMesa context and skip themselves where none can be made).
+file(GLOB RSTATION_RENDER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp)
+foreach(src ${RSTATION_RENDER_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE rstation_app rstation_render GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    RSTATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RSTATION_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "RSTATION_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endforeach()
+
 if(RSTATION_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

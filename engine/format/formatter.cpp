@@ -6,8 +6,11 @@
 //   3. screws     M_k and S_k of every tree joint, oriented from parent to child
 //   4. loops      cut joints and the signed coordinates on each loop
 //   5. inertia    per-link generalized inertia, transmission lumped at the intermediate level
+//   5b. gears     gear loops, their carriers and coefficients (BuildGM, engine/format/gears.cpp)
 //   6. actuation  independent coordinates; assembly (loops closed at q_init); rank and dof
 #include "engine/format/model.hpp"
+
+#include "engine/format/gears.hpp"
 
 #include "engine/solve/kinematics.hpp"
 #include "engine/solve/loops.hpp"
@@ -161,6 +164,15 @@ Model compile(const FlatGraph& g) {
   for (int j = 0; j < nflat_joints; ++j) {
     const FlatJoint& fj = g.joints[j];
     joint_on[j] = present(g, fj.role, fj.module);
+    if (!joint_on[j] && fj.role == Role::Transmission) {
+      // A transmission joint of a module above the low level that attaches a present
+      // transmission link (a sub-module's, at the low level) to present links is present too:
+      // it mounts that sub-module's transmission (a gearbox's housing, its output coupling).
+      const int p = fj.parent_link, c = fj.child_link;
+      const bool attaches = (link_on[p] && g.links[p].role == Role::Transmission) ||
+                            (link_on[c] && g.links[c].role == Role::Transmission);
+      joint_on[j] = attaches && link_on[p] && link_on[c];
+    }
     if (!joint_on[j]) continue;
     for (int l : {fj.parent_link, fj.child_link}) {
       if (!link_on[l]) {
@@ -218,6 +230,7 @@ Model compile(const FlatGraph& g) {
     m.link_M.push_back(M);
     m.link_S.push_back(S);
     m.link_q.push_back(-1);
+    m.link_motion.push_back(JointMotion::of(M, S));
   }
 
   // Coordinates: movable tree joints in link order, then movable cut joints.
@@ -328,15 +341,38 @@ Model compile(const FlatGraph& g) {
     m.module_level.push_back(mod.level);
   }
 
+  // ---- 5b. gear loops: every mesh present closes one, k·q = offset at the written q_init
+  {
+    TransmissionExtraction t = extractTransmission(g, m);
+    m.gears = std::move(t.gears);
+    m.gear_loops = std::move(t.loops);
+    m.motors = std::move(t.motors);
+    m.ngear = static_cast<int>(m.gear_loops.size());
+    m.nc = 6 * m.ncut + m.ngear;
+  }
+
   // ---- 6. independent coordinates, assembly, rank and degrees of freedom
+  // A main joint driven through a transmission follows it when its module is at the low level,
+  // or when a present transmission couples it (a gear loop, or a joint loop through a
+  // transmission joint); a motor joint present is driven.
+  std::vector<bool> coupled(m.nq, false);
+  for (const GearLoop& gl : m.gear_loops)
+    for (int i : gl.q) coupled[i] = true;
+  for (const LoopMap& l : m.loops) {
+    bool through_transmission = false;
+    for (int i : l.q) through_transmission = through_transmission || m.q_role[i] == Role::Transmission;
+    if (through_transmission)
+      for (int i : l.q) coupled[i] = true;
+  }
   for (int i = 0; i < m.nq; ++i) {
     const FlatJoint& fj = g.joints[m.q_joint[i]];
     const bool low = g.modules[fj.module].level == Level::Low;
-    const bool driven = fj.actuation == Actuation::Direct || (fj.actuation == Actuation::Transmission && !low) ||
-                        (fj.actuation == Actuation::Motor && low);
+    const bool driven = fj.actuation == Actuation::Direct ||
+                        (fj.actuation == Actuation::Transmission && !low && !coupled[i]) ||
+                        fj.actuation == Actuation::Motor;
     (driven ? m.independent : m.dependent).push_back(i);
   }
-  if (m.ncut == 0) {
+  if (m.nc == 0) {
     m.dof = m.nq;
     m.rank = 0;
     m.actuated = static_cast<int>(m.independent.size()) == m.nq ? Actuated::Exact : Actuated::Under;
@@ -350,7 +386,7 @@ Model compile(const FlatGraph& g) {
     msg << "the loop(s) closed by this joint cannot be assembled from the joints' initial values (residual "
         << closed.residual << " after " << closed.iterations
         << " Newton steps); give `initial` values near an assembled configuration";
-    const FlatJoint& fj = g.joints[m.cuts[0].joint];
+    const FlatJoint& fj = g.joints[m.ncut > 0 ? m.cuts[0].joint : m.q_joint[m.gear_loops[0].q[0]]];
     throw SceneError({diag(fj.mark, fj.name, msg.str())});
   }
   m.q_init = q;

@@ -8,6 +8,9 @@
 // Every joint not on the spanning tree is a cut joint closing one loop:
 //   T_a · P_a · exp([S_c] q_c) = T_b · P_b              (P = port poses, S_c in P_a's frame).
 // Coordinates q (size nq) are the movable joints, tree and cut alike.
+// Every gear mesh present closes a gear loop through its carrier, an exact linear constraint
+//   k·q = offset                                         (engine/format/gears.hpp)
+// so the constraint rows are 6 per joint loop, then one per gear loop: nc = 6·ncut + ngear.
 //
 // Data: every buffer a solver touches, allocated once by Data(model).
 #pragma once
@@ -45,6 +48,85 @@ struct LoopMap {
   std::vector<double> sign;      ///< +1 on the parent side of the cut joint, −1 on the child side
 };
 
+/// A gear body of the compiled model: a gear, pulley, sprocket or rack on one link.
+struct GearBody {
+  std::string name;            ///< the link's full name
+  int link = -1;               ///< compiled link it is on
+  int flat_link = -1;          ///< index into FlatGraph::links
+  bool rack = false;           ///< a rack (straight pitch line) rather than a pitch circle
+  int teeth = 0;               ///< z (0: not given)
+  double module = 0.0;         ///< m [m] (0: not given)
+  double radius = 0.0;         ///< pitch radius [m] (0 for a rack)
+  Vec3 axis = Vec3::UnitZ();   ///< unit axis in the link frame (a rack: its direction of travel)
+  Vec3 center = Vec3::Zero();  ///< pitch circle centre on the axis (a rack: a point of its pitch line), link frame [m]
+};
+
+/// One gear loop (the paper's BuildGM): the mesh between gear bodies a and b closes a loop through
+/// their carrier c, the link in which both axes are fixed, and the coordinates on the loop obey
+///   Σ_n k_n (q_n − q0_n) = 0,  i.e.  k·q = offset,            q0: the assembly configuration,
+/// with k = ±1 on the joints between the carrier and a and ±r on those between the carrier and b,
+/// r = r_b / r_a (a rack is always side a, with r the pinion's pitch radius [m/rad]).
+/// Worked example: spur gears a (20 teeth) and b (40 teeth) on bearings in one frame (the carrier):
+/// k = (+1, +2), θ_a + 2 θ_b = 0, so b turns at −0.5 times a (Chrono's t = −0.5).
+struct GearLoop {
+  std::string name;                    ///< the mesh's full name
+  MeshType type = MeshType::Spur;      ///< kind of mesh
+  int mesh = -1;                       ///< index into FlatGraph::meshes
+  int gear_a = -1;                     ///< index into Model::gears: the ±1 side (a rack when there is one)
+  int gear_b = -1;                     ///< index into Model::gears: the ±r side
+  int carrier = -1;                    ///< compiled link where the two axes meet
+  std::vector<int> q;                  ///< coordinates on the loop: a's side (carrier → a), then b's side
+  std::vector<double> k;               ///< their coefficients
+  std::vector<int> side;               ///< per coordinate: 0 between carrier and a, 1 between carrier and b
+  double ratio = 0.0;                  ///< r = r_b / r_a (rack: the pinion's pitch radius)
+  double sense = 0.0;                  ///< ε = t_a·t_b = ±1: the senses of the two axes about the pitch point
+  double offset = 0.0;                 ///< k·q at the assembly configuration
+  Vec3 contact_a = Vec3::Zero();       ///< pitch point on a, carrier frame (belts: where the span leaves a)
+  Vec3 contact_b = Vec3::Zero();       ///< pitch point on b, carrier frame (gears: = contact_a)
+  Vec3 tangent = Vec3::Zero();         ///< t_a: velocity direction of a's pitch point per positive turn about its axis
+};
+
+/// A motor rotor: a link turned by a revolute joint with actuation `motor`.
+struct MotorRotor {
+  int link = -1;                       ///< compiled link of the rotor
+  int q = -1;                          ///< coordinate of its rotor joint
+  double rotor_inertia = 0.0;          ///< about its axis [kg·m²] (0: not given)
+};
+
+/// f(q) = M · exp([S] q) of a tree joint, expanded once so that only sin q and cos q remain:
+/// for S = (ω, v) with |ω| = 1 (Rodrigues), R(q) = R₀ + cos q · R_c + sin q · R_s with
+/// R₀ = R_M ωωᵀ, R_c = R_M (1 − ωωᵀ), R_s = R_M [ω]; p(q) = p_M + q a + (1 − cos q) b + (q − sin q) d
+/// with a = R_M v, b = R_M (ω × v), d = R_M (ω(ω·v) − v). For ω = 0 (prismatic) R = R_M.
+struct JointMotion {
+  Mat3 R0, Rc, Rs;               ///< rotation terms
+  Vec3 p0, a, b, d;              ///< translation terms
+  bool rotates = false;          ///< ω ≠ 0
+  /// Expands M exp([S] q).
+  static JointMotion of(const SE3& M, const Vec6& S) {
+    JointMotion j;
+    const Vec3 w = S.head<3>(), v = S.tail<3>();
+    j.rotates = w.squaredNorm() > 0.0;
+    const Mat3 wwT = w * w.transpose();
+    j.R0 = j.rotates ? Mat3(M.R * wwT) : M.R;
+    j.Rc = j.rotates ? Mat3(M.R * (Mat3::Identity() - wwT)) : Mat3::Zero();
+    j.Rs = M.R * skew(w);
+    j.p0 = M.p;
+    j.a = M.R * v;
+    j.b = M.R * w.cross(v);
+    j.d = M.R * (w * w.dot(v) - v);
+    return j;
+  }
+  /// M exp([S] q).
+  SE3 at(double q) const {
+    if (!rotates) return SE3(R0, p0 + q * a);
+    const double s = std::sin(q), c = std::cos(q);
+    SE3 T;
+    T.R = R0 + c * Rc + s * Rs;
+    T.p = p0 + q * a + (1.0 - c) * b + (q - s) * d;
+    return T;
+  }
+};
+
 /// Why a set of independent coordinates does or does not determine the motion.
 enum class Actuated { Exact, Under, Redundant };
 
@@ -54,7 +136,8 @@ struct Model {
   int nlinks = 0;   ///< links in the compiled model, ground included
   int nq = 0;       ///< coordinates: movable joints, tree and cut
   int ncut = 0;     ///< cut joints (= joint loops)
-  int nc = 0;       ///< constraint rows, 6 per loop
+  int ngear = 0;    ///< gear loops (one constraint row each)
+  int nc = 0;       ///< constraint rows: 6 per joint loop, then 1 per gear loop
   int dof = 0;      ///< degrees of freedom: nq − rank of the constraint Jacobian at q_init
   int rank = 0;     ///< rank of the constraint Jacobian at q_init
 
@@ -66,6 +149,7 @@ struct Model {
   std::vector<Role> link_role;          ///< main or transmission
   std::vector<SE3> link_M;              ///< M_k: pose of link k in its parent at q = 0
   std::vector<Vec6> link_S;             ///< S_k: screw of its tree joint in its own frame
+  std::vector<JointMotion> link_motion; ///< M_k exp([S_k] q) expanded for fast evaluation
   std::vector<int> link_q;              ///< coordinate of its tree joint (-1: fixed or ground)
   std::vector<int> link_joint;          ///< index into FlatGraph::joints of its tree joint (-1 ground)
   std::vector<Mat6> link_inertia;       ///< generalized inertia in the link frame at the level in force
@@ -88,6 +172,11 @@ struct Model {
   std::vector<int> independent;         ///< q_u: actuated coordinates at the levels in force
   std::vector<int> dependent;           ///< q_v: the others
   Actuated actuated = Actuated::Exact;  ///< do q_u determine the motion?
+
+  // ---- gears and motors (present at the low level of their module)
+  std::vector<GearBody> gears;          ///< gear bodies on present links
+  std::vector<GearLoop> gear_loops;     ///< one per present mesh; constraint row 6·ncut + index
+  std::vector<MotorRotor> motors;       ///< motor rotors present
 
   // ---- frames: every link and every port, by full name ("L3", "L3.tool")
   std::vector<std::string> frame_name;

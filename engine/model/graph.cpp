@@ -4,7 +4,7 @@
 // [SECTION] names of enums
 // [SECTION] diagnostics and did-you-mean
 // [SECTION] FlatGraph look-ups
-// [SECTION] flatten: scopes, references, joints, links, levels
+// [SECTION] flatten: scopes, references, joints, links, levels, gears
 #include "engine/model/graph.hpp"
 
 #include "engine/model/library_modules.hpp"
@@ -62,6 +62,18 @@ const char* toString(Actuation actuation) {
   return "?";
 }
 
+const char* toString(MeshType type) {
+  switch (type) {
+    case MeshType::Spur: return "spur";
+    case MeshType::Internal: return "internal";
+    case MeshType::Bevel: return "bevel";
+    case MeshType::Rack: return "rack";
+    case MeshType::Belt: return "belt";
+    case MeshType::Chain: return "chain";
+  }
+  return "?";
+}
+
 namespace {
 // Finds the enumerator among `values` whose file name is `text`.
 template <typename E, size_t N>
@@ -90,6 +102,12 @@ std::optional<JointType> parseJointType(const std::string& text) {
 
 std::optional<Actuation> parseActuation(const std::string& text) {
   static const Actuation kAll[] = {Actuation::Direct, Actuation::Transmission, Actuation::Motor, Actuation::Passive};
+  return parseEnum(text, kAll);
+}
+
+std::optional<MeshType> parseMeshType(const std::string& text) {
+  static const MeshType kAll[] = {MeshType::Spur, MeshType::Internal, MeshType::Bevel,
+                                  MeshType::Rack, MeshType::Belt,     MeshType::Chain};
   return parseEnum(text, kAll);
 }
 
@@ -174,7 +192,7 @@ int FlatGraph::findModule(const std::string& path) const {
 }
 
 // ----------------------------------------------------------------------------------------
-// [SECTION] flatten: scopes, references, joints, links, levels
+// [SECTION] flatten: scopes, references, joints, links, levels, gears
 // ----------------------------------------------------------------------------------------
 
 namespace {
@@ -230,10 +248,13 @@ class Flattener {
         const std::optional<Resolved> r = resolveGateway(static_cast<int>(s), gw);
         if (r) graph_.modules[s].gateways.push_back(r->port);
       }
+    for (size_t s = 0; s < scopes_.size(); ++s) defaultHost(static_cast<int>(s));
     for (size_t s = 0; s < scopes_.size(); ++s) linkHostsAndInertia(static_cast<int>(s));
     for (size_t s = 0; s < scopes_.size(); ++s)
       for (const Joint& j : scopes_[s].module->joints) flattenJoint(static_cast<int>(s), j);
     checkGlobalNames();
+    gearBodies();
+    for (size_t s = 0; s < scopes_.size(); ++s) flattenMeshes(static_cast<int>(s));
     resolveGround();
     if (!errors_.empty()) throw SceneError(errors_);
     std::vector<Diagnostic> warnings = scene_.warnings;
@@ -285,6 +306,8 @@ class Flattener {
       fl.inertia = l.inertia;
       fl.ports = l.ports;
       fl.mesh = l.mesh;
+      fl.gear = l.gear;
+      fl.motor = l.motor;
       fl.mark = l.mark;
       std::set<std::string> port_names;
       for (const Port& p : l.ports) {
@@ -487,7 +510,12 @@ class Flattener {
       return -1;
     }
     if (host.empty()) {
-      error(mark, element, who + " is a transmission element but names no host (the main link that carries it)");
+      // The include entry's `host` of this module or of a module around it.
+      for (int t = s; t >= 0; t = scopes_[t].parent)
+        if (auto it = default_host_.find(t); it != default_host_.end()) return it->second;
+      error(mark, element,
+            who + " is a transmission element but names no host (the main link that carries it); give it `host:`, "
+                  "or give the module's include entry a `host:`");
       return -1;
     }
     const std::optional<Resolved> r = resolveRef(s, host, who, "host", mark, element);
@@ -503,6 +531,33 @@ class Flattener {
       return -1;
     }
     return r->link;
+  }
+
+  // ---- default hosts: an include entry's `host`, resolved in the including module's scope
+  void defaultHost(int s) {
+    const Scope& sc = scopes_[s];
+    if (sc.module->host.empty()) return;
+    const std::string who = "module '" + sc.display + "'";
+    const std::string element = "module " + sc.display;
+    if (sc.parent < 0) {
+      error(sc.module->host_mark, element, who + " is the top module; only an include entry may give a default host");
+      return;
+    }
+    const std::optional<Resolved> r =
+        resolveRef(sc.parent, sc.module->host, who, "default host", sc.module->host_mark, element);
+    if (!r) {
+      default_host_[s] = -1;  // reported once here, not again at every element
+      return;
+    }
+    const FlatLink& h = graph_.links[r->link];
+    if (h.role != Role::Main) {
+      error(sc.module->host_mark, element,
+            who + " default host '" + sc.module->host + "' is the transmission link '" + h.name +
+                "'; a host must be a main link");
+      default_host_[s] = -1;
+      return;
+    }
+    default_host_[s] = r->link;
   }
 
   // ---- links: hosts and inertia checks
@@ -656,8 +711,126 @@ class Flattener {
     graph_.ground = it->second;
   }
 
+  // ---- gear bodies: the axis from the joint that carries the gear, when not written
+  void gearBodies() {
+    for (size_t l = 0; l < graph_.links.size(); ++l) {
+      FlatLink& link = graph_.links[l];
+      const std::string who = "link '" + link.name + "'";
+      if (link.motor) {
+        // A rotor turns on a revolute joint driven as a motor.
+        bool driven = false;
+        for (const FlatJoint& j : graph_.joints)
+          driven = driven || ((j.parent_link == static_cast<int>(l) || j.child_link == static_cast<int>(l)) &&
+                              j.type == JointType::Revolute && j.actuation == Actuation::Motor);
+        if (!driven)
+          error(link.mark, "link " + link.name,
+                who + " is a motor rotor but no revolute joint with actuation 'motor' turns it");
+      }
+      if (!link.gear) continue;
+      const GearSpec& gs = *link.gear;
+      const JointType kind = gs.rack ? JointType::Prismatic : JointType::Revolute;
+      const char* kind_name = gs.rack ? "prismatic" : "revolute";
+      Vec3 center = gs.center.value_or(Vec3::Zero());
+      if (gs.axis) {
+        link.gear_axis = *gs.axis;
+        link.gear_center = center;
+        continue;
+      }
+      // The carrying joint: the one of the right kind whose child is this link, else the only
+      // one of that kind touching it. Its axis runs through the port's origin.
+      std::vector<const FlatJoint*> as_child, touching;
+      for (const FlatJoint& j : graph_.joints) {
+        if (j.type != kind) continue;
+        if (j.child_link == static_cast<int>(l)) as_child.push_back(&j);
+        if (j.child_link == static_cast<int>(l) || j.parent_link == static_cast<int>(l)) touching.push_back(&j);
+      }
+      const FlatJoint* carrier = as_child.size() == 1 ? as_child[0] : touching.size() == 1 ? touching[0] : nullptr;
+      if (!carrier) {
+        std::string names;
+        for (const FlatJoint* j : touching) names += (names.empty() ? "'" : ", '") + j->name + "'";
+        error(link.mark, "link " + link.name,
+              who + (gs.rack ? " is a rack" : " is a gear") + " without `axis`, and " +
+                  (touching.empty() ? std::string("no ") + kind_name + " joint carries it"
+                                    : "several " + std::string(kind_name) + " joints could carry it (" + names + ")") +
+                  "; give gear.axis in the link frame");
+        continue;
+      }
+      const bool child = carrier->child_link == static_cast<int>(l);
+      const SE3& port = child ? carrier->child_port : carrier->parent_port;
+      // At q = 0 the child port coincides with the parent port, and the axis (given in the
+      // parent port frame) is invariant under the joint's own motion: in the link frame it is
+      // R_port · axis through the port origin.
+      link.gear_axis = port.R * carrier->axis;
+      if (gs.rack) {
+        link.gear_center = center;  // a rack's pitch line runs along its travel through `center`
+      } else {
+        const Vec3 o = port.p;
+        link.gear_center = o + link.gear_axis * link.gear_axis.dot(center - o);  // `center` projected on the axis
+      }
+    }
+  }
+
+  // ---- meshes: both gear bodies resolved, of the kind the mesh needs
+  void flattenMeshes(int s) {
+    const Scope& sc = scopes_[s];
+    std::set<std::string> names;
+    for (const Mesh& mesh : sc.module->meshes) {
+      const std::string full = sc.prefix + mesh.name;
+      const std::string el = "mesh " + full;
+      const std::string who = "mesh '" + full + "'";
+      if (!validName(mesh.name)) {
+        error(mesh.mark, el, "mesh name '" + mesh.name + "' in module '" + sc.display + "' must be non-empty without '.' or '/'");
+        continue;
+      }
+      if (!names.insert(mesh.name).second) {
+        error(mesh.mark, el, "duplicate mesh name '" + mesh.name + "' in module '" + sc.display + "'");
+        continue;
+      }
+      const std::optional<Resolved> a = resolveRef(s, mesh.a, who, "gear a", mesh.mark, el);
+      const std::optional<Resolved> b = resolveRef(s, mesh.b, who, "gear b", mesh.mark, el);
+      if (!a || !b) continue;
+      bool ok = true;
+      for (const auto& [r, key] : {std::pair{&*a, "a"}, std::pair{&*b, "b"}}) {
+        const FlatLink& l = graph_.links[r->link];
+        if (!l.gear) {
+          error(mesh.mark, el,
+                who + " gear " + key + " '" + l.name + "' is not a gear body; give the link `gear: {teeth: Z, module: M}` "
+                "or `gear: {pitch_radius: R}`");
+          ok = false;
+        }
+      }
+      if (!ok) continue;
+      if (a->link == b->link) {
+        error(mesh.mark, el, who + " meshes gear '" + graph_.links[a->link].name + "' with itself");
+        continue;
+      }
+      const bool rack_a = graph_.links[a->link].gear->rack, rack_b = graph_.links[b->link].gear->rack;
+      if (mesh.type == MeshType::Rack && rack_a == rack_b) {
+        error(mesh.mark, el,
+              who + " is a rack mesh: one of its bodies must be a rack (gear: {rack: true}) and the other a pinion");
+        continue;
+      }
+      if (mesh.type != MeshType::Rack && (rack_a || rack_b)) {
+        error(mesh.mark, el,
+              who + " meshes the rack '" + graph_.links[rack_a ? a->link : b->link].name + "'; write type: rack");
+        continue;
+      }
+      FlatMesh fm;
+      fm.name = full;
+      fm.module = s;
+      fm.type = mesh.type;
+      fm.a = a->link;
+      fm.b = b->link;
+      fm.crossed = mesh.crossed;
+      fm.center_distance = mesh.center_distance;
+      fm.mark = mesh.mark;
+      graph_.meshes.push_back(fm);
+    }
+  }
+
   const Scene& scene_;
   const LevelOverrides& overrides_;
+  std::map<int, int> default_host_;  // scope -> its include entry's resolved host (-1: reported bad)
   FlatGraph graph_;
   std::vector<Scope> scopes_;
   std::vector<Diagnostic> errors_, warnings_;

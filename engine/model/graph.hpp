@@ -6,7 +6,9 @@
 // A Scene is what a file says, module by module, with references as written ("L1.top",
 // "wrist.mount"). flatten() resolves every reference in its module's scope, enforces
 // encapsulation, expands library joints (spherical, universal) into revolutes, assigns each
-// module its level, and returns flat arrays with full names ("wrist/L1"). It returns a whole
+// module its level, resolves gear meshes to their gear bodies and the hosts of transmission
+// elements (their own, or their module entry's), and returns flat arrays with full names
+// ("wrist/L1"). It returns a whole
 // graph or throws SceneError with every problem found; it never returns half of one.
 #pragma once
 
@@ -31,6 +33,9 @@ enum class JointType { Revolute, Prismatic, Screw, Fixed, Spherical, Universal }
 /// driven directly above the low level and through its module's transmission at the low
 /// level), Motor (transmission joint driven at the low level), Passive (never driven).
 enum class Actuation { Direct, Transmission, Motor, Passive };
+/// Kinds of gear mesh (scenes/FORMAT.md): spur (external), internal (ring and pinion),
+/// bevel (intersecting axes), rack (pinion and rack), belt and chain (two pulleys or sprockets).
+enum class MeshType { Spur, Internal, Bevel, Rack, Belt, Chain };
 
 /// Name of a level as written in files ("kinematic", "high", "intermediate", "low").
 const char* toString(Level level);
@@ -40,6 +45,8 @@ const char* toString(Role role);
 const char* toString(JointType type);
 /// Name of an actuation as written in files ("direct", ...).
 const char* toString(Actuation actuation);
+/// Name of a mesh type as written in files ("spur", "internal", "bevel", "rack", "belt", "chain").
+const char* toString(MeshType type);
 /// Parses a level name; nullopt when it is none of the four.
 std::optional<Level> parseLevel(const std::string& text);
 /// Parses a role name ("main", "transmission"); nullopt otherwise.
@@ -48,6 +55,8 @@ std::optional<Role> parseRole(const std::string& text);
 std::optional<JointType> parseJointType(const std::string& text);
 /// Parses an actuation name ("direct", ...); nullopt otherwise.
 std::optional<Actuation> parseActuation(const std::string& text);
+/// Parses a mesh type name ("spur", ...); nullopt otherwise.
+std::optional<MeshType> parseMeshType(const std::string& text);
 
 /// Where an element was written: file, 1-based line and column (0 when not from a file).
 struct SourceMark {
@@ -93,6 +102,27 @@ struct MeshRef {
   SE3 offset;                        ///< pose of the mesh in the link frame
 };
 
+/// What makes a link a gear body (a gear, pulley, sprocket or rack): its pitch geometry in
+/// the link frame. A gear's pitch radius is r = module · teeth / 2, or given as pitch_radius.
+/// Its axis is `axis` through `center`, or, when `axis` is absent, the axis of the revolute
+/// joint that carries it (prismatic for a rack: the rack's direction of travel), with
+/// `center` projected onto it. A rack's pitch line runs along the axis through `center`.
+struct GearSpec {
+  int teeth = 0;                   ///< number of teeth z (0: not given)
+  double module = 0.0;             ///< module m [m] (0: not given); pitch diameter = m z
+  double pitch_radius = 0.0;       ///< pitch radius [m] as written (0: from module and teeth)
+  bool rack = false;               ///< a rack: a straight pitch line instead of a pitch circle
+  std::optional<Vec3> axis;        ///< axis (rack: direction of travel) in the link frame, unit
+  std::optional<Vec3> center;      ///< pitch circle centre (rack: a point of the pitch line), link frame [m]
+  /// Pitch radius [m]: pitch_radius, else module · teeth / 2 (0 for a rack).
+  double radius() const { return pitch_radius > 0.0 ? pitch_radius : 0.5 * module * teeth; }
+};
+
+/// What makes a link a motor rotor: it turns on a revolute joint whose actuation is `motor`.
+struct MotorSpec {
+  double rotor_inertia = 0.0;      ///< moment of inertia of the rotor about its axis [kg·m²] (0: not given)
+};
+
 /// A rigid body of the robot.
 struct Link {
   std::string name;                    ///< unique within its module
@@ -103,6 +133,20 @@ struct Link {
   bool inertia_check_warn = false;     ///< opt-out: an unphysical inertia is a warning, not an error
   std::vector<Port> ports;             ///< frames on this link
   std::optional<MeshRef> mesh;         ///< shape, when it has one
+  std::optional<GearSpec> gear;        ///< when the link is a gear body (gear, pulley, sprocket, rack)
+  std::optional<MotorSpec> motor;      ///< when the link is a motor rotor
+  SourceMark mark;
+};
+
+/// A gear mesh (or belt, chain) between two gear bodies: a transmission element of its module,
+/// present at the low level. It closes a gear loop through the carrier (engine/format/gears.hpp).
+struct Mesh {
+  std::string name;                    ///< unique among the module's meshes
+  MeshType type = MeshType::Spur;      ///< kind of mesh
+  std::string a;                       ///< first gear body, a reference in scope ("link" or "sub.gateway")
+  std::string b;                       ///< second gear body
+  bool crossed = false;                ///< belt or chain only: a crossed belt turns the pulleys in opposite senses
+  double center_distance = 0.0;        ///< belt or chain only: distance between the pulley axes [m] (0: not given)
   SourceMark mark;
 };
 
@@ -148,7 +192,10 @@ struct Module {
   std::vector<Link> links;           ///< its own links
   std::vector<Joint> joints;         ///< its own joints (may name its sub-modules' gateways)
   std::vector<Gateway> gateways;     ///< what the outside may connect to
+  std::vector<Mesh> meshes;          ///< gear meshes, belts and chains between its gear bodies
   std::vector<Module> modules;       ///< sub-modules, recursively
+  std::string host;                  ///< include entry's `host`: default host of its transmission elements, in the parent's scope
+  SourceMark host_mark;              ///< where `host` was written
   SourceMark mark;
 };
 
@@ -187,6 +234,22 @@ struct FlatLink {
   RigidInertia inertia;
   std::vector<Port> ports;
   std::optional<MeshRef> mesh;
+  std::optional<GearSpec> gear;   ///< gear body geometry, as written
+  Vec3 gear_axis = Vec3::UnitZ(); ///< gear bodies: resolved unit axis (rack: direction of travel), link frame
+  Vec3 gear_center = Vec3::Zero();///< gear bodies: resolved pitch centre on the axis (rack: point of the pitch line), link frame
+  std::optional<MotorSpec> motor; ///< motor rotor data
+  SourceMark mark;
+};
+
+/// A gear mesh after flattening: both gear bodies resolved.
+struct FlatMesh {
+  std::string name;               ///< full name ("wrist/m1")
+  int module = 0;                 ///< index into FlatGraph::modules
+  MeshType type = MeshType::Spur;
+  int a = -1;                     ///< index into FlatGraph::links of the first gear body
+  int b = -1;                     ///< index into FlatGraph::links of the second gear body
+  bool crossed = false;           ///< belts and chains: crossed
+  double center_distance = 0.0;   ///< belts and chains: stated centre distance (0: not given)
   SourceMark mark;
 };
 
@@ -214,6 +277,7 @@ struct FlatGraph {
   std::vector<FlatModule> modules;  ///< [0] is the top module
   std::vector<FlatLink> links;
   std::vector<FlatJoint> joints;
+  std::vector<FlatMesh> meshes;     ///< gear meshes, belts and chains
   int ground = 0;                   ///< index of the ground link
   std::vector<Diagnostic> warnings;
   /// Index of the link with this full name, or -1.

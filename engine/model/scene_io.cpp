@@ -2,7 +2,7 @@
 // the saver (Scene -> one YAML file per module, written to temporaries and renamed).
 //
 // [SECTION] keys and names
-// [SECTION] loader: files, modules, links, joints, gateways, includes
+// [SECTION] loader: files, modules, links, joints, gateways, meshes, gears, includes
 // [SECTION] saver: emitting modules, atomic writes
 #include "engine/model/scene_io.hpp"
 
@@ -36,23 +36,29 @@ namespace {
 // [SECTION] keys and names
 // ----------------------------------------------------------------------------------------
 
-const std::vector<std::string> kModuleKeys = {"module", "ground", "level", "links", "joints", "gateways", "modules"};
-const std::vector<std::string> kLinkKeys = {"name",    "role",          "host", "mass", "com",
-                                            "inertia", "inertia_check", "mesh", "ports"};
+const std::vector<std::string> kModuleKeys = {"module", "ground",   "level",  "links",
+                                             "joints", "gateways", "meshes", "modules"};
+const std::vector<std::string> kLinkKeys = {"name",          "role", "host",  "mass", "com", "inertia",
+                                            "inertia_check", "mesh", "ports", "gear", "motor"};
+const std::vector<std::string> kGearKeys = {"teeth", "module", "pitch_radius", "rack", "axis", "center"};
+const std::vector<std::string> kMotorKeys = {"rotor_inertia"};
+const std::vector<std::string> kGearMeshKeys = {"name", "type", "a", "b", "crossed", "center_distance"};
 const std::vector<std::string> kPortKeys = {"name", "xyz", "rpy", "rpy_deg"};
 const std::vector<std::string> kMeshKeys = {"file", "scale", "xyz", "rpy", "rpy_deg"};
 const std::vector<std::string> kJointKeys = {"name", "type", "parent",    "child",   "axis",        "pitch",
                                              "role", "host", "actuation", "initial", "initial_deg", "limits"};
 const std::vector<std::string> kLimitKeys = {"lower", "upper", "lower_deg", "upper_deg", "velocity", "effort"};
 const std::vector<std::string> kGatewayKeys = {"name", "port"};
-// A sub-module entry: {name, file, level} or an inline module {name, level, links, ...}.
-const std::vector<std::string> kIncludeKeys = {"name", "file", "level", "links", "joints", "gateways", "modules"};
+// A sub-module entry: {name, file, level, host} or an inline module {name, level, host, links, ...}.
+const std::vector<std::string> kIncludeKeys = {"name",   "file",     "level",  "host",
+                                               "links",  "joints",   "gateways", "meshes", "modules"};
 
 const std::vector<std::string> kLevelNames = {"kinematic", "high", "intermediate", "low"};
 const std::vector<std::string> kRoleNames = {"main", "transmission"};
 const std::vector<std::string> kTypeNames = {"revolute", "prismatic", "screw", "fixed", "spherical", "universal"};
 const std::vector<std::string> kActuationNames = {"direct", "transmission", "motor", "passive"};
 const std::vector<std::string> kInertiaCheckNames = {"error", "warn"};
+const std::vector<std::string> kMeshTypeNames = {"spur", "internal", "bevel", "rack", "belt", "chain"};
 
 std::string joinNames(const std::vector<std::string>& names) {
   std::string out;
@@ -61,7 +67,7 @@ std::string joinNames(const std::vector<std::string>& names) {
 }
 
 // ----------------------------------------------------------------------------------------
-// [SECTION] loader: files, modules, links, joints, gateways, includes
+// [SECTION] loader: files, modules, links, joints, gateways, meshes, gears, includes
 // ----------------------------------------------------------------------------------------
 
 // The "name" of a map entry, read before its keys are checked, for messages.
@@ -197,7 +203,125 @@ class Loader {
     each("links", [&](const YAML::Node& n) { readLink(r, n, m, prefix, dir); });
     each("joints", [&](const YAML::Node& n) { readJoint(r, n, m, prefix); });
     each("gateways", [&](const YAML::Node& n) { readGateway(r, n, m, prefix); });
+    each("meshes", [&](const YAML::Node& n) { readGearMesh(r, n, m, prefix); });
     each("modules", [&](const YAML::Node& n) { readInclude(r, n, m, prefix, dir); });
+  }
+
+  // true | false.
+  std::optional<bool> readBool(Reader& r, const YAML::Node& n, const std::string& what, const std::string& element) {
+    const auto s = r.string(n, what, element);
+    if (!s) return std::nullopt;
+    if (*s == "true") return true;
+    if (*s == "false") return false;
+    r.error(n, element, what + " must be true or false, got '" + *s + "'");
+    return std::nullopt;
+  }
+
+  // A number that must be positive.
+  std::optional<double> positive(Reader& r, const YAML::Node& n, const std::string& what, const std::string& element) {
+    const auto x = r.number(n, what, element);
+    if (!x) return std::nullopt;
+    if (!(*x > 0.0)) {
+      r.error(n, element, what + " must be positive, got " + formatNumber(*x));
+      return std::nullopt;
+    }
+    return x;
+  }
+
+  // gear: {teeth, module} | {pitch_radius[, teeth]} | {rack: true[, module]}, with optional axis and center.
+  std::optional<GearSpec> readGear(Reader& r, const YAML::Node& n, const std::string& of, const std::string& el) {
+    const std::string gof = "gear of " + of;
+    MapView v(r, n, kGearKeys, gof, el);
+    if (!v.ok()) return std::nullopt;
+    GearSpec g;
+    const size_t before = r.errorCount();
+    if (const YAML::Node* x = v.find("rack"))
+      if (auto b = readBool(r, *x, "rack of " + gof, el)) g.rack = *b;
+    if (const YAML::Node* x = v.find("teeth")) {
+      if (auto z = r.number(*x, "teeth of " + gof, el)) {
+        if (!(*z >= 1.0) || *z != std::floor(*z) || *z > 1e6)
+          r.error(*x, el, "teeth of " + gof + " must be a positive whole number, got " + formatNumber(*z));
+        else
+          g.teeth = static_cast<int>(*z);
+      }
+    }
+    if (const YAML::Node* x = v.find("module"))
+      if (auto m = positive(r, *x, "module of " + gof, el)) g.module = *m;
+    if (const YAML::Node* x = v.find("pitch_radius"))
+      if (auto p = positive(r, *x, "pitch_radius of " + gof, el)) g.pitch_radius = *p;
+    if (const YAML::Node* x = v.find("axis")) {
+      if (auto a = r.vec3(*x, "axis of " + gof, el)) {
+        const double len = a->norm();
+        if (!(len > 1e-12))
+          r.error(*x, el, "axis of " + gof + " is zero; give a direction such as [0, 0, 1]");
+        else
+          g.axis = std::abs(len - 1.0) > 1e-15 ? Vec3(*a / len) : *a;  // unit axes kept bit for bit
+      }
+    }
+    if (const YAML::Node* x = v.find("center"))
+      if (auto c = r.vec3(*x, "center of " + gof, el)) g.center = *c;
+    if (r.errorCount() != before) return std::nullopt;
+    if (g.rack) {
+      if (v.has("teeth") || v.has("pitch_radius"))
+        r.error(n, el, gof + ": a rack has a pitch line, not a pitch circle; give no teeth or pitch_radius");
+    } else if (v.has("module") && v.has("pitch_radius")) {
+      r.error(n, el, gof + " gives both module and pitch_radius; give teeth and module, or pitch_radius");
+    } else if (!v.has("pitch_radius") && !(v.has("teeth") && v.has("module"))) {
+      r.error(n, el, gof + " needs teeth and module (pitch radius = module · teeth / 2), or pitch_radius");
+    }
+    if (r.errorCount() != before) return std::nullopt;
+    return g;
+  }
+
+  // motor: {rotor_inertia}.
+  std::optional<MotorSpec> readMotor(Reader& r, const YAML::Node& n, const std::string& of, const std::string& el) {
+    const std::string mof = "motor of " + of;
+    MapView v(r, n, kMotorKeys, mof, el);
+    if (!v.ok()) return std::nullopt;
+    MotorSpec m;
+    if (const YAML::Node* x = v.find("rotor_inertia")) {
+      const auto i = r.number(*x, "rotor_inertia of " + mof, el);
+      if (!i) return std::nullopt;
+      if (!(*i >= 0.0)) {
+        r.error(*x, el, "rotor_inertia of " + mof + " must not be negative, got " + formatNumber(*i));
+        return std::nullopt;
+      }
+      m.rotor_inertia = *i;
+    }
+    return m;
+  }
+
+  // A gear mesh: {name, type, a, b} (+ crossed, center_distance for belts and chains).
+  void readGearMesh(Reader& r, const YAML::Node& node, Module& m, const std::string& prefix) {
+    const std::string full = prefix + peekName(node);
+    const std::string of = "mesh '" + full + "'";
+    const std::string el = "mesh " + full;
+    MapView v(r, node, kGearMeshKeys, of, el);
+    if (!v.ok()) return;
+    Mesh mesh;
+    mesh.mark = r.mark(node);
+    if (auto s = requiredString(r, v, "name", of, el)) mesh.name = *s;
+    if (const YAML::Node* n = v.find("type")) {
+      if (auto e = readEnum<MeshType>(r, *n, "mesh type", of, el, kMeshTypeNames, parseMeshType)) mesh.type = *e;
+    } else {
+      r.error(node, el, of + " has no type (" + joinNames(kMeshTypeNames) + ")");
+    }
+    if (auto s = requiredString(r, v, "a", of, el)) mesh.a = *s;
+    if (auto s = requiredString(r, v, "b", of, el)) mesh.b = *s;
+    const bool belt = mesh.type == MeshType::Belt || mesh.type == MeshType::Chain;
+    if (const YAML::Node* n = v.find("crossed")) {
+      if (!belt)
+        r.error(*n, el, of + " has `crossed`, which only belts and chains have");
+      else if (auto b = readBool(r, *n, "crossed of " + of, el))
+        mesh.crossed = *b;
+    }
+    if (const YAML::Node* n = v.find("center_distance")) {
+      if (!belt)
+        r.error(*n, el, of + " has `center_distance`, which only belts and chains have (gears mesh at their pitch radii)");
+      else if (auto d = positive(r, *n, "center_distance of " + of, el))
+        mesh.center_distance = *d;
+    }
+    m.meshes.push_back(std::move(mesh));
   }
 
   // xyz and rpy | rpy_deg of a port or mesh.
@@ -305,6 +429,8 @@ class Loader {
     }
 
     if (const YAML::Node* n = v.find("mesh")) l.mesh = readMesh(r, *n, of, el, dir);
+    if (const YAML::Node* n = v.find("gear")) l.gear = readGear(r, *n, of, el);
+    if (const YAML::Node* n = v.find("motor")) l.motor = readMotor(r, *n, of, el);
     if (const YAML::Node* n = v.find("ports")) {
       if (!n->IsSequence()) {
         r.error(*n, el, "ports of " + of + " must be a list");
@@ -468,6 +594,12 @@ class Loader {
       if (auto s = r.string(*n, "name of " + of, el)) sub.name = *s;
     }
     if (const YAML::Node* n = v.find("level")) entry_level = readLevel(r, *n, el, of);
+    if (const YAML::Node* n = v.find("host")) {
+      if (auto s = r.string(*n, "host of " + of, el)) {
+        sub.host = *s;
+        sub.host_mark = r.mark(*n);
+      }
+    }
     const YAML::Node* file = v.find("file");
     if (!file) {
       // Inline module: its body is in this entry.
@@ -478,7 +610,7 @@ class Loader {
       parent.modules.push_back(std::move(sub));
       return;
     }
-    for (const char* key : {"links", "joints", "gateways", "modules"})
+    for (const char* key : {"links", "joints", "gateways", "meshes", "modules"})
       if (const YAML::Node* n = v.find(key))
         r.error(*n, el, "module entry " + of + " names a file; its " + key + " belong in that file, not here");
     const auto written = r.string(*file, "file of " + of, el);
@@ -694,7 +826,7 @@ class Saver {
     std::istringstream in(text);
     std::string line;
     while (std::getline(in, line)) {
-      for (const char* key : {"links:", "joints:", "gateways:", "modules:"})
+      for (const char* key : {"links:", "joints:", "gateways:", "meshes:", "modules:"})
         if (line.rfind(key, 0) == 0) out += '\n';
       out += line + '\n';
     }
@@ -719,6 +851,21 @@ class Saver {
             << YAML::Value << g.port << YAML::EndMap;
       out << YAML::EndSeq;
     }
+    if (!m.meshes.empty()) {
+      out << YAML::Key << "meshes" << YAML::Value << YAML::BeginSeq;
+      for (const Mesh& mesh : m.meshes) {
+        out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << mesh.name << YAML::Key << "type"
+            << YAML::Value << toString(mesh.type) << YAML::Key << "a" << YAML::Value << mesh.a << YAML::Key << "b"
+            << YAML::Value << mesh.b;
+        if (mesh.crossed) out << YAML::Key << "crossed" << YAML::Value << "true";
+        if (mesh.center_distance > 0.0) {
+          out << YAML::Key << "center_distance" << YAML::Value;
+          num(out, mesh.center_distance);
+        }
+        out << YAML::EndMap;
+      }
+      out << YAML::EndSeq;
+    }
     if (!m.modules.empty()) {
       out << YAML::Key << "modules" << YAML::Value << YAML::BeginSeq;
       for (const Module& sub : m.modules) {
@@ -727,11 +874,13 @@ class Saver {
           out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << sub.name << YAML::Key << "file"
               << YAML::Value << sub.file;
           if (sub.level) out << YAML::Key << "level" << YAML::Value << toString(*sub.level);
+          if (!sub.host.empty()) out << YAML::Key << "host" << YAML::Value << sub.host;
           out << YAML::EndMap;
           collect(sub, dir / sub.file, false, sub_path);
         } else {
           out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << sub.name;
           if (sub.level) out << YAML::Key << "level" << YAML::Value << toString(*sub.level);
+          if (!sub.host.empty()) out << YAML::Key << "host" << YAML::Value << sub.host;
           body(out, sub, dir, sub_path);
           out << YAML::EndMap;
         }
@@ -764,6 +913,37 @@ class Saver {
         vec(out, mesh.scale);
       }
       pose(out, mesh.offset);
+      out << YAML::EndMap;
+    }
+    if (l.gear) {
+      const GearSpec& g = *l.gear;
+      out << YAML::Key << "gear" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      if (g.rack) out << YAML::Key << "rack" << YAML::Value << "true";
+      if (g.teeth > 0) out << YAML::Key << "teeth" << YAML::Value << g.teeth;
+      if (g.module > 0.0) {
+        out << YAML::Key << "module" << YAML::Value;
+        num(out, g.module);
+      }
+      if (g.pitch_radius > 0.0) {
+        out << YAML::Key << "pitch_radius" << YAML::Value;
+        num(out, g.pitch_radius);
+      }
+      if (g.axis) {
+        out << YAML::Key << "axis" << YAML::Value;
+        vec(out, *g.axis);
+      }
+      if (g.center) {
+        out << YAML::Key << "center" << YAML::Value;
+        vec(out, *g.center);
+      }
+      out << YAML::EndMap;
+    }
+    if (l.motor) {
+      out << YAML::Key << "motor" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      if (l.motor->rotor_inertia > 0.0) {
+        out << YAML::Key << "rotor_inertia" << YAML::Value;
+        num(out, l.motor->rotor_inertia);
+      }
       out << YAML::EndMap;
     }
     if (!l.ports.empty()) {

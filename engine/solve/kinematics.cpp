@@ -9,7 +9,7 @@ void forwardKinematics(const Model& model, Data& data, const VecX& q) {
     const int i = model.link_q[k];
     // T_0k = T_0,parent · M_k · exp([S_k] q_k)
     const SE3& parent = data.link_pose[model.link_parent[k]];
-    data.link_pose[k] = i < 0 ? parent * model.link_M[k] : parent * (model.link_M[k] * expUnitScrew(model.link_S[k], q[i]));
+    data.link_pose[k] = i < 0 ? parent * model.link_M[k] : parent * model.link_motion[k].at(q[i]);
   }
 }
 

@@ -5,8 +5,11 @@
 // the loop's error twist is e = Ad_{X_a} log(X_a⁻¹ X_b), and the geometric Newton–Raphson
 // step on the dependent coordinates q_v solves Φ_v Δq_v = e in the least-squares,
 // minimum-norm sense (rank-revealing, so a planar loop's 6 rows of rank 3 are fine).
+// Gear loops (engine/format/gears.hpp) add one exact linear row each after the 6·ncut joint
+// rows: k·q = offset, with Jacobian row k, error offset − k·q and bias acceleration 0.
 // Velocities: q̇_v = Γ q̇_u, Γ = −Φ_v⁺ Φ_u. Accelerations: q̈_v = Γ q̈_u + γ, γ = −Φ_v⁺ b with
-// b = Φ̇_q q̇ the loop's bias acceleration from a forward pass with q̈ = 0.
+// b = Φ̇_q q̇ the loop's bias acceleration from a forward pass with q̈ = 0. Φ, Γ and γ cover
+// both kinds of rows, so at the low level motor rates drive the main joints through the gears.
 #pragma once
 
 #include "engine/format/model.hpp"
@@ -17,19 +20,19 @@ namespace rs {
 struct LoopSolveResult {
   bool converged = false;  ///< every loop closed to tolerance
   int iterations = 0;      ///< Newton steps taken
-  double residual = 0.0;   ///< largest |log(X_a⁻¹ X_b)| over the loops (m and rad mixed)
+  double residual = 0.0;   ///< largest |log(X_a⁻¹ X_b)| over joint loops and |k·q − offset| / max(1, Σ|k_n q_n|) over gear loops
 };
 
-/// Loop-closure errors as spatial twists (data.constraint_error) and the largest body-error
-/// norm, for coordinates q. Runs forward kinematics.
+/// Loop-closure errors (data.constraint_error: spatial twists, then offset − k·q per gear loop)
+/// and the largest error norm, for coordinates q. Runs forward kinematics.
 double loopResidual(const Model& model, Data& data, const VecX& q);
 
 /// The nc × nq spatial constraint Jacobian Φ_q (data.constraint_jacobian) at the poses in
 /// data.link_pose (call forwardKinematics or loopResidual first) and coordinates q.
 void loopJacobian(const Model& model, Data& data, const VecX& q);
 
-/// Solves the dependent coordinates of q so that every loop closes, starting from q (warm
-/// start); the independent coordinates are not changed.
+/// Solves the dependent coordinates of q so that every joint loop and gear loop closes,
+/// starting from q (warm start); the independent coordinates are not changed.
 LoopSolveResult solveLoops(const Model& model, Data& data, VecX& q, double tol = 1e-12, int max_iterations = 50);
 
 /// Γ (data.gamma, nv × nu) at a closed configuration q: q̇_v = Γ q̇_u.
@@ -41,6 +44,13 @@ void completeVelocity(const Model& model, const Data& data, VecX& qd);
 /// γ (data.gamma_bias, nv) at (q, q̇) with q̇ satisfying the loops: q̈_v = Γ q̈_u + γ.
 /// Needs loopVelocityMap at q first (it reuses Φ_v⁺ from data.dependent_pinv).
 void loopAccelerationBias(const Model& model, Data& data, const VecX& q, const VecX& qd);
+
+/// The coupling of the main joints to the independent (actuated) coordinates at a closed q:
+/// q̇_main = C q̇_u, one row per main coordinate (in coordinate order, written to `rows` when
+/// given), one column per model.independent; rows of independent main joints are unit rows.
+/// At the low level this is the map from motor rates to joint rates through the gear trains.
+/// Runs loopVelocityMap (data.gamma).
+MatX mainCoupling(const Model& model, Data& data, const VecX& q, std::vector<int>* rows = nullptr);
 
 /// Numerical rank of a matrix by SVD: singular values above rel_tol · max(1, σ_max).
 int numericalRank(const MatX& A, double rel_tol = 1e-9);

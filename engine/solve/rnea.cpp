@@ -21,7 +21,7 @@ void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const V
       data.body_accel[k] = AdInv(data.link_rel[k], data.body_accel[p]);
       continue;
     }
-    data.link_rel[k] = model.link_M[k] * expUnitScrew(S, q[i]);
+    data.link_rel[k] = model.link_motion[k].at(q[i]);
     // V_k = Ad_{T⁻¹} V_p + S q̇;  V̇_k = Ad_{T⁻¹} V̇_p + ad_{V_k} S q̇ + S q̈
     data.body_twist[k] = AdInv(data.link_rel[k], data.body_twist[p]) + S * qd[i];
     data.body_accel[k] = AdInv(data.link_rel[k], data.body_accel[p]) + ad(data.body_twist[k], S) * qd[i] + S * qdd[i];

@@ -1,0 +1,177 @@
+// From the engine's results to the renderer's scene (see render_scene.hpp).
+#include "app/render_scene.hpp"
+
+#include "app/scene_loading.hpp"
+#include "render/procedural.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rs::app {
+
+namespace {
+
+using render::Color;
+using render::Mat4f;
+using render::Vec3f;
+
+Vec3f toVec3f(const Vec3& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())}; }
+
+Color scaled(Color c, float k) { return {c.r * k, c.g * k, c.b * k, c.a}; }
+
+/// Module colours: muted, distinct, and far from the highlight red.
+Color moduleColor(int module) {
+  static constexpr Color kColors[] = {{0.50f, 0.64f, 0.82f, 1}, {0.84f, 0.72f, 0.48f, 1}, {0.50f, 0.70f, 0.52f, 1},
+                                      {0.64f, 0.56f, 0.78f, 1}, {0.38f, 0.68f, 0.70f, 1}, {0.78f, 0.56f, 0.62f, 1}};
+  constexpr int n = sizeof kColors / sizeof kColors[0];
+  return kColors[module % n];
+}
+
+}  // namespace
+
+render::Mat4f toMat4f(const SE3& pose) {
+  float r[9];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r[i * 3 + j] = static_cast<float>(pose.R(i, j));
+  return Mat4f::rigid(r, toVec3f(pose.p));
+}
+
+render::Color levelColor(Level level) {
+  switch (level) {
+    case Level::Kinematic: return {0.62f, 0.63f, 0.66f, 1};
+    case Level::High: return {0.40f, 0.58f, 0.80f, 1};
+    case Level::Intermediate: return {0.42f, 0.70f, 0.46f, 1};
+    case Level::Low: return {0.90f, 0.60f, 0.28f, 1};
+  }
+  return {0.7f, 0.7f, 0.7f, 1};
+}
+
+RenderSceneBuilder::RenderSceneBuilder(const FlatGraph& graph, const Model& model, const RenderSceneOptions& options,
+                                       render::MeshCache& meshes, std::vector<Diagnostic>& warnings)
+    : model_(model), options_(options) {
+  // Flat link → compiled link (−1: not a body at the levels in force).
+  std::vector<int> compiled(graph.links.size(), -1);
+  for (int k = 0; k < model.nlinks; ++k) compiled[model.link_flat[k]] = k;
+
+  for (const std::string& name : options.highlight)
+    if (std::find(model.link_name.begin(), model.link_name.end(), name) == model.link_name.end()) {
+      const std::string hint = didYouMean(name, model.link_name);
+      throw UsageError("no link '" + name + "' to highlight in the model" +
+                       (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+    }
+
+  // r from the longest origin-to-port distance of the bodies present.
+  double longest = 0;
+  for (int k = 0; k < model.nlinks; ++k)
+    for (const Port& p : graph.links[model.link_flat[k]].ports) longest = std::max(longest, p.pose.p.norm());
+  radius_ = 0.05 * std::max(longest, 0.02);
+  const auto r = static_cast<float>(radius_);
+
+  // Per link: its module's colour, adjacent links a shade apart, transmission darker.
+  auto colorOf = [&](int k) {
+    const FlatLink& l = graph.links[model.link_flat[k]];
+    Color c = options.color_by == ColorBy::Level ? levelColor(graph.modules[l.module].level)
+                                                 : scaled(moduleColor(l.module), k % 2 == 0 ? 1.0f : 0.88f);
+    if (l.role == Role::Transmission && options.color_by == ColorBy::Module) c = scaled(c, 0.72f);
+    return c;
+  };
+
+  std::vector<render::Mesh> hubs(model.nlinks);
+  for (const FlatJoint& j : graph.joints) {
+    const int child = compiled[j.child_link];
+    if (child < 0 || compiled[j.parent_link] < 0 || j.type == JointType::Fixed) continue;
+    // The axis passes through the child port and keeps its direction there: exp([S] q)
+    // leaves its own axis unchanged, so in the child frame it is R_child_port · axis.
+    const Vec3f origin = toVec3f(j.child_port.p);
+    const Vec3f dir = toVec3f(j.child_port.R * j.axis);
+    if (j.type == JointType::Prismatic) {
+      render::appendMesh(hubs[child], render::boxMesh({2.2f * r, 2.2f * r, 4.0f * r}), Mat4f::alignZ(origin, dir));
+    } else {
+      render::appendMesh(hubs[child], render::cylinderMesh(1.35f * r, 3.0f * r, 32),
+                         Mat4f::alignZ(origin - render::normalize(dir) * (1.5f * r), dir));
+    }
+  }
+
+  for (int k = 0; k < model.nlinks; ++k) {
+    const FlatLink& l = graph.links[model.link_flat[k]];
+    const bool lit = std::find(options.highlight.begin(), options.highlight.end(), l.name) != options.highlight.end();
+    const Color color = colorOf(k);
+    bool done = false;
+    if (l.mesh) {
+      const std::string& path = l.mesh->resolved.empty() ? l.mesh->file : l.mesh->resolved;
+      try {
+        Part part{k, meshes.get(path), {}, color, lit};
+        // link ← mesh: the mesh's offset pose, then its per-axis scale.
+        part.offset = toMat4f(l.mesh->offset) * Mat4f::scaling(toVec3f(l.mesh->scale));
+        parts_.push_back(part);
+        done = true;
+      } catch (const render::MeshLoadError& e) {
+        Diagnostic d{l.mark, l.name, std::string("cannot load the link's mesh: ") + e.what()};
+        if (!options.stand_in) throw SceneError({d});
+        d.message += "; drawing the procedural shape instead (--stand-in)";
+        warnings.push_back(d);
+      }
+    }
+    if (!done) {
+      render::Mesh shape;
+      for (const Port& p : l.ports) {
+        const double len = p.pose.p.norm();
+        if (len < 0.05 * radius_) continue;
+        render::appendMesh(shape, render::capsuleMesh(r, static_cast<float>(len), 24, 6),
+                           Mat4f::alignZ({0, 0, 0}, toVec3f(p.pose.p)));
+      }
+      if (shape.indices.empty()) {
+        if (k == 0)  // a ground with nothing to span: a base plate under its origin
+          render::appendMesh(shape, render::cylinderMesh(3.0f * r, 0.6f * r, 48),
+                             Mat4f::translation({0, 0, -0.6f * r}));
+        else
+          shape = render::sphereMesh(1.3f * r, 24, 12);
+      }
+      parts_.push_back({k, std::make_shared<const render::Mesh>(std::move(shape)), {}, color, lit});
+    }
+    if (!hubs[k].indices.empty())
+      parts_.push_back({k, std::make_shared<const render::Mesh>(std::move(hubs[k])), {}, scaled(color, 0.78f), lit});
+  }
+}
+
+render::Scene RenderSceneBuilder::build(const Data& data) const {
+  render::Scene scene;
+  scene.grid = options_.grid;
+  for (const Part& p : parts_) {
+    render::Body b;
+    b.name = model_.link_name[p.link];
+    b.mesh = p.mesh;
+    b.transform = toMat4f(data.link_pose[p.link]) * p.offset;
+    b.color = p.color;
+    b.highlight = p.highlight;
+    scene.bodies.push_back(std::move(b));
+  }
+  const auto r = static_cast<float>(radius_);
+  for (int f = 0; f < static_cast<int>(model_.frame_name.size()); ++f) {
+    // A frame whose pose in its link is the identity is the link frame; the others are ports.
+    const bool is_link = model_.frame_name[f] == model_.link_name[model_.frame_link[f]];
+    if ((is_link && options_.show_frames) || (!is_link && options_.show_ports))
+      scene.triads.push_back(
+          {toMat4f(data.link_pose[model_.frame_link[f]] * model_.frame_pose[f]), is_link ? 4.0f * r : 2.6f * r});
+  }
+  if (options_.show_labels)
+    for (int k = 0; k < model_.nlinks; ++k) {
+      // Links whose origins coincide (a wrist's frames) share one label: "L4, L5, L6".
+      const Vec3& p = data.link_pose[k].p;
+      auto same = std::find_if(scene.labels.begin(), scene.labels.end(), [&](const render::Label& l) {
+        return render::length(l.position - toVec3f(p)) <= 1e-6f * static_cast<float>(1 + p.norm());
+      });
+      if (same != scene.labels.end())
+        same->text += ", " + model_.link_name[k];
+      else
+        scene.labels.push_back({toVec3f(p), model_.link_name[k], {0.1f, 0.1f, 0.12f, 1}});
+    }
+  return scene;
+}
+
+render::Scene buildRenderScene(const FlatGraph& graph, const Model& model, const Data& data, render::MeshCache& meshes,
+                               const RenderSceneOptions& options, std::vector<Diagnostic>& warnings) {
+  return RenderSceneBuilder(graph, model, options, meshes, warnings).build(data);
+}
+
+}  // namespace rs::app

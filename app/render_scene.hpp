@@ -1,0 +1,84 @@
+// From the engine's results to the renderer's API-free scene: a body per link of the compiled
+// model at its pose (its mesh, or a procedural stand-in sized from its ports), joint hubs,
+// frames and ports as triads, labels, colours by module or by level, highlighted links.
+//
+// Procedural shapes, in the link frame, with r = 5 % of the longest link-origin-to-port
+// distance in the model: a capsule of radius r from the link origin to each of its ports
+// (so a chain looks like an arm), a sphere of radius 1.3 r on links whose ports are all at
+// the origin, a hub (cylinder of radius 1.35 r, length 3 r) along each revolute axis at the
+// child port, a sleeve (box) along each prismatic axis, and a base plate on a ground with no
+// port away from its origin.
+#pragma once
+
+#include "engine/format/model.hpp"
+#include "engine/model/graph.hpp"
+#include "render/mesh_loader.hpp"
+#include "render/scene.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rs::app {
+
+/// What decides a link's colour.
+enum class ColorBy {
+  Module,  ///< one colour per module, adjacent links a shade apart, transmission links darker
+  Level,   ///< kinematic grey, high blue, intermediate green, low orange
+};
+
+/// What the scene shows besides the bodies.
+struct RenderSceneOptions {
+  ColorBy color_by = ColorBy::Module;    ///< colour rule
+  bool show_frames = false;              ///< each link frame as a triad
+  bool show_ports = false;               ///< each port as a (smaller) triad
+  bool show_labels = false;              ///< link names at the link origins (one label per place)
+  bool grid = true;                      ///< ground grid
+  bool stand_in = false;                 ///< a mesh that cannot be loaded: warn and use the procedural shape
+  std::vector<std::string> highlight;    ///< full link names drawn in the highlight red
+};
+
+/// The shapes of a compiled model, made once (meshes loaded, procedural shapes built), and
+/// posed for any number of frames. Keeps a reference to the model: the model must outlive it.
+class RenderSceneBuilder {
+ public:
+  /// Prepares every link's shape. Meshes come from `meshes` (each file read once). Throws
+  /// SceneError naming the link, its file, line and column, and the mesh file when a mesh
+  /// cannot be loaded (unless options.stand_in: then a warning is appended to `warnings` and
+  /// the procedural shape stands in), and UsageError for an unknown highlighted link.
+  RenderSceneBuilder(const FlatGraph& graph, const Model& model, const RenderSceneOptions& options,
+                     render::MeshCache& meshes, std::vector<Diagnostic>& warnings);
+
+  /// The scene at the link poses in `data` (forwardKinematics already run on it).
+  render::Scene build(const Data& data) const;
+
+  /// r: the radius of procedural links [m] (see the header comment).
+  double linkRadius() const { return radius_; }
+
+ private:
+  /// A shape fixed to a link.
+  struct Part {
+    int link = 0;                               ///< compiled link index
+    std::shared_ptr<const render::Mesh> mesh;   ///< shared by every frame
+    render::Mat4f offset;                       ///< link frame ← mesh coordinates
+    render::Color color;                        ///< before highlighting
+    bool highlight = false;                     ///< drawn red
+  };
+  const Model& model_;          ///< the compiled model posed by build()
+  RenderSceneOptions options_;  ///< frames, ports, labels, grid
+  double radius_ = 0.02;        ///< r [m]
+  std::vector<Part> parts_;     ///< every shape, in drawing order
+};
+
+/// One frame in one call: RenderSceneBuilder(...).build(data).
+render::Scene buildRenderScene(const FlatGraph& graph, const Model& model, const Data& data,
+                               render::MeshCache& meshes, const RenderSceneOptions& options,
+                               std::vector<Diagnostic>& warnings);
+
+/// An engine pose as the renderer's matrix.
+render::Mat4f toMat4f(const SE3& pose);
+
+/// Colour of a level under ColorBy::Level.
+render::Color levelColor(Level level);
+
+}  // namespace rs::app

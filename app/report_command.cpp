@@ -1,0 +1,617 @@
+// `rstation report`: pictures, torque plots per level, gear-coupling comparison, timing table.
+//
+// [SECTION] helpers: progress bar, files, runs
+// [SECTION] pictures
+// [SECTION] dynamics per level and focused
+// [SECTION] kinematic comparison through the gear coupling
+// [SECTION] the documents (Markdown and HTML)
+#include "app/report_command.hpp"
+
+#include "app/atomic_file.hpp"
+#include "app/render_scene.hpp"
+#include "app/scene_loading.hpp"
+#include "app/text_format.hpp"
+#include "engine/model/motion_io.hpp"
+#include "engine/model/scene_io.hpp"
+#include "engine/solve/dynamics.hpp"
+#include "engine/solve/kinematics.hpp"
+#include "engine/solve/loops.hpp"
+#include "render/camera.hpp"
+#include "render/context.hpp"
+#include "render/image.hpp"
+#include "render/plot.hpp"
+#include "render/renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <unistd.h>
+
+namespace rs::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// [SECTION] helpers: progress bar, files, runs ---------------------------------------------
+
+/// A progress bar on stderr: redrawn in place on a terminal, one line per step otherwise.
+class Progress {
+ public:
+  Progress(std::ostream& err, int steps, bool enabled) : err_(err), steps_(steps), enabled_(enabled), tty_(isatty(2)) {}
+  /// Advances one step, naming what comes next.
+  void step(const std::string& what) {
+    if (!enabled_) return;
+    ++done_;
+    const int width = 28;
+    const int filled = width * std::min(done_, steps_) / steps_;
+    const std::string bar = "[" + std::string(filled, '#') + std::string(width - filled, ' ') + "]";
+    const int percent = 100 * std::min(done_, steps_) / steps_;
+    if (tty_) {
+      err_ << "\r" << bar << " " << percent << "% " << what << "\033[K" << std::flush;
+    } else {
+      err_ << "report: " << percent << "% " << what << "\n";
+    }
+  }
+  /// Ends the bar's line.
+  void finish() {
+    if (enabled_ && tty_) err_ << "\n";
+  }
+
+ private:
+  std::ostream& err_;
+  int steps_, done_ = 0;
+  bool enabled_, tty_;
+};
+
+/// A named configuration of levels: every module at one level, or one module focused.
+struct LevelSet {
+  std::string name;        ///< "high", "intermediate", "low", "focused: wrist low"
+  std::string key;         ///< file-name friendly: "high", "focus_wrist"
+  LevelOverrides levels;   ///< module path → level
+};
+
+/// The result of one dynamics run, or why it could not run.
+struct LevelRun {
+  LevelSet set;
+  std::optional<DynamicsRun> run;
+  std::string error;
+  std::string csv;                 ///< file name of its samples
+  double us_per_sample = 0.0;      ///< timing over a 1,000-sample motion
+  double ms_per_motion = 0.0;
+  int nlinks = 0, nq = 0, nc = 0;  ///< size of the compiled model
+};
+
+std::string csvOf(const DynamicsRun& run) {
+  std::ostringstream s;
+  s.precision(12);
+  s << "t [s]";
+  for (const auto& j : run.main_joints) s << ",q_" << j << " [rad],tau_" << j << " [N m]";
+  for (const auto& a : run.actuators) s << ",tau_actuator_" << a << " [N m]";
+  s << "\n";
+  for (size_t k = 0; k < run.t.size(); ++k) {
+    s << run.t[k];
+    for (size_t j = 0; j < run.main_joints.size(); ++j) s << "," << run.q[k][j] << "," << run.tau[k][j];
+    for (int c = 0; c < run.tau_actuator[k].size(); ++c) s << "," << run.tau_actuator[k][c];
+    s << "\n";
+  }
+  return s.str();
+}
+
+std::string fileKey(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+
+std::string cpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown CPU";
+}
+
+/// Writes a PNG atomically (temporary file, then rename).
+void writePngAtomically(const render::Image& image, const fs::path& path) {
+  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp.png");
+  render::writePng(image, tmp.string());
+  fs::rename(tmp, path);
+}
+
+// [SECTION] pictures -------------------------------------------------------------------------
+
+/// A picture of the report: its file and caption.
+struct Picture {
+  std::string file, caption;
+};
+
+/// Renders the robot: whole, each top-level module highlighted, and the low-level detail of
+/// each module that has transmission elements. Throws render::ContextError without OSMesa.
+std::vector<Picture> renderPictures(const Scene& scene, const fs::path& dir, std::vector<Diagnostic>& warnings,
+                                    Progress& progress) {
+  std::vector<Picture> pictures;
+  render::OffscreenContext context;
+  render::Renderer renderer;
+  render::MeshCache meshes;
+  render::RenderOptions options;
+  options.width = 960;
+  options.height = 640;
+  auto shoot = [&](const FlatGraph& graph, const Model& model, const RenderSceneOptions& ro,
+                   const std::vector<int>& focus_links, const std::string& file, const std::string& caption) {
+    Data data(model);
+    VecX q = model.q_init;
+    forwardKinematics(model, data, q);
+    const render::Scene rs = buildRenderScene(graph, model, data, meshes, ro, warnings);
+    render::Camera camera;
+    if (focus_links.empty()) {
+      camera = render::fitCamera(render::CameraPreset::Iso, render::sceneBounds(rs),
+                                 float(options.width) / float(options.height));
+    } else {
+      // Frame the focused links: their origins and ports.
+      std::vector<render::Vec3f> points;
+      for (int k : focus_links) {
+        const SE3& T = data.link_pose[k];
+        points.push_back({float(T.p.x()), float(T.p.y()), float(T.p.z())});
+        for (int f = 0; f < static_cast<int>(model.frame_name.size()); ++f)
+          if (model.frame_link[f] == k) {
+            const Vec3 p = (T * model.frame_pose[f]).p;
+            points.push_back({float(p.x()), float(p.y()), float(p.z())});
+          }
+      }
+      camera = render::fitCamera(render::CameraPreset::Iso, points, float(options.width) / float(options.height), 0.25f);
+    }
+    writePngAtomically(renderer.render(rs, camera, options), dir / file);
+    pictures.push_back({file, caption});
+  };
+
+  const FlatGraph high = flatten(scene, app::uniformLevel(flatten(scene), Level::High));
+  const Model high_model = compile(high);
+  shoot(high, high_model, {}, {}, "robot_high.png", "The whole robot at the high level (main links), coloured by module.");
+  progress.step("pictures: modules");
+  for (size_t m = 1; m < high.modules.size(); ++m) {
+    if (high.modules[m].parent != 0) continue;
+    RenderSceneOptions ro;
+    for (int k = 0; k < high_model.nlinks; ++k) {
+      int mod = high_model.link_module[k];
+      while (mod > 0 && high.modules[mod].parent != 0) mod = high.modules[mod].parent;
+      if (mod == static_cast<int>(m)) ro.highlight.push_back(high_model.link_name[k]);
+    }
+    shoot(high, high_model, ro, {}, "module_" + fileKey(high.modules[m].path) + ".png",
+          "Module '" + high.modules[m].path + "' highlighted in red within the robot.");
+  }
+  progress.step("pictures: low-level detail");
+  const FlatGraph low = flatten(scene, app::uniformLevel(high, Level::Low));
+  const Model low_model = compile(low);
+  RenderSceneOptions by_level;
+  by_level.color_by = ColorBy::Level;
+  shoot(low, low_model, by_level, {}, "robot_low.png",
+        "The whole robot at the low level: every transmission element drawn (coloured by level).");
+  for (size_t m = 1; m < low.modules.size(); ++m) {
+    if (low.modules[m].parent != 0) continue;
+    std::vector<int> links;
+    bool has_transmission = false;
+    for (int k = 0; k < low_model.nlinks; ++k) {
+      int mod = low_model.link_module[k];
+      while (mod > 0 && low.modules[mod].parent != 0) mod = low.modules[mod].parent;
+      if (mod != static_cast<int>(m)) continue;
+      links.push_back(k);
+      has_transmission |= low_model.link_role[k] == Role::Transmission;
+    }
+    if (!has_transmission || links.empty()) continue;
+    RenderSceneOptions ro = by_level;
+    for (int k : links)
+      if (low_model.link_role[k] == Role::Transmission) ro.highlight.push_back(low_model.link_name[k]);
+    shoot(low, low_model, ro, links, "detail_" + fileKey(low.modules[m].path) + "_low.png",
+          "Low-level detail of module '" + low.modules[m].path +
+              "': its transmission elements (gears, shafts, rotors) highlighted in red.");
+  }
+  return pictures;
+}
+
+/// One torque plot per main joint, a curve per level set.
+std::vector<Picture> renderTorquePlots(const std::vector<LevelRun>& runs, const fs::path& dir) {
+  std::vector<Picture> plots;
+  const LevelRun* first = nullptr;
+  for (const LevelRun& r : runs)
+    if (r.run) {
+      first = &r;
+      break;
+    }
+  if (!first) return plots;
+  render::OffscreenContext context;
+  render::Renderer renderer;
+  render::PlotOptions po;
+  po.width = 900;
+  po.height = 420;
+  for (size_t j = 0; j < first->run->main_joints.size(); ++j) {
+    const std::string joint = first->run->main_joints[j];
+    render::Plot plot;
+    plot.title = "Torque of joint " + joint + " along the motion";
+    render::Panel panel;
+    panel.x = {"t", "s", {}, {}};
+    panel.y = {"torque", "N·m", {}, {}};
+    for (const LevelRun& r : runs) {
+      if (!r.run) continue;
+      const auto it = std::find(r.run->main_joints.begin(), r.run->main_joints.end(), joint);
+      if (it == r.run->main_joints.end()) continue;
+      const size_t col = it - r.run->main_joints.begin();
+      render::Series s;
+      s.name = r.set.name;
+      s.x = r.run->t;
+      for (const VecX& tau : r.run->tau) s.y.push_back(tau[col]);
+      panel.series.push_back(s);
+    }
+    plot.panels.push_back(panel);
+    const std::string file = "torque_" + fileKey(joint) + ".png";
+    writePngAtomically(renderer.renderPlot(plot, po), dir / file);
+    plots.push_back({file, "Joint " + joint + ": torque at each level (and focused), the paper's Figs. 16–20."});
+  }
+  return plots;
+}
+
+// [SECTION] dynamics per level and focused ---------------------------------------------------
+
+std::vector<LevelSet> levelSets(const FlatGraph& graph) {
+  std::vector<LevelSet> sets;
+  for (Level l : {Level::High, Level::Intermediate, Level::Low})
+    sets.push_back({toString(l), toString(l), uniformLevel(graph, l)});
+  for (size_t m = 1; m < graph.modules.size(); ++m) {
+    if (graph.modules[m].parent != 0) continue;
+    LevelSet s{"focused: " + graph.modules[m].path + " low, rest high", "focus_" + fileKey(graph.modules[m].path),
+               uniformLevel(graph, Level::High)};
+    for (size_t k = 0; k < graph.modules.size(); ++k) {
+      // The module and everything inside it at the low level.
+      int up = static_cast<int>(k);
+      while (up > 0 && up != static_cast<int>(m)) up = graph.modules[up].parent;
+      if (up == static_cast<int>(m)) s.levels[graph.modules[k].path] = Level::Low;
+    }
+    sets.push_back(s);
+  }
+  return sets;
+}
+
+LevelRun runLevelSet(const Scene& scene, const LevelSet& set, const Motion& motion, int samples, const fs::path& dir) {
+  LevelRun r;
+  r.set = set;
+  try {
+    const Model model = compile(flatten(scene, set.levels));
+    r.nlinks = model.nlinks;
+    r.nq = model.nq;
+    r.nc = model.nc;
+    r.run = inverseDynamicsAlong(model, motion, samples);
+    r.csv = "dynamics_" + set.key + ".csv";
+    writeFileAtomically((dir / r.csv).string(), csvOf(*r.run));
+    // The paper's Tables I and II: a 1,000-sample motion, timed.
+    const DynamicsRun timing = inverseDynamicsAlong(model, motion, 1000);
+    r.us_per_sample = timing.seconds_per_sample * 1e6;
+    r.ms_per_motion = timing.seconds_per_sample * 1000 * 1e3;
+  } catch (const SceneError& e) {
+    r.error = e.diagnostics().front().str();
+  } catch (const std::exception& e) {
+    r.error = e.what();
+  }
+  return r;
+}
+
+// [SECTION] kinematic comparison through the gear coupling -----------------------------------
+
+/// Main joints commanded as if each motor drove one joint alone (motor = joint / its own
+/// ratio) against what the coupled train then makes of them: q_D = q_D0 + G Δm.
+struct CouplingComparison {
+  std::string text;                 ///< what was found
+  std::optional<Picture> plot;      ///< commanded against realised angles
+  std::string csv;                  ///< the data
+};
+
+CouplingComparison compareCoupling(const Scene& scene, const FlatGraph& graph, const Motion& motion, const fs::path& dir) {
+  CouplingComparison out;
+  Model low;
+  try {
+    low = compile(flatten(scene, uniformLevel(graph, Level::Low)));
+  } catch (const std::exception& e) {
+    out.text = std::string("The low level does not compile: ") + e.what();
+    return out;
+  }
+  std::vector<int> D, motors;
+  for (int i = 0; i < low.nq; ++i) {
+    if (low.q_role[i] == Role::Main && low.q_actuation[i] == Actuation::Transmission) D.push_back(i);
+  }
+  for (size_t c = 0; c < low.independent.size(); ++c)
+    if (low.q_actuation[low.independent[c]] == Actuation::Motor) motors.push_back(static_cast<int>(c));
+  if (D.empty() || motors.empty()) {
+    out.text = "No main joint is driven through a transmission at the low level: levels agree kinematically.";
+    return out;
+  }
+  Data data(low);
+  loopVelocityMap(low, data, low.q_init);
+  // G: rates of the transmitted main joints per motor rate (rows of Γ).
+  MatX G(D.size(), motors.size());
+  for (size_t r = 0; r < D.size(); ++r) {
+    const auto it = std::find(low.dependent.begin(), low.dependent.end(), D[r]);
+    for (size_t c = 0; c < motors.size(); ++c)
+      G(r, c) = it == low.dependent.end() ? 0.0 : data.gamma(it - low.dependent.begin(), motors[c]);
+  }
+  std::ostringstream text;
+  text << "Coupling matrix G (rates of the main joints per motor rate, at the low level):\n\n";
+  text << "| joint |";
+  for (int c : motors) text << " " << low.q_name[low.independent[c]] << " |";
+  text << "\n|---|";
+  for (size_t c = 0; c < motors.size(); ++c) text << "---|";
+  text << "\n";
+  for (size_t r = 0; r < D.size(); ++r) {
+    text << "| " << low.q_name[D[r]] << " |";
+    for (size_t c = 0; c < motors.size(); ++c) text << " " << number(G(r, c), 5) << " |";
+    text << "\n";
+  }
+  // Pair each main joint with the motor that moves it most.
+  std::vector<int> pair(D.size(), -1);
+  for (size_t r = 0; r < D.size(); ++r) {
+    int best = -1;
+    for (size_t c = 0; c < motors.size(); ++c)
+      if (best < 0 || std::abs(G(r, c)) > std::abs(G(r, best))) best = static_cast<int>(c);
+    pair[r] = best;
+  }
+  bool coupled = false;
+  for (size_t r = 0; r < D.size(); ++r)
+    for (size_t c = 0; c < motors.size(); ++c)
+      if (static_cast<int>(c) != pair[r] && std::abs(G(r, c)) > 1e-9 * std::abs(G(r, pair[r]))) coupled = true;
+  if (!coupled) {
+    text << "\nEach motor drives one joint: the levels agree kinematically.\n";
+    out.text = text.str();
+    return out;
+  }
+  // Commanded main-joint angles from the motion (by name); naive motor commands; realised angles.
+  std::vector<int> col(D.size(), -1);
+  for (size_t r = 0; r < D.size(); ++r)
+    for (size_t j = 0; j < motion.joints().size(); ++j)
+      if (motion.joints()[j] == low.q_name[D[r]]) col[r] = static_cast<int>(j);
+  std::ostringstream csv;
+  csv << "t [s]";
+  for (int d : D) csv << ",commanded_" << low.q_name[d] << " [rad],realised_" << low.q_name[d] << " [rad]";
+  csv << "\n";
+  render::Plot plot;
+  plot.title = "Main joints driven through the gear coupling, motors commanded as if uncoupled";
+  render::Panel panel;
+  panel.x = {"t", "s", {}, {}};
+  panel.y = {"joint angle", "rad", {}, {}};
+  std::vector<render::Series> commanded(D.size()), realised(D.size());
+  const int n = 201;
+  VecX qm, qdm, qddm;
+  for (int k = 0; k < n; ++k) {
+    const double t = motion.start_time() + motion.duration() * k / (n - 1);
+    motion.sample(t, qm, qdm, qddm);
+    VecX dq_cmd(D.size()), dmotor = VecX::Zero(motors.size());
+    for (size_t r = 0; r < D.size(); ++r) {
+      dq_cmd[r] = col[r] >= 0 ? qm[col[r]] - low.q_init[D[r]] : 0.0;
+      dmotor[pair[r]] = dq_cmd[r] / G(r, pair[r]);
+    }
+    const VecX dq_real = G * dmotor;
+    csv << t;
+    for (size_t r = 0; r < D.size(); ++r) {
+      const double c = low.q_init[D[r]] + dq_cmd[r], re = low.q_init[D[r]] + dq_real[r];
+      csv << "," << c << "," << re;
+      commanded[r].x.push_back(t);
+      commanded[r].y.push_back(c);
+      realised[r].x.push_back(t);
+      realised[r].y.push_back(re);
+    }
+    csv << "\n";
+  }
+  for (size_t r = 0; r < D.size(); ++r) {
+    commanded[r].name = low.q_name[D[r]] + " commanded";
+    realised[r].name = low.q_name[D[r]] + " realised";
+    panel.series.push_back(commanded[r]);
+    panel.series.push_back(realised[r]);
+  }
+  plot.panels.push_back(panel);
+  out.csv = "coupling.csv";
+  writeFileAtomically((dir / out.csv).string(), csv.str());
+  try {
+    render::OffscreenContext context;
+    render::Renderer renderer;
+    render::PlotOptions po;
+    po.width = 900;
+    po.height = 460;
+    writePngAtomically(renderer.renderPlot(plot, po), dir / "coupling.png");
+    out.plot = Picture{"coupling.png",
+                       "Commanded against realised main-joint angles when each motor is commanded as if it drove its "
+                       "joint alone: the gear coupling (the paper's gear interference) moves the others too."};
+  } catch (const render::ContextError& e) {
+    text << "\nPlot not drawn: " << e.what() << "\n";
+  }
+  text << "\nThe coupling is not diagonal: driving one wrist motor moves more than one joint.\n";
+  out.text = text.str();
+  return out;
+}
+
+// [SECTION] the documents ----------------------------------------------------------------------
+
+/// Minimal Markdown → HTML for what the report writes: headings, paragraphs, tables, images.
+std::string toHtml(const std::string& md, const std::string& title) {
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" << title
+    << "</title>\n<style>body{font-family:sans-serif;max-width:980px;margin:2em auto;line-height:1.4}"
+       "table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:3px 8px}img{max-width:100%}"
+       "figcaption{color:#444;font-size:90%;margin-bottom:1.5em}</style></head><body>\n";
+  std::istringstream in(md);
+  std::string line;
+  bool in_table = false, header_row = false;
+  auto inline_md = [](std::string s) {
+    // `code` → <code>code</code>
+    std::string out;
+    bool code = false;
+    for (char c : s) {
+      if (c == '`') {
+        out += code ? "</code>" : "<code>";
+        code = !code;
+      } else if (c == '<') {
+        out += "&lt;";
+      } else if (c == '&') {
+        out += "&amp;";
+      } else {
+        out += c;
+      }
+    }
+    return out;
+  };
+  while (std::getline(in, line)) {
+    if (line.rfind("|", 0) == 0) {
+      if (line.find("---") != std::string::npos) continue;
+      if (!in_table) {
+        h << "<table>\n";
+        in_table = true;
+        header_row = true;
+      }
+      h << "<tr>";
+      std::string cell;
+      std::istringstream cells(line.substr(1));
+      while (std::getline(cells, cell, '|')) h << (header_row ? "<th>" : "<td>") << inline_md(cell) << (header_row ? "</th>" : "</td>");
+      h << "</tr>\n";
+      header_row = false;
+      continue;
+    }
+    if (in_table) {
+      h << "</table>\n";
+      in_table = false;
+    }
+    if (line.rfind("### ", 0) == 0) h << "<h3>" << inline_md(line.substr(4)) << "</h3>\n";
+    else if (line.rfind("## ", 0) == 0) h << "<h2>" << inline_md(line.substr(3)) << "</h2>\n";
+    else if (line.rfind("# ", 0) == 0) h << "<h1>" << inline_md(line.substr(2)) << "</h1>\n";
+    else if (line.rfind("![", 0) == 0) {
+      const auto close = line.find("](");
+      const std::string alt = line.substr(2, close - 2);
+      const std::string src = line.substr(close + 2, line.size() - close - 3);
+      h << "<figure><img src=\"" << src << "\" alt=\"" << inline_md(alt) << "\"><figcaption>" << inline_md(alt)
+        << "</figcaption></figure>\n";
+    } else if (line.rfind("- [", 0) == 0) {
+      const auto close = line.find("](");
+      h << "<li><a href=\"" << line.substr(close + 2, line.size() - close - 3) << "\">" << line.substr(3, close - 3)
+        << "</a></li>\n";
+    } else if (!line.empty()) {
+      h << "<p>" << inline_md(line) << "</p>\n";
+    }
+  }
+  if (in_table) h << "</table>\n";
+  h << "</body></html>\n";
+  return h.str();
+}
+
+}  // namespace
+
+int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
+  try {
+    const int sources = !o.motion.empty() + !o.profile.empty() + !o.traj.empty();
+    if (sources > 1) throw UsageError("report takes at most one of --motion, --profile, --traj");
+    if (!o.motion.empty())
+      throw UsageError("--motion " + o.motion + ": scene files do not name motions yet; use --profile or --traj");
+    if (sources == 0) throw UsageError("report needs a motion: --profile FILE.yaml or --traj FILE.csv");
+    if (o.samples < 2) throw UsageError("--samples must be at least 2");
+    const Scene scene = loadScene(o.scene);
+    const FlatGraph graph = flatten(scene);
+    const Motion motion = o.traj.empty() ? loadMotionProfile(o.profile) : loadMotionCsv(o.traj);
+    const fs::path dir(o.output);
+    fs::create_directories(dir);
+
+    const std::vector<LevelSet> sets = levelSets(graph);
+    Progress progress(err, static_cast<int>(sets.size()) + 6, o.progress);
+    progress.step("pictures: the robot");
+    std::vector<Diagnostic> warnings = graph.warnings;
+    std::vector<Picture> pictures;
+    std::string pictures_error;
+    try {
+      pictures = renderPictures(scene, dir, warnings, progress);
+    } catch (const render::ContextError& e) {
+      pictures_error = std::string("No pictures: ") + e.what();
+    }
+    std::vector<LevelRun> runs;
+    for (const LevelSet& set : sets) {
+      progress.step("dynamics: " + set.name);
+      runs.push_back(runLevelSet(scene, set, motion, o.samples, dir));
+    }
+    progress.step("torque plots");
+    std::vector<Picture> plots;
+    try {
+      plots = renderTorquePlots(runs, dir);
+    } catch (const render::ContextError& e) {
+      pictures_error = std::string("No plots: ") + e.what();
+    }
+    progress.step("gear coupling");
+    const CouplingComparison coupling = compareCoupling(scene, graph, motion, dir);
+
+    // ---- the document
+    std::ostringstream md;
+    md << "# Analysis report: " << scene.top.name << "\n\n";
+    md << "Scene `" << o.scene << "`, motion `" << (o.profile.empty() ? o.traj : o.profile) << "` ("
+       << number(motion.duration(), 4) << " s, " << o.samples << " samples). Computed by `rstation report` on "
+       << cpuModel() << ".\n\n";
+    md << "## The robot\n\n";
+    if (!pictures_error.empty()) md << pictures_error << "\n\n";
+    for (const Picture& p : pictures) md << "![" << p.caption << "](" << p.file << ")\n\n";
+    md << "## Structure per level\n\n| levels | bodies | coordinates | constraint rows |\n|---|---|---|---|\n";
+    for (const LevelRun& r : runs)
+      if (r.error.empty()) md << "| " << r.set.name << " | " << r.nlinks - 1 << " | " << r.nq << " | " << r.nc << " |\n";
+    md << "\n## Joint torques along the motion\n\n";
+    md << "Inverse dynamics (recursive Newton–Euler in Lie-group form, closed chains by d'Alembert "
+          "projection) on the main joints at each level; at the low level the main-joint torque is the one "
+          "of equal power to the motor torques through the transmission.\n\n";
+    for (const LevelRun& r : runs)
+      if (!r.error.empty()) md << "Not computed for " << r.set.name << ": " << r.error << "\n\n";
+    md << "| levels | joint | peak torque [N·m] | RMS torque [N·m] |\n|---|---|---|---|\n";
+    for (const LevelRun& r : runs) {
+      if (!r.run) continue;
+      for (size_t j = 0; j < r.run->main_joints.size(); ++j) {
+        double peak = 0, rms = 0;
+        for (const VecX& tau : r.run->tau) {
+          peak = std::max(peak, std::abs(tau[j]));
+          rms += tau[j] * tau[j];
+        }
+        rms = std::sqrt(rms / r.run->tau.size());
+        md << "| " << r.set.name << " | " << r.run->main_joints[j] << " | " << number(peak, 5) << " | "
+           << number(rms, 5) << " |\n";
+      }
+    }
+    md << "\n";
+    for (const Picture& p : plots) md << "![" << p.caption << "](" << p.file << ")\n\n";
+    md << "## Kinematics through the gear coupling\n\n" << coupling.text << "\n";
+    if (coupling.plot) md << "![" << coupling.plot->caption << "](" << coupling.plot->file << ")\n\n";
+    md << "## Computation time per level\n\n";
+    md << "Inverse dynamics of a 1,000-sample motion, single thread, measured now (the paper's Tables I and II).\n\n";
+    md << "| levels | µs per sample | ms per 1,000-sample motion |\n|---|---|---|\n";
+    for (const LevelRun& r : runs)
+      if (r.run) md << "| " << r.set.name << " | " << number(r.us_per_sample, 3) << " | " << number(r.ms_per_motion, 3) << " |\n";
+    md << "\n## Data\n\n";
+    for (const LevelRun& r : runs)
+      if (!r.csv.empty()) md << "- [" << r.csv << "](" << r.csv << ")\n";
+    if (!coupling.csv.empty()) md << "- [" << coupling.csv << "](" << coupling.csv << ")\n";
+    md << "\n## Not yet in this report\n\n";
+    md << "Interference checking and workspace analysis (issue 6) are not built yet.\n";
+    if (!warnings.empty()) {
+      md << "\n## Warnings\n\n";
+      for (const Diagnostic& d : warnings) md << "`" << d.str() << "`\n\n";
+    }
+    writeFileAtomically((dir / "index.md").string(), md.str());
+    writeFileAtomically((dir / "index.html").string(), toHtml(md.str(), "RStation report: " + scene.top.name));
+    progress.step("done");
+    progress.finish();
+    out << "wrote " << (dir / "index.html").string() << " and index.md with " << pictures.size() + plots.size()
+        << " pictures and " << runs.size() << " dynamics runs\n";
+    return kDone;
+  } catch (const SceneError& e) {
+    for (const Diagnostic& d : e.diagnostics()) err << "rstation: error: " << d.str() << "\n";
+    return kBadInput;
+  } catch (const UsageError& e) {
+    err << "rstation: error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    err << "rstation: error: " << e.what() << "\n";
+    return kAnalysisFailed;
+  }
+}
+
+}  // namespace rs::app

@@ -1,0 +1,243 @@
+// Procedural meshes (see procedural.hpp).
+//
+// Round shapes are lathes: a profile polyline (r, z) with normals (n_r, n_z), revolved
+// counter-clockwise about +z. A profile that runs "up and around" (bottom cap centre → rim,
+// side bottom → top, top cap rim → centre) gives outward normals and counter-clockwise
+// triangles.
+#include "render/procedural.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rs::render {
+
+namespace {
+
+constexpr float kPi = std::numbers::pi_v<float>;
+
+/// A profile point of a lathe: radius and height, with the normal in the (r, z) plane.
+struct ProfilePoint {
+  float r, z, nr, nz;
+};
+
+/// Revolves a profile polyline about +z into `mesh`.
+void lathe(Mesh& mesh, const std::vector<ProfilePoint>& profile, int segments) {
+  const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+  const int ring = segments + 1;  // the seam is duplicated so every ring is a closed strip
+  for (const ProfilePoint& p : profile)
+    for (int j = 0; j <= segments; ++j) {
+      const float phi = 2 * kPi * static_cast<float>(j % segments) / static_cast<float>(segments);
+      const float c = std::cos(phi), s = std::sin(phi);
+      mesh.positions.push_back({p.r * c, p.r * s, p.z});
+      mesh.normals.push_back(normalize(Vec3f{p.nr * c, p.nr * s, p.nz}));
+    }
+  for (std::size_t i = 0; i + 1 < profile.size(); ++i)
+    for (int j = 0; j < segments; ++j) {
+      const std::uint32_t a = base + static_cast<std::uint32_t>(i * ring + j);
+      const std::uint32_t b = a + 1, c = a + ring + 1, d = a + ring;
+      // Skip the triangle that collapses onto a pole (radius 0 on both of its ring points).
+      if (profile[i].r > 0) mesh.indices.insert(mesh.indices.end(), {a, b, c});
+      if (profile[i + 1].r > 0) mesh.indices.insert(mesh.indices.end(), {a, c, d});
+    }
+}
+
+/// Adds a planar quad a, b, c, d (counter-clockwise seen from where `n` points).
+void quad(Mesh& mesh, Vec3f a, Vec3f b, Vec3f c, Vec3f d, Vec3f n) {
+  const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+  mesh.positions.insert(mesh.positions.end(), {a, b, c, d});
+  mesh.normals.insert(mesh.normals.end(), {n, n, n, n});
+  mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+}
+
+/// The involute function inv(α) = tan α − α: the polar angle of the involute point whose
+/// pressure angle is α.
+float involute(float alpha) { return std::tan(alpha) - alpha; }
+
+}  // namespace
+
+Mesh boxMesh(Vec3f size) {
+  const float x = size.x / 2, y = size.y / 2, z = size.z / 2;
+  Mesh m;
+  quad(m, {x, -y, -z}, {x, y, -z}, {x, y, z}, {x, -y, z}, {1, 0, 0});
+  quad(m, {-x, y, -z}, {-x, -y, -z}, {-x, -y, z}, {-x, y, z}, {-1, 0, 0});
+  quad(m, {x, y, -z}, {-x, y, -z}, {-x, y, z}, {x, y, z}, {0, 1, 0});
+  quad(m, {-x, -y, -z}, {x, -y, -z}, {x, -y, z}, {-x, -y, z}, {0, -1, 0});
+  quad(m, {-x, -y, z}, {x, -y, z}, {x, y, z}, {-x, y, z}, {0, 0, 1});
+  quad(m, {-x, y, -z}, {x, y, -z}, {x, -y, -z}, {-x, -y, -z}, {0, 0, -1});
+  return m;
+}
+
+Mesh cylinderMesh(float radius, float height, int segments) {
+  Mesh m;
+  lathe(m, {{0, 0, 0, -1}, {radius, 0, 0, -1}}, segments);
+  lathe(m, {{radius, 0, 1, 0}, {radius, height, 1, 0}}, segments);
+  lathe(m, {{radius, height, 0, 1}, {0, height, 0, 1}}, segments);
+  return m;
+}
+
+Mesh capsuleMesh(float radius, float height, int segments, int rings) {
+  // Bottom hemisphere (θ from the south pole to the equator), the side, the top hemisphere.
+  std::vector<ProfilePoint> profile;
+  for (int i = 0; i <= rings; ++i) {
+    const float t = kPi / 2 * static_cast<float>(i) / static_cast<float>(rings);
+    profile.push_back({radius * std::sin(t), -radius * std::cos(t), std::sin(t), -std::cos(t)});
+  }
+  for (int i = 0; i <= rings; ++i) {
+    const float t = kPi / 2 * static_cast<float>(i) / static_cast<float>(rings);
+    profile.push_back({radius * std::cos(t), height + radius * std::sin(t), std::cos(t), std::sin(t)});
+  }
+  Mesh m;
+  lathe(m, profile, segments);
+  return m;
+}
+
+Mesh sphereMesh(float radius, int segments, int rings) {
+  std::vector<ProfilePoint> profile;
+  for (int i = 0; i <= rings; ++i) {
+    const float t = kPi * static_cast<float>(i) / static_cast<float>(rings);
+    profile.push_back({radius * std::sin(t), -radius * std::cos(t), std::sin(t), -std::cos(t)});
+  }
+  Mesh m;
+  lathe(m, profile, segments);
+  return m;
+}
+
+Mesh arrowMesh(float shaft_radius, float head_radius, float head_length, int segments) {
+  const float shaft_end = 1 - head_length;
+  // The cone's side normal is perpendicular to its slant: (n_r, n_z) ∝ (head_length, head_radius).
+  const float k = 1 / std::sqrt(head_length * head_length + head_radius * head_radius);
+  Mesh m;
+  lathe(m, {{0, 0, 0, -1}, {shaft_radius, 0, 0, -1}}, segments);
+  lathe(m, {{shaft_radius, 0, 1, 0}, {shaft_radius, shaft_end, 1, 0}}, segments);
+  lathe(m, {{shaft_radius, shaft_end, 0, -1}, {head_radius, shaft_end, 0, -1}}, segments);
+  lathe(m, {{head_radius, shaft_end, head_length * k, head_radius * k}, {0, 1, head_length * k, head_radius * k}},
+        segments);
+  return m;
+}
+
+Mesh gearMesh(int teeth, float module, float face_width) {
+  if (teeth < 6) throw std::invalid_argument("gearMesh: a gear needs at least 6 teeth, got " + std::to_string(teeth));
+  if (!(module > 0) || !(face_width > 0))
+    throw std::invalid_argument("gearMesh: module and face width must be positive");
+  const float z = static_cast<float>(teeth);
+  const float alpha = 20.0f * kPi / 180.0f;      // pressure angle
+  const float rp = module * z / 2;                // pitch radius
+  const float rb = rp * std::cos(alpha);          // base radius
+  const float ra = rp + module;                   // addendum (tip) radius
+  const float rf = rp - 1.25f * module;           // dedendum (root) radius
+  const float bore = rf / 2;
+  // Half the tooth's angular thickness at radius ρ, the tooth centred on angle 0: the
+  // circular thickness at the pitch circle is π m / 2, i.e. a half angle of π / (2z), and the
+  // flank is the involute, whose polar angle grows by inv(α_ρ) − inv(α) from the pitch
+  // circle to radius ρ (α_ρ = acos(rb / ρ)). Below the base circle the flank is radial.
+  auto half_thickness = [&](float rho) {
+    const float r = std::max(rho, rb);
+    return kPi / (2 * z) + involute(alpha) - involute(std::acos(std::min(1.0f, rb / r)));
+  };
+  // Radii sampled along a flank, from the root up; the tip is cut where the two flanks
+  // would meet (a pointed tooth on very small gears).
+  std::vector<float> radii;
+  const int flank_samples = 8;
+  if (rf < rb) radii.push_back(rf);
+  const float r0 = std::max(rf, rb);
+  for (int i = 0; i <= flank_samples; ++i) {
+    const float r = r0 + (ra - r0) * static_cast<float>(i) / static_cast<float>(flank_samples);
+    if (half_thickness(r) <= 0.002f) break;
+    radii.push_back(r);
+  }
+  const float r_tip = radii.back();
+
+  // The outline as polar points (angle increasing, counter-clockwise): for each tooth the
+  // root arc leading to it, its right flank outward, its tip arc, its left flank inward.
+  struct Polar {
+    float angle, radius;
+  };
+  std::vector<Polar> outline;
+  const float pitch_angle = 2 * kPi / z;
+  const int root_samples = 4, tip_samples = 3;
+  for (int k = 0; k < teeth; ++k) {
+    const float c = pitch_angle * static_cast<float>(k);
+    // Root arc from the previous tooth's left flank foot to this tooth's right flank foot.
+    const float from = c - pitch_angle + half_thickness(rf), to = c - half_thickness(rf);
+    for (int i = 1; i < root_samples; ++i)
+      outline.push_back({from + (to - from) * static_cast<float>(i) / static_cast<float>(root_samples), rf});
+    for (float r : radii) outline.push_back({c - half_thickness(r), r});
+    for (int i = 1; i < tip_samples; ++i) {
+      const float h = half_thickness(r_tip);
+      outline.push_back({c - h + 2 * h * static_cast<float>(i) / static_cast<float>(tip_samples), r_tip});
+    }
+    for (auto it = radii.rbegin(); it != radii.rend(); ++it) outline.push_back({c + half_thickness(*it), *it});
+  }
+
+  Mesh m;
+  const float h = face_width / 2;
+  const std::size_t n = outline.size();
+  auto xy = [](float angle, float radius, float zz) {
+    return Vec3f{radius * std::cos(angle), radius * std::sin(angle), zz};
+  };
+  // Faces: a strip between the outline and the bore circle sampled at the same angles; the
+  // outline is angularly monotonic and star-shaped about the axis, so the strip is simple.
+  for (float side : {1.0f, -1.0f}) {
+    const auto base = static_cast<std::uint32_t>(m.positions.size());
+    for (const Polar& p : outline) {
+      m.positions.push_back(xy(p.angle, p.radius, side * h));
+      m.positions.push_back(xy(p.angle, bore, side * h));
+      m.normals.push_back({0, 0, side});
+      m.normals.push_back({0, 0, side});
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t p0 = base + static_cast<std::uint32_t>(2 * i), b0 = p0 + 1;
+      const std::uint32_t p1 = base + static_cast<std::uint32_t>(2 * ((i + 1) % n)), b1 = p1 + 1;
+      // Below the base circle the flank is radial: two outline points at one angle span no
+      // area with the bore, so that quad is left out.
+      if (outline[i].angle == outline[(i + 1) % n].angle) continue;
+      if (side > 0)
+        m.indices.insert(m.indices.end(), {p0, p1, b1, p0, b1, b0});
+      else
+        m.indices.insert(m.indices.end(), {p0, b1, p1, p0, b0, b1});
+    }
+  }
+  // Outer wall: one flat quad per outline edge, normal to its right (outward for a
+  // counter-clockwise outline).
+  for (std::size_t i = 0; i < n; ++i) {
+    const Polar& a = outline[i];
+    const Polar& b = outline[(i + 1) % n];
+    const Vec3f pa = xy(a.angle, a.radius, 0), pb = xy(b.angle, b.radius, 0);
+    const Vec3f d = pb - pa;
+    if (length(d) <= 0) continue;
+    const Vec3f normal = normalize(Vec3f{d.y, -d.x, 0});
+    quad(m, {pa.x, pa.y, -h}, {pb.x, pb.y, -h}, {pb.x, pb.y, h}, {pa.x, pa.y, h}, normal);
+  }
+  // Bore wall, facing the axis.
+  const int bore_segments = std::max(24, teeth);
+  const auto base = static_cast<std::uint32_t>(m.positions.size());
+  for (int j = 0; j <= bore_segments; ++j) {
+    const float phi = 2 * kPi * static_cast<float>(j % bore_segments) / static_cast<float>(bore_segments);
+    const Vec3f in{-std::cos(phi), -std::sin(phi), 0};
+    m.positions.push_back(xy(phi, bore, -h));
+    m.positions.push_back(xy(phi, bore, h));
+    m.normals.push_back(in);
+    m.normals.push_back(in);
+  }
+  for (int j = 0; j < bore_segments; ++j) {
+    const std::uint32_t b0 = base + 2 * j, t0 = b0 + 1, b1 = b0 + 2, t1 = b0 + 3;
+    m.indices.insert(m.indices.end(), {b0, t1, b1, b0, t0, t1});
+  }
+  return m;
+}
+
+void appendMesh(Mesh& mesh, const Mesh& part, const Mat4f& transform) {
+  // Normals map by the inverse transpose of the linear part (it keeps them perpendicular to
+  // the surface under non-uniform scale).
+  const Mat4f normal_map = transpose(inverse(transform));
+  const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+  for (const Vec3f& p : part.positions) mesh.positions.push_back(transformPoint(transform, p));
+  for (const Vec3f& n : part.normals) mesh.normals.push_back(normalize(transformDirection(normal_map, n)));
+  for (std::uint32_t i : part.indices) mesh.indices.push_back(base + i);
+}
+
+}  // namespace rs::render
