@@ -49,8 +49,6 @@ int runDynamics(const DynamicsOptions& o, std::ostream& out, std::ostream& err) 
   try {
     const int sources = !o.motion.empty() + !o.traj.empty() + !o.profile.empty();
     if (sources != 1) throw UsageError("dynamics needs exactly one of --motion NAME, --traj FILE.csv, --profile FILE.yaml");
-    if (!o.motion.empty())
-      throw UsageError("--motion " + o.motion + ": scene files do not name motions yet; use --traj or --profile");
     if (o.samples < 2) throw UsageError("--samples must be at least 2");
     const Scene scene = loadScene(o.scene);
     LevelOverrides levels;
@@ -63,7 +61,9 @@ int runDynamics(const DynamicsOptions& o, std::ostream& out, std::ostream& err) 
     const FlatGraph graph = flatten(scene, levels);
     const Model model = compile(graph);
     for (const Diagnostic& d : graph.warnings) err << "rstation: warning: " << d.str() << "\n";
-    const Motion motion = o.traj.empty() ? loadMotionProfile(o.profile) : loadMotionCsv(o.traj);
+    const Motion motion = !o.motion.empty() ? loadSceneMotion(scene, o.motion)
+                          : o.traj.empty()  ? loadMotionProfile(o.profile)
+                                            : loadMotionCsv(o.traj);
     const DynamicsRun run = inverseDynamicsAlong(model, motion, o.samples);
     if (!o.csv.empty()) writeFileAtomically(o.csv, csvText(run, model));
 

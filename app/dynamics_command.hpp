@@ -10,7 +10,7 @@ namespace rs::app {
 
 /// Options of `rstation dynamics`.
 struct DynamicsOptions : SceneOptions {
-  std::string motion;   ///< a motion the scene names (not yet supported by scene files)
+  std::string motion;   ///< a motion the scene names (`motions:` in the scene file)
   std::string traj;     ///< CSV of time and joint positions
   std::string profile;  ///< YAML of point-to-point segments
   std::string level;    ///< every module at this level before --set

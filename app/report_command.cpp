@@ -508,13 +508,15 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
   try {
     const int sources = !o.motion.empty() + !o.profile.empty() + !o.traj.empty();
     if (sources > 1) throw UsageError("report takes at most one of --motion, --profile, --traj");
-    if (!o.motion.empty())
-      throw UsageError("--motion " + o.motion + ": scene files do not name motions yet; use --profile or --traj");
-    if (sources == 0) throw UsageError("report needs a motion: --profile FILE.yaml or --traj FILE.csv");
     if (o.samples < 2) throw UsageError("--samples must be at least 2");
     const Scene scene = loadScene(o.scene);
     const FlatGraph graph = flatten(scene);
-    const Motion motion = o.traj.empty() ? loadMotionProfile(o.profile) : loadMotionCsv(o.traj);
+    // The named motion, or the scene's first when none is given.
+    const Motion motion = !o.profile.empty() ? loadMotionProfile(o.profile)
+                          : !o.traj.empty()  ? loadMotionCsv(o.traj)
+                                             : loadSceneMotion(scene, o.motion);
+    std::string motion_name = !o.profile.empty() ? o.profile : !o.traj.empty() ? o.traj : o.motion;
+    if (motion_name.empty() && !scene.motions.empty()) motion_name = scene.motions.front().name;
     const fs::path dir(o.output);
     fs::create_directories(dir);
 
@@ -547,7 +549,7 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     // ---- the document
     std::ostringstream md;
     md << "# Analysis report: " << scene.top.name << "\n\n";
-    md << "Scene `" << o.scene << "`, motion `" << (o.profile.empty() ? o.traj : o.profile) << "` ("
+    md << "Scene `" << o.scene << "`, motion `" << motion_name << "` ("
        << number(motion.duration(), 4) << " s, " << o.samples << " samples). Computed by `rstation report` on "
        << cpuModel() << ".\n\n";
     md << "## The robot\n\n";

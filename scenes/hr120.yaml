@@ -34,3 +34,6 @@ modules:
 
 gateways:
   - {name: tool, port: wrist.flange}
+
+motions:
+  - {name: pick, file: motions/hr120_pick.yaml}

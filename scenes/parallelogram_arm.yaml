@@ -147,3 +147,6 @@ joints:
 gateways:
   - {name: base_mount, port: base}
   - {name: tool, port: upper_arm.tip}
+
+motions:
+  - {name: lift, file: motions/parallelogram_lift.yaml}

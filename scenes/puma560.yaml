@@ -106,3 +106,6 @@ joints:
 gateways:
   - {name: base_mount, port: base}
   - {name: flange, port: L6.tool}
+
+motions:
+  - {name: wave, file: motions/puma_wave.yaml}

@@ -351,6 +351,40 @@ Model compile(const FlatGraph& g) {
     m.nc = 6 * m.ncut + m.ngear;
   }
 
+  // Spring-dampers are transmission elements: they act when their module is at the low level.
+  for (const FlatSpring& fs : g.springs) {
+    if (g.modules[fs.module].level != Level::Low) continue;
+    SpringDamper sd;
+    sd.name = fs.name;
+    sd.torsional = fs.type == SpringType::Torsional;
+    sd.stiffness = fs.stiffness;
+    sd.damping = fs.damping;
+    sd.rest = fs.rest;
+    sd.preload = fs.preload;
+    sd.table_length = fs.table_length;
+    sd.table_force = fs.table_force;
+    if (sd.torsional) {
+      sd.q = -1;
+      for (int i = 0; i < m.nq; ++i)
+        if (m.q_joint[i] == fs.joint) sd.q = i;
+      if (sd.q < 0) {
+        errors.push_back(diag(fs.mark, fs.name, "the spring's joint is not present at the levels in force"));
+        continue;
+      }
+    } else {
+      sd.link_a = compiled_index[fs.link_a];
+      sd.link_b = compiled_index[fs.link_b];
+      if (sd.link_a < 0 || sd.link_b < 0) {
+        errors.push_back(diag(fs.mark, fs.name, "an end of the spring is on a link not present at the levels in force"));
+        continue;
+      }
+      sd.point_a = fs.point_a;
+      sd.point_b = fs.point_b;
+    }
+    m.springs.push_back(sd);
+  }
+  if (!errors.empty()) throw SceneError(errors);
+
   // ---- 6. independent coordinates, assembly, rank and degrees of freedom
   // A main joint driven through a transmission follows it when its module is at the low level,
   // or when a present transmission couples it (a gear loop, or a joint loop through a

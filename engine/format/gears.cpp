@@ -447,8 +447,10 @@ TransmissionExtraction extractTransmission(const FlatGraph& g, const Model& m) {
     bool absent = false;
     for (int f : {fa, fb})
       if (pg.compiled[f] < 0) {
-        errors.push_back(meshError(mesh, "it is present at the low level of module '" + g.modules[mesh.module].path +
-                                             "', but its gear '" + g.links[f].name +
+        const std::string& path = g.modules[mesh.module].path;
+        errors.push_back(meshError(mesh, "it is present at the low level of " +
+                                             (path.empty() ? std::string("the top module") : "module '" + path + "'") +
+                                             ", but its gear '" + g.links[f].name +
                                              "' is a transmission element of a module above the low level"));
         absent = true;
       }

@@ -255,6 +255,7 @@ class Flattener {
     checkGlobalNames();
     gearBodies();
     for (size_t s = 0; s < scopes_.size(); ++s) flattenMeshes(static_cast<int>(s));
+    for (size_t s = 0; s < scopes_.size(); ++s) flattenSprings(static_cast<int>(s));
     resolveGround();
     if (!errors_.empty()) throw SceneError(errors_);
     std::vector<Diagnostic> warnings = scene_.warnings;
@@ -825,6 +826,65 @@ class Flattener {
       fm.center_distance = mesh.center_distance;
       fm.mark = mesh.mark;
       graph_.meshes.push_back(fm);
+    }
+  }
+
+  // ---- springs: ends resolved like joint ports, torsional ones on a joint of the same module
+  void flattenSprings(int s) {
+    const Scope& sc = scopes_[s];
+    std::set<std::string> names;
+    for (const Spring& sp : sc.module->springs) {
+      const std::string full = sc.prefix + sp.name;
+      const std::string el = "spring " + full;
+      const std::string who = "spring '" + full + "'";
+      if (!validName(sp.name)) {
+        error(sp.mark, el, "spring name '" + sp.name + "' in module '" + sc.display + "' must be non-empty without '.' or '/'");
+        continue;
+      }
+      if (!names.insert(sp.name).second) {
+        error(sp.mark, el, "duplicate spring name '" + sp.name + "' in module '" + sc.display + "'");
+        continue;
+      }
+      FlatSpring fs;
+      fs.name = full;
+      fs.module = s;
+      fs.type = sp.type;
+      fs.stiffness = sp.stiffness;
+      fs.damping = sp.damping;
+      fs.rest = sp.rest;
+      fs.preload = sp.preload;
+      fs.table_length = sp.table_length;
+      fs.table_force = sp.table_force;
+      fs.mark = sp.mark;
+      if (sp.type == SpringType::Torsional) {
+        const std::string joint = sc.prefix + sp.joint;
+        for (size_t j = 0; j < graph_.joints.size(); ++j)
+          if (graph_.joints[j].name == joint) fs.joint = static_cast<int>(j);
+        if (fs.joint < 0) {
+          std::vector<std::string> local;
+          for (const Joint& j : sc.module->joints) local.push_back(j.name);
+          error(sp.mark, el, who + " names joint '" + sp.joint + "', which module '" + sc.display + "' does not have" +
+                                 hint(sp.joint, local));
+          continue;
+        }
+        if (graph_.joints[fs.joint].type == JointType::Fixed) {
+          error(sp.mark, el, who + " is on joint '" + joint + "', which is fixed");
+          continue;
+        }
+      } else {
+        const std::optional<Resolved> a = resolveRef(s, sp.a, who, "end a", sp.mark, el);
+        const std::optional<Resolved> b = resolveRef(s, sp.b, who, "end b", sp.mark, el);
+        if (!a || !b) continue;
+        if (a->link == b->link) {
+          error(sp.mark, el, who + " has both ends on link '" + graph_.links[a->link].name + "': it would do nothing");
+          continue;
+        }
+        fs.link_a = a->link;
+        fs.point_a = a->pose.p;
+        fs.link_b = b->link;
+        fs.point_b = b->pose.p;
+      }
+      graph_.springs.push_back(fs);
     }
   }
 

@@ -37,6 +37,10 @@ enum class Actuation { Direct, Transmission, Motor, Passive };
 /// bevel (intersecting axes), rack (pinion and rack), belt and chain (two pulleys or sprockets).
 enum class MeshType { Spur, Internal, Bevel, Rack, Belt, Chain };
 
+/// Kinds of spring-damper (scenes/FORMAT.md): linear between two ports, gas (a force–stroke
+/// table, as a gas-spring balancer) between two ports, torsional on a joint.
+enum class SpringType { Linear, Gas, Torsional };
+
 /// Name of a level as written in files ("kinematic", "high", "intermediate", "low").
 const char* toString(Level level);
 /// Name of a role as written in files ("main", "transmission").
@@ -138,6 +142,23 @@ struct Link {
   SourceMark mark;
 };
 
+/// A spring-damper: a transmission element of its module, acting at the low level
+/// (engine/format/force_elements.hpp states its law).
+struct Spring {
+  std::string name;                    ///< unique among the module's springs
+  SpringType type = SpringType::Linear;
+  std::string a, b;                    ///< linear and gas: the two end ports, references in scope
+  std::string joint;                   ///< torsional: the joint, a joint of this module
+  double stiffness = 0.0;              ///< k [N/m] or [N·m/rad]
+  double damping = 0.0;                ///< c [N·s/m] or [N·m·s/rad]
+  double rest = 0.0;                   ///< rest length L₀ [m] or rest angle q₀ [rad]
+  double preload = 0.0;                ///< T₀ [N] or τ₀ [N·m]
+  std::vector<double> table_length;    ///< gas: lengths [m], increasing
+  std::vector<double> table_force;     ///< gas: push force at each length [N]
+  std::string host;                    ///< optional: the main link it belongs to
+  SourceMark mark;
+};
+
 /// A gear mesh (or belt, chain) between two gear bodies: a transmission element of its module,
 /// present at the low level. It closes a gear loop through the carrier (engine/format/gears.hpp).
 struct Mesh {
@@ -193,6 +214,7 @@ struct Module {
   std::vector<Joint> joints;         ///< its own joints (may name its sub-modules' gateways)
   std::vector<Gateway> gateways;     ///< what the outside may connect to
   std::vector<Mesh> meshes;          ///< gear meshes, belts and chains between its gear bodies
+  std::vector<Spring> springs;       ///< spring-dampers
   std::vector<Module> modules;       ///< sub-modules, recursively
   std::string host;                  ///< include entry's `host`: default host of its transmission elements, in the parent's scope
   SourceMark host_mark;              ///< where `host` was written
@@ -206,6 +228,11 @@ struct Scene {
   SourceMark ground_mark;              ///< where the ground was named (the top module's mark when absent)
   std::string path;                    ///< file it was loaded from
   std::vector<Diagnostic> warnings;    ///< accepted but worth saying (opt-outs, massless links)
+  /// Motions the scene names: name, file as written, and the file resolved against the scene's directory.
+  struct NamedMotion {
+    std::string name, file, resolved;
+  };
+  std::vector<NamedMotion> motions;    ///< the first is the default motion
 };
 
 /// Levels asked for on the command line: module path ("base", "base/gearbox") to level.
@@ -238,6 +265,20 @@ struct FlatLink {
   Vec3 gear_axis = Vec3::UnitZ(); ///< gear bodies: resolved unit axis (rack: direction of travel), link frame
   Vec3 gear_center = Vec3::Zero();///< gear bodies: resolved pitch centre on the axis (rack: point of the pitch line), link frame
   std::optional<MotorSpec> motor; ///< motor rotor data
+  SourceMark mark;
+};
+
+/// A spring-damper after flattening: its ends or its joint resolved.
+struct FlatSpring {
+  std::string name;               ///< full name
+  int module = 0;                 ///< index into FlatGraph::modules
+  SpringType type = SpringType::Linear;
+  int link_a = -1, link_b = -1;   ///< linear and gas: flat links of the two ends
+  Vec3 point_a = Vec3::Zero();    ///< end A in link a's frame [m]
+  Vec3 point_b = Vec3::Zero();    ///< end B in link b's frame [m]
+  int joint = -1;                 ///< torsional: index into FlatGraph::joints
+  double stiffness = 0.0, damping = 0.0, rest = 0.0, preload = 0.0;
+  std::vector<double> table_length, table_force;
   SourceMark mark;
 };
 
@@ -278,6 +319,7 @@ struct FlatGraph {
   std::vector<FlatLink> links;
   std::vector<FlatJoint> joints;
   std::vector<FlatMesh> meshes;     ///< gear meshes, belts and chains
+  std::vector<FlatSpring> springs;  ///< spring-dampers
   int ground = 0;                   ///< index of the ground link
   std::vector<Diagnostic> warnings;
   /// Index of the link with this full name, or -1.

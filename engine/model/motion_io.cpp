@@ -162,4 +162,27 @@ Motion loadMotionProfile(const std::string& path) {
   return Motion::fromSegments(joints, start, segments);
 }
 
+Motion loadMotionFile(const std::string& path) {
+  return endsWith(path, ".csv") ? loadMotionCsv(path) : loadMotionProfile(path);
+}
+
+Motion loadSceneMotion(const Scene& scene, const std::string& name) {
+  std::vector<std::string> names;
+  for (const auto& m : scene.motions) {
+    if (name.empty() || m.name == name) return loadMotionFile(m.resolved);
+    names.push_back(m.name);
+  }
+  std::string message = name.empty() ? "the scene names no motion (add `motions: [{name, file}]`)"
+                                     : "the scene names no motion '" + name + "'";
+  if (!name.empty()) {
+    const std::string hint = didYouMean(name, names);
+    if (!hint.empty()) message += " (did you mean '" + hint + "'?)";
+  }
+  if (!names.empty()) {
+    message += "; its motions:";
+    for (const auto& n : names) message += " " + n;
+  }
+  throw SceneError({Diagnostic{{scene.path, 0, 0}, "", message}});
+}
+
 }  // namespace rs

@@ -21,4 +21,11 @@ Motion loadMotionCsv(const std::string& path);
 /// Reads a point-to-point profile from a YAML file. Throws SceneError.
 Motion loadMotionProfile(const std::string& path);
 
+/// Reads a motion file by its extension: `.csv` samples, otherwise a YAML profile.
+Motion loadMotionFile(const std::string& path);
+
+/// The motion a scene names (`motions:`), or its first when `name` is empty. Throws
+/// SceneError naming the scene when it has no such motion (with a did-you-mean hint).
+Motion loadSceneMotion(const Scene& scene, const std::string& name);
+
 }  // namespace rs

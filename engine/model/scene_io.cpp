@@ -36,8 +36,13 @@ namespace {
 // [SECTION] keys and names
 // ----------------------------------------------------------------------------------------
 
-const std::vector<std::string> kModuleKeys = {"module", "ground",   "level",  "links",
-                                             "joints", "gateways", "meshes", "modules"};
+const std::vector<std::string> kModuleKeys = {"module", "ground",   "level",  "links",  "joints",
+                                             "gateways", "meshes", "springs", "modules", "motions"};
+const std::vector<std::string> kSpringKeys = {"name",    "type",      "a",    "b",        "joint",   "stiffness", "damping",
+                                              "rest_length", "rest", "rest_deg", "preload", "table", "host"};
+const std::vector<std::string> kSpringTableKeys = {"length", "force"};
+const std::vector<std::string> kSpringTypeNames = {"linear", "gas", "torsional"};
+const std::vector<std::string> kMotionKeys = {"name", "file"};
 const std::vector<std::string> kLinkKeys = {"name",          "role", "host",  "mass", "com", "inertia",
                                             "inertia_check", "mesh", "ports", "gear", "motor"};
 const std::vector<std::string> kGearKeys = {"teeth", "module", "pitch_radius", "rack", "axis", "center"};
@@ -50,8 +55,8 @@ const std::vector<std::string> kJointKeys = {"name", "type", "parent",    "child
 const std::vector<std::string> kLimitKeys = {"lower", "upper", "lower_deg", "upper_deg", "velocity", "effort"};
 const std::vector<std::string> kGatewayKeys = {"name", "port"};
 // A sub-module entry: {name, file, level, host} or an inline module {name, level, host, links, ...}.
-const std::vector<std::string> kIncludeKeys = {"name",   "file",     "level",  "host",
-                                               "links",  "joints",   "gateways", "meshes", "modules"};
+const std::vector<std::string> kIncludeKeys = {"name",   "file",     "level",  "host",    "links",
+                                               "joints", "gateways", "meshes", "springs", "modules"};
 
 const std::vector<std::string> kLevelNames = {"kinematic", "high", "intermediate", "low"};
 const std::vector<std::string> kRoleNames = {"main", "transmission"};
@@ -164,13 +169,41 @@ class Loader {
         scene->ground_mark = r.mark(*n);
         if (auto s = r.string(*n, "ground", element)) scene->ground = *s;
       }
-    } else if (const YAML::Node* n = v.find("ground")) {
-      warnings_.push_back(
-          {r.mark(*n), element,
-           "ground of included module '" + path + "' is ignored: only the scene's top module has a ground"});
+      if (const YAML::Node* n = v.find("motions")) readMotions(r, *n, *scene, element);
+    } else {
+      if (const YAML::Node* n = v.find("ground"))
+        warnings_.push_back(
+            {r.mark(*n), element,
+             "ground of included module '" + path + "' is ignored: only the scene's top module has a ground"});
+      if (const YAML::Node* n = v.find("motions"))
+        warnings_.push_back({r.mark(*n), element,
+                             "motions of included module '" + path + "' are ignored: only the scene names motions"});
     }
     if (const YAML::Node* n = v.find("level")) m.level = readLevel(r, *n, element, "module '" + shown_name + "'");
     readBody(r, v, m, path, fs::path(r.file()).parent_path());
+  }
+
+  // motions: [{name, file}, ...]; files relative to the scene file, checked to exist.
+  void readMotions(Reader& r, const YAML::Node& list, Scene& scene, const std::string& element) {
+    if (!list.IsSequence()) {
+      r.error(list, element, "motions must be a list of {name, file}");
+      return;
+    }
+    for (size_t i = 0; i < list.size(); ++i) {
+      MapView mv(r, list[i], kMotionKeys, "motion entry", element);
+      if (!mv.ok()) continue;
+      Scene::NamedMotion nm;
+      if (auto s = requiredString(r, mv, "name", "motion entry", element)) nm.name = *s;
+      if (auto s = requiredString(r, mv, "file", "motion '" + nm.name + "'", element)) nm.file = *s;
+      if (nm.file.empty()) continue;
+      nm.resolved = (fs::path(r.file()).parent_path() / nm.file).lexically_normal().string();
+      std::error_code ec;
+      if (!fs::is_regular_file(nm.resolved, ec))
+        r.error(*mv.find("file"), "motion " + nm.name, "motion file '" + nm.file + "' not found (looked for '" + nm.resolved + "')");
+      for (const auto& other : scene.motions)
+        if (other.name == nm.name) r.error(list[i], "motion " + nm.name, "duplicate motion name '" + nm.name + "'");
+      scene.motions.push_back(nm);
+    }
   }
 
   std::optional<Level> readLevel(Reader& r, const YAML::Node& n, const std::string& element, const std::string& of) {
@@ -204,6 +237,7 @@ class Loader {
     each("joints", [&](const YAML::Node& n) { readJoint(r, n, m, prefix); });
     each("gateways", [&](const YAML::Node& n) { readGateway(r, n, m, prefix); });
     each("meshes", [&](const YAML::Node& n) { readGearMesh(r, n, m, prefix); });
+    each("springs", [&](const YAML::Node& n) { readSpring(r, n, m, prefix); });
     each("modules", [&](const YAML::Node& n) { readInclude(r, n, m, prefix, dir); });
   }
 
@@ -322,6 +356,93 @@ class Loader {
         mesh.center_distance = *d;
     }
     m.meshes.push_back(std::move(mesh));
+  }
+
+  // springs: {name, type: linear|gas|torsional, a, b | joint, stiffness, damping, rest_length | rest[_deg],
+  //           preload, table: {length: [...], force: [...]}, host}
+  void readSpring(Reader& r, const YAML::Node& node, Module& m, const std::string& prefix) {
+    const std::string full = prefix + peekName(node);
+    const std::string of = "spring '" + full + "'";
+    const std::string el = "spring " + full;
+    MapView v(r, node, kSpringKeys, of, el);
+    if (!v.ok()) return;
+    Spring sp;
+    sp.mark = r.mark(node);
+    if (auto n = requiredString(r, v, "name", of, el)) sp.name = *n;
+    if (const YAML::Node* n = v.find("type")) {
+      const auto t = r.string(*n, "spring type of " + of, el);
+      if (t && *t == "linear") sp.type = SpringType::Linear;
+      else if (t && *t == "gas") sp.type = SpringType::Gas;
+      else if (t && *t == "torsional") sp.type = SpringType::Torsional;
+      else if (t) r.error(*n, el, "unknown spring type '" + *t + "' of " + of + hint(*t, kSpringTypeNames) + "; spring types: " + joinNames(kSpringTypeNames));
+    } else {
+      r.error(node, el, of + " has no type (" + joinNames(kSpringTypeNames) + ")");
+    }
+    const bool torsional = sp.type == SpringType::Torsional;
+    if (torsional) {
+      if (auto j = requiredString(r, v, "joint", of, el)) sp.joint = *j;
+      for (const char* key : {"a", "b", "rest_length", "table"})
+        if (const YAML::Node* n = v.find(key)) r.error(*n, el, of + " is torsional: `" + key + "` belongs to linear and gas springs");
+    } else {
+      if (auto a = requiredString(r, v, "a", of, el)) sp.a = *a;
+      if (auto b = requiredString(r, v, "b", of, el)) sp.b = *b;
+      for (const char* key : {"joint", "rest", "rest_deg"})
+        if (const YAML::Node* n = v.find(key)) r.error(*n, el, of + " acts between two ports: `" + key + "` belongs to torsional springs");
+    }
+    auto nonNegative = [&](const char* key, double& out) {
+      if (const YAML::Node* n = v.find(key)) {
+        if (auto x = r.number(*n, std::string(key) + " of " + of, el)) {
+          if (*x < 0.0) r.error(*n, el, std::string(key) + " of " + of + " must not be negative, got " + formatNumber(*x));
+          else out = *x;
+        }
+      }
+    };
+    nonNegative("stiffness", sp.stiffness);
+    nonNegative("damping", sp.damping);
+    if (const YAML::Node* n = v.find("preload")) {
+      if (auto x = r.number(*n, "preload of " + of, el)) sp.preload = *x;
+    }
+    if (const YAML::Node* n = v.find("rest_length")) {
+      if (auto x = r.number(*n, "rest_length of " + of, el)) sp.rest = *x;
+    } else if (const YAML::Node* n = v.find("rest")) {
+      if (auto x = r.angle(*n, "rest of " + of, el)) sp.rest = *x;
+    } else if (const YAML::Node* n = v.find("rest_deg")) {
+      if (auto x = r.angle(*n, "rest_deg of " + of, el, true)) sp.rest = *x;
+    }
+    if (sp.type == SpringType::Gas) {
+      const YAML::Node* t = v.find("table");
+      if (!t) {
+        r.error(node, el, of + " is a gas spring: give `table: {length: [m...], force: [N...]}`");
+      } else {
+        MapView tv(r, *t, kSpringTableKeys, "table of " + of, el);
+        if (tv.ok()) {
+          auto list = [&](const char* key, std::vector<double>& out) {
+            const YAML::Node* n = tv.find(key);
+            if (!n || !n->IsSequence()) {
+              r.error(*t, el, "table of " + of + " needs a list `" + key + "`");
+              return;
+            }
+            for (size_t i = 0; i < n->size(); ++i)
+              if (auto x = r.number((*n)[i], std::string(key) + " of " + of, el)) out.push_back(*x);
+          };
+          list("length", sp.table_length);
+          list("force", sp.table_force);
+          if (sp.table_length.size() != sp.table_force.size() || sp.table_length.size() < 2)
+            r.error(*t, el, "table of " + of + " needs at least two lengths and as many forces");
+          for (size_t i = 1; i < sp.table_length.size(); ++i)
+            if (!(sp.table_length[i] > sp.table_length[i - 1])) {
+              r.error(*t, el, "table of " + of + ": lengths must increase strictly");
+              break;
+            }
+        }
+      }
+    } else if (const YAML::Node* t = v.find("table")) {
+      if (!torsional) r.error(*t, el, of + " is linear: a `table` belongs to gas springs (type: gas)");
+    }
+    if (const YAML::Node* n = v.find("host")) {
+      if (auto h = r.string(*n, "host of " + of, el)) sp.host = *h;
+    }
+    m.springs.push_back(std::move(sp));
   }
 
   // xyz and rpy | rpy_deg of a port or mesh.
@@ -610,7 +731,7 @@ class Loader {
       parent.modules.push_back(std::move(sub));
       return;
     }
-    for (const char* key : {"links", "joints", "gateways", "meshes", "modules"})
+    for (const char* key : {"links", "joints", "gateways", "meshes", "springs", "modules"})
       if (const YAML::Node* n = v.find(key))
         r.error(*n, el, "module entry " + of + " names a file; its " + key + " belong in that file, not here");
     const auto written = r.string(*file, "file of " + of, el);
@@ -792,6 +913,16 @@ class Saver {
       if (m.level) out << YAML::Key << "level" << YAML::Value << toString(*m.level);
     }
     body(out, m, target.parent_path(), path);
+    if (top && !scene_.motions.empty()) {
+      out << YAML::Key << "motions" << YAML::Value << YAML::BeginSeq;
+      for (const auto& nm : scene_.motions) {
+        // Keep pointing at the same file from the new location.
+        const std::string file = fs::relative(fs::absolute(nm.resolved), fs::absolute(target.parent_path())).string();
+        out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << nm.name << YAML::Key << "file"
+            << YAML::Value << file << YAML::EndMap;
+      }
+      out << YAML::EndSeq;
+    }
     out << YAML::EndMap;
     if (!out.good())
       throw std::runtime_error("cannot write scene file '" + target.string() + "': " + out.GetLastError());
@@ -826,7 +957,7 @@ class Saver {
     std::istringstream in(text);
     std::string line;
     while (std::getline(in, line)) {
-      for (const char* key : {"links:", "joints:", "gateways:", "meshes:", "modules:"})
+      for (const char* key : {"links:", "joints:", "gateways:", "meshes:", "springs:", "modules:", "motions:"})
         if (line.rfind(key, 0) == 0) out += '\n';
       out += line + '\n';
     }
@@ -862,6 +993,39 @@ class Saver {
           out << YAML::Key << "center_distance" << YAML::Value;
           num(out, mesh.center_distance);
         }
+        out << YAML::EndMap;
+      }
+      out << YAML::EndSeq;
+    }
+    if (!m.springs.empty()) {
+      out << YAML::Key << "springs" << YAML::Value << YAML::BeginSeq;
+      for (const Spring& sp : m.springs) {
+        const char* type = sp.type == SpringType::Linear ? "linear" : sp.type == SpringType::Gas ? "gas" : "torsional";
+        out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << sp.name << YAML::Key << "type"
+            << YAML::Value << type;
+        if (sp.type == SpringType::Torsional) {
+          out << YAML::Key << "joint" << YAML::Value << sp.joint << YAML::Key << "rest" << YAML::Value;
+          num(out, sp.rest);
+        } else {
+          out << YAML::Key << "a" << YAML::Value << sp.a << YAML::Key << "b" << YAML::Value << sp.b;
+          if (sp.type == SpringType::Linear) {
+            out << YAML::Key << "rest_length" << YAML::Value;
+            num(out, sp.rest);
+          }
+        }
+        for (const auto& [key, value] : {std::pair{"stiffness", sp.stiffness}, std::pair{"damping", sp.damping},
+                                         std::pair{"preload", sp.preload}}) {
+          out << YAML::Key << key << YAML::Value;
+          num(out, value);
+        }
+        if (sp.type == SpringType::Gas) {
+          out << YAML::Key << "table" << YAML::Value << YAML::BeginMap << YAML::Key << "length" << YAML::Value << YAML::BeginSeq;
+          for (double x : sp.table_length) num(out, x);
+          out << YAML::EndSeq << YAML::Key << "force" << YAML::Value << YAML::BeginSeq;
+          for (double x : sp.table_force) num(out, x);
+          out << YAML::EndSeq << YAML::EndMap;
+        }
+        if (!sp.host.empty()) out << YAML::Key << "host" << YAML::Value << sp.host;
         out << YAML::EndMap;
       }
       out << YAML::EndSeq;

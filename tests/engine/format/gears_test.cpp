@@ -171,7 +171,8 @@ PitchPoints pitchPoints(const FlatMesh& mesh, const WorldGear& a, const WorldGea
 
 /// Largest relative mismatch of the tangential pitch-point velocities over the meshes present,
 /// from the link twists of data (forwardVelocity). Belts compare the surface speeds relative to
-/// the link holding both pulleys.
+/// the link holding both pulleys. The scale is the larger of the two pitch-point speeds and of
+/// |ω| r of either body (a pinion rolling on a fixed ring has zero speed at the pitch point).
 double worstSlip(const FlatGraph& g, const Model& m, const Data& d, double* worst_full = nullptr) {
   double worst = 0.0, full = 0.0;
   for (size_t k = 0; k < g.meshes.size(); ++k) {
@@ -186,11 +187,11 @@ double worstSlip(const FlatGraph& g, const Model& m, const Data& d, double* wors
         if (gl.mesh == static_cast<int>(k)) carrier = gl.carrier;
       va -= pointVelocity(d.link_twist[carrier], p.pa);
       vb -= pointVelocity(d.link_twist[carrier], p.pb);
-    } else {
-      // Rolling pitch surfaces: the whole relative velocity vanishes at the pitch point.
-      full = std::max(full, (va - vb).norm() / std::max({va.norm(), vb.norm(), 1e-300}));
     }
-    const double scale = std::max({va.norm(), vb.norm(), 1e-300});
+    const double scale = std::max({va.norm(), vb.norm(), d.link_twist[a.link].head<3>().norm() * a.r,
+                                   d.link_twist[b.link].head<3>().norm() * b.r, 1e-300});
+    // Rolling pitch surfaces: the whole relative velocity vanishes at the pitch point.
+    if (mesh.type != MeshType::Belt && mesh.type != MeshType::Chain) full = std::max(full, (va - vb).norm() / scale);
     worst = std::max(worst, std::abs(va.dot(p.t) - vb.dot(p.t)) / scale);
   }
   if (worst_full) *worst_full = full;
@@ -244,6 +245,17 @@ TEST_P(GearScene, PitchPointsOfEveryMeshMoveTogetherOverAThousandRandomMotions) 
 INSTANTIATE_TEST_SUITE_P(Scenes, GearScene,
                          ::testing::Values("bendix_wrist.yaml", "three_axis_wrist.yaml", "planetary.yaml",
                                            "gearbox.yaml"));
+
+TEST(GearScene, NoSlipHoldsInTheHr120WithBothModulesAtTheLowLevel) {
+  const Loaded s = load("hr120.yaml", {{"base", Level::Low}, {"wrist", Level::Low}});
+  ASSERT_GT(s.model.ngear, 0);
+  double full = 0.0;
+  const double slip = slipOverRandomMotions(s, 1000, 99, &full);
+  std::cout << "[ no-slip ] hr120.yaml (base, wrist low): worst relative tangential slip " << slip
+            << ", worst relative velocity at the pitch point " << full << " over 1000 motions\n";
+  EXPECT_LT(slip, 1e-9);
+  EXPECT_LT(full, 1e-9);
+}
 
 TEST(GearScene, NoSlipHoldsWithTheGearboxAtTheLowLevelInsideAHighLevelBench) {
   const Loaded s = load("gearbox.yaml", {{"gearbox_bench", Level::High}, {"reducer", Level::Low}});

@@ -2,6 +2,7 @@
 // load gives the same flattened graph; a failed save leaves the old files as they were.
 // Scenes are written inline into a fresh temporary directory per test.
 #include "engine/model/scene_io.hpp"
+#include "engine/format/model.hpp"
 
 #include <gtest/gtest.h>
 
@@ -594,6 +595,98 @@ TEST(SaveScene, FailingToWriteAnIncludedModuleLeavesEveryOldFileIntact) {
   size_t files = 0;
   for (const auto& e : fs::directory_iterator(t.dir() / "out")) files += e.is_regular_file() ? 1 : 0;
   EXPECT_EQ(files, 2u);  // no temporaries left behind
+}
+
+// ---- springs and named motions
+
+// The arm with a joint, a linear balancer, a gas spring and a torsional spring, and a motion.
+const char* const kSprungArm =
+    "joints:\n"
+    "  - {name: j1, type: revolute, parent: base.top, child: L1, axis: [0, 1, 0]}\n"
+    "springs:\n"
+    "  - {name: bal, type: linear, a: base.top, b: L1.tip, stiffness: 2000, damping: 10, rest_length: 0.3, preload: 50}\n"
+    "  - {name: gas, type: gas, a: base, b: L1.tip, table: {length: [0.2, 0.5, 0.8], force: [900, 700, 400]}}\n"
+    "  - {name: tor, type: torsional, joint: j1, stiffness: 40, rest_deg: 10}\n"
+    "motions:\n"
+    "  - {name: swing, file: swing.yaml}\n";
+
+const char* const kSwing = "joints: [j1]\nsegments:\n  - {to_deg: [30], duration: 1}\n";
+
+TEST(Springs, ActAtTheLowLevelOnlyWithTheirEndsResolvedOnTheLinks) {
+  TempDir t;
+  t.write("swing.yaml", kSwing);
+  const std::string p = t.write("s.yaml", std::string(kArmHead) + kSprungArm);
+  const Scene scene = loadScene(p);
+  EXPECT_TRUE(compile(flatten(scene)).springs.empty());  // high level: transmission elements absent
+  const Model low = compile(flatten(scene, {{"", Level::Low}}));
+  ASSERT_EQ(low.springs.size(), 3u);
+  const SpringDamper& bal = low.springs[0];
+  EXPECT_FALSE(bal.torsional);
+  EXPECT_EQ(low.link_name[bal.link_a], "base");
+  EXPECT_EQ(low.link_name[bal.link_b], "L1");
+  EXPECT_TRUE(bal.point_a.isApprox(Vec3(0, 0, 0.5)));
+  EXPECT_TRUE(bal.point_b.isApprox(Vec3(0.4, 0, 0)));
+  EXPECT_EQ(low.springs[1].table_force.size(), 3u);
+  EXPECT_TRUE(low.springs[2].torsional);
+  EXPECT_NEAR(low.springs[2].rest, 10 * M_PI / 180, 1e-15);
+  EXPECT_EQ(low.q_name[low.springs[2].q], "j1");
+}
+
+TEST(Springs, BadSpringsAreErrorsNamingTheSpring) {
+  TempDir t;
+  const std::string p = t.write("s.yaml", std::string(kArmHead) +
+                                              "joints:\n"
+                                              "  - {name: j1, type: revolute, parent: base.top, child: L1}\n"
+                                              "springs:\n"
+                                              "  - {name: a, type: linaer, a: base, b: L1}\n"
+                                              "  - {name: b, type: gas, a: base, b: L1}\n"
+                                              "  - {name: c, type: torsional, joint: j9}\n"
+                                              "  - {name: d, type: linear, a: base, b: L1, stiffness: -5}\n");
+  const auto ds = loadErrors(p);
+  EXPECT_TRUE(reported(ds, p, 16, 21, "spring a", {"unknown spring type 'linaer'", "did you mean 'linear'"})) << all(ds);
+  EXPECT_TRUE(reported(ds, p, 17, 5, "spring b", {"gas spring", "table"})) << all(ds);
+  EXPECT_TRUE(reported(ds, p, 19, 56, "spring d", {"stiffness", "must not be negative"})) << all(ds);
+}
+
+TEST(Springs, ATorsionalSpringOnAJointTheModuleDoesNotHaveIsAnError) {
+  TempDir t;
+  const std::string p = t.write("s.yaml", std::string(kArmHead) +
+                                              "joints:\n"
+                                              "  - {name: j1, type: revolute, parent: base.top, child: L1}\n"
+                                              "springs:\n"
+                                              "  - {name: c, type: torsional, joint: j2, stiffness: 1}\n");
+  const auto ds = loadErrors(p);
+  EXPECT_TRUE(reported(ds, p, 16, 5, "spring c", {"joint 'j2'", "did you mean 'j1'"})) << all(ds);
+}
+
+TEST(Springs, SpringsAndNamedMotionsSurviveSaveAndLoad) {
+  TempDir t;
+  t.write("swing.yaml", kSwing);
+  const Scene scene = loadScene(t.write("s.yaml", std::string(kArmHead) + kSprungArm));
+  fs::create_directories(t.dir() / "copy");
+  const std::string copy = t.path("copy/s.yaml");
+  saveScene(scene, copy);
+  const Scene again = loadScene(copy);
+  const Model a = compile(flatten(scene, {{"", Level::Low}})), b = compile(flatten(again, {{"", Level::Low}}));
+  ASSERT_EQ(a.springs.size(), b.springs.size());
+  for (size_t i = 0; i < a.springs.size(); ++i) {
+    EXPECT_EQ(a.springs[i].name, b.springs[i].name);
+    EXPECT_EQ(a.springs[i].stiffness, b.springs[i].stiffness);
+    EXPECT_EQ(a.springs[i].rest, b.springs[i].rest);
+    EXPECT_EQ(a.springs[i].preload, b.springs[i].preload);
+    EXPECT_EQ(a.springs[i].table_length, b.springs[i].table_length);
+    EXPECT_TRUE(a.springs[i].point_b.isApprox(b.springs[i].point_b, 0));
+  }
+  ASSERT_EQ(again.motions.size(), 1u);
+  EXPECT_EQ(again.motions[0].name, "swing");
+  EXPECT_TRUE(fs::equivalent(again.motions[0].resolved, t.path("swing.yaml")));
+}
+
+TEST(NamedMotions, AMissingMotionFileIsAnErrorNamingIt) {
+  TempDir t;
+  const std::string p = t.write("s.yaml", std::string(kArmHead) + kSprungArm);
+  const auto ds = loadErrors(p);
+  EXPECT_TRUE(reported(ds, p, 20, 25, "motion swing", {"motion file 'swing.yaml' not found"})) << all(ds);
 }
 
 }  // namespace
