@@ -88,7 +88,7 @@ VecX coordinates(const Model& m, Data& data, const std::string& text, bool deg) 
                        " (every coordinate) or " + std::to_string(nu) + " (the independent ones)");
     }
   }
-  if (m.ncut > 0) {
+  if (m.nc > 0) {
     const LoopSolveResult r = solveLoops(m, data, q);
     if (!r.converged)
       throw std::runtime_error("the loops do not close for these coordinates (residual " + number(r.residual) + ")");

@@ -151,7 +151,8 @@ Diagnostic diag(const SourceMark& mark, const std::string& element, const std::s
 
 }  // namespace
 
-Model compile(const FlatGraph& g) {
+/// Steps 1–6 (see the header comment); compile() adds the rotors' reflected inertia.
+static Model compileStructure(const FlatGraph& g) {
   std::vector<Diagnostic> errors;
   const int nflat_links = static_cast<int>(g.links.size());
   const int nflat_joints = static_cast<int>(g.joints.size());
@@ -436,6 +437,69 @@ Model compile(const FlatGraph& g) {
     m.actuated = Actuated::Redundant;
   else
     m.actuated = Actuated::Exact;
+  return m;
+}
+
+/// The reflected inertia of the motor rotors of intermediate-level modules (DESIGN.md §3):
+/// with the rotors present (those modules at the low level), the motor rates follow from the
+/// independent coordinates P of the intermediate model, q̇_m = h_m q̇_P (the row of G_P⁻¹, G_P
+/// the rates of P per actuator rate of the low model), and each rotor's spin energy ½ I_a q̇_m²
+/// adds I_a h_mᵀ h_m to the armature on P. For one motor geared N:1 onto one joint, N² I_a.
+static void addReflectedRotorInertia(const FlatGraph& g, Model& m) {
+  bool any = false;
+  FlatGraph low = g;
+  for (FlatModule& mod : low.modules)
+    if (mod.level == Level::Intermediate) {
+      mod.level = Level::Low;
+      any = true;
+    }
+  if (!any) return;
+  bool has_rotor = false;
+  for (const FlatLink& l : g.links)
+    has_rotor |= l.motor.has_value() && g.modules[l.module].level == Level::Intermediate;
+  if (!has_rotor) return;
+  const Model ml = compileStructure(low);
+  Data dl(ml);
+  loopVelocityMap(ml, dl, ml.q_init);
+  const int nP = static_cast<int>(m.independent.size());
+  const int nu = static_cast<int>(ml.independent.size());
+  // G_P: rates of the intermediate model's independent coordinates per actuator rate of the low model.
+  MatX G(nP, nu);
+  for (int r = 0; r < nP; ++r) {
+    const int i = ml.findCoordinate(m.q_name[m.independent[r]]);
+    for (int c = 0; c < nu; ++c) {
+      if (i < 0) {
+        G(r, c) = 0.0;
+      } else if (ml.independent[c] == i) {
+        G(r, c) = 1.0;
+      } else {
+        const auto it = std::find(ml.dependent.begin(), ml.dependent.end(), i);
+        G(r, c) = it == ml.dependent.end() ? 0.0 : dl.gamma(it - ml.dependent.begin(), c);
+      }
+    }
+  }
+  const MatX H = G.completeOrthogonalDecomposition().pseudoInverse();  // actuator rates per P rate
+  m.armature = MatX::Zero(m.nq, m.nq);
+  for (const MotorRotor& rotor : ml.motors) {
+    const FlatLink& fl = low.links[ml.link_flat[rotor.link]];
+    if (g.modules[fl.module].level != Level::Intermediate) continue;  // already a body of its own
+    const auto it = std::find(ml.independent.begin(), ml.independent.end(), rotor.q);
+    if (it == ml.independent.end()) continue;
+    double Ia = rotor.rotor_inertia;
+    if (!(Ia > 0.0) && fl.has_inertia) {
+      // About its own axis when no rotor inertia is written: sᵀ I_c s with s the joint axis in the link frame.
+      const Vec3 s = ml.link_S[rotor.link].head<3>();
+      Ia = s.dot(fl.inertia.I_com * s);
+    }
+    const VecX h = H.row(it - ml.independent.begin()).transpose();
+    for (int a = 0; a < nP; ++a)
+      for (int b = 0; b < nP; ++b) m.armature(m.independent[a], m.independent[b]) += Ia * h[a] * h[b];
+  }
+}
+
+Model compile(const FlatGraph& g) {
+  Model m = compileStructure(g);
+  addReflectedRotorInertia(g, m);
   return m;
 }
 

@@ -189,6 +189,7 @@ struct Model {
 
   // ---- dynamics
   std::vector<SpringDamper> springs;   ///< spring-dampers present at the levels in force
+  MatX armature;                       ///< nq × nq reflected rotor inertia (intermediate level), or empty
   Vec3 gravity = Vec3(0.0, 0.0, -9.81); ///< gravitational acceleration in the ground frame [m/s²]
 
   // ---- what was left out at the levels in force

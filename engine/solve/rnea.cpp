@@ -36,10 +36,15 @@ void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const V
     data.body_wrench[k] -= dad(data.body_twist[k], momentum);
     if (f_ext) data.body_wrench[k] -= (*f_ext)[k];
   }
-  data.tau.setZero();
+  // Reflected rotor inertia (intermediate level): τ += A q̈.
+  if (model.armature.size() > 0) {
+    data.tau.noalias() = model.armature * qdd;
+  } else {
+    data.tau.setZero();
+  }
   for (int k = model.nlinks - 1; k > 0; --k) {
     const int i = model.link_q[k];
-    if (i >= 0) data.tau[i] = model.link_S[k].dot(data.body_wrench[k]);
+    if (i >= 0) data.tau[i] += model.link_S[k].dot(data.body_wrench[k]);
     // F_p += Ad*_{T_pk⁻¹} F_k: the child's wrench re-expressed in the parent's frame.
     data.body_wrench[model.link_parent[k]] += dAdInv(data.link_rel[k], data.body_wrench[k]);
   }

@@ -177,3 +177,38 @@ joints:
 
 }  // namespace
 }  // namespace rs
+
+namespace rs {
+namespace {
+
+// An arm on joint j driven through a 12:120 spur pair by a motor rotor on the base.
+const char* kGearedArm = R"(
+module: geared
+ground: base
+links:
+  - {name: base, ports: [{name: m, xyz: [0.066, 0, 0]}]}
+  - {name: arm, mass: 2.0, com: [0.2, 0, 0], inertia: [0.001, 0.02, 0.02, 0, 0, 0], gear: {teeth: 120, module: 0.001}}
+  - {name: rotor, role: transmission, host: base, mass: 0.5, com: [0, 0, 0], inertia: [1e-4, 1e-4, 2e-4, 0, 0, 0],
+     gear: {teeth: 12, module: 0.001}, motor: {rotor_inertia: 2e-4}}
+joints:
+  - {name: j, type: revolute, parent: base, child: arm, axis: [0, 0, 1], actuation: transmission}
+  - {name: spin, type: revolute, role: transmission, host: base, parent: base.m, child: rotor, axis: [0, 0, 1],
+     actuation: motor}
+meshes:
+  - {name: g, type: spur, a: rotor, b: arm}
+)";
+
+TEST(Formatter, IntermediateLevelAddsTheReflectedRotorInertiaNSquaredIaOnTheDrivenJoint) {
+  const Model m = compileText("geared.yaml", kGearedArm, {{"", Level::Intermediate}});
+  ASSERT_EQ(m.nq, 1);
+  ASSERT_EQ(m.armature.rows(), 1);
+  EXPECT_NEAR(m.armature(0, 0), 10.0 * 10.0 * 2e-4, 1e-15);  // N = 120/12
+}
+
+TEST(Formatter, HighAndLowLevelsCarryNoArmature) {
+  EXPECT_EQ(compileText("geared.yaml", kGearedArm, {{"", Level::High}}).armature.size(), 0);
+  EXPECT_EQ(compileText("geared.yaml", kGearedArm, {{"", Level::Low}}).armature.size(), 0);
+}
+
+}  // namespace
+}  // namespace rs

@@ -2,6 +2,7 @@
 // torque of a spinning rotor, which exists at the low level and not at the intermediate one.
 #include "engine/solve/dynamics.hpp"
 
+#include "engine/model/motion_io.hpp"
 #include "engine/model/scene_io.hpp"
 #include "engine/solve/forces.hpp"
 #include "engine/solve/kinematics.hpp"
@@ -31,6 +32,8 @@ double energy(const Model& m, Data& data, const VecX& q, const VecX& qd) {
     const Vec6 V = J * qd;
     kinetic += 0.5 * V.dot(m.link_inertia[k] * V);
   }
+  // Reflected rotor inertia (intermediate level): ½ q̇ᵀ A q̇.
+  if (m.armature.size() > 0) kinetic += 0.5 * qd.dot(m.armature * qd);
   return kinetic + testing::potentialEnergy(m, data, q);
 }
 
@@ -194,6 +197,62 @@ TEST(DynamicsRun, AMotionNamingAJointThatIsNotACoordinateIsRejectedByName) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("'spin'"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace rs
+
+namespace rs {
+namespace {
+
+const Scene& hr120() {
+  static const Scene scene = loadScene(std::string(RSTATION_SOURCE_DIR) + "/scenes/hr120.yaml");
+  return scene;
+}
+
+/// Every module of the HR120 (the scene's top, base and wrist) at one level.
+LevelOverrides everyModule(Level level) { return {{"", level}, {"base", level}, {"wrist", level}}; }
+
+class Hr120PowerBalance : public ::testing::TestWithParam<std::pair<const char*, LevelOverrides>> {};
+
+TEST_P(Hr120PowerBalance, ActuatorPowerEqualsTheRateOfEnergyPlusDamperLosses) {
+  const Model m = compile(flatten(hr120(), GetParam().second));
+  checkPowerBalance(m, loadSceneMotion(hr120(), "pick"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Levels, Hr120PowerBalance,
+    ::testing::Values(std::pair<const char*, LevelOverrides>{"high", everyModule(Level::High)},
+                      std::pair<const char*, LevelOverrides>{"intermediate", everyModule(Level::Intermediate)},
+                      std::pair<const char*, LevelOverrides>{"low", everyModule(Level::Low)},
+                      std::pair<const char*, LevelOverrides>{"wrist_focused",
+                                                             {{"base", Level::High}, {"wrist", Level::Low}}}),
+    [](const auto& info) { return std::string(info.param.first); });
+
+TEST(MixedLevels, EveryModuleSetToOneLevelEqualsThatLevelNumberForNumber) {
+  const Motion motion = loadSceneMotion(hr120(), "pick");
+  for (Level level : {Level::High, Level::Intermediate, Level::Low}) {
+    // The top module holds only the world and two fixed joints: its own level must not matter.
+    const DynamicsRun pure = inverseDynamicsAlong(compile(flatten(hr120(), everyModule(level))), motion, 21);
+    const Level other = level == Level::Low ? Level::High : Level::Low;
+    const DynamicsRun mixed =
+        inverseDynamicsAlong(compile(flatten(hr120(), {{"", other}, {"base", level}, {"wrist", level}})), motion, 21);
+    ASSERT_EQ(pure.main_joints, mixed.main_joints);
+    for (size_t k = 0; k < pure.t.size(); ++k) EXPECT_EQ(pure.tau[k], mixed.tau[k]) << toString(level);
+  }
+}
+
+TEST(Hr120Levels, TheTransmissionAddsToTheMainAxisTorquesAtTheIntermediateAndLowLevels) {
+  const Motion motion = loadSceneMotion(hr120(), "pick");
+  auto peak = [&](Level level, int joint) {
+    const DynamicsRun run = inverseDynamicsAlong(compile(flatten(hr120(), everyModule(level))), motion, 101);
+    double p = 0;
+    for (const VecX& tau : run.tau) p = std::max(p, std::abs(tau[joint]));
+    return p;
+  };
+  // Axis S (waist): the reflected rotor inertia and the rotors' masses raise the peak torque.
+  EXPECT_GT(peak(Level::Intermediate, 0), 1.1 * peak(Level::High, 0));
+  EXPECT_GT(peak(Level::Low, 0), 1.1 * peak(Level::High, 0));
 }
 
 }  // namespace
