@@ -1,6 +1,8 @@
 // Dynamics benchmarks: RNEA on the PUMA 560 (kinematics included), and its growth with the
 // number of joints on synthetic serial chains.
+#include "engine/model/motion_io.hpp"
 #include "engine/model/scene_io.hpp"
+#include "engine/solve/dynamics.hpp"
 #include "engine/solve/ik.hpp"
 #include "engine/solve/rnea.hpp"
 
@@ -66,4 +68,29 @@ void BM_SerialChainRnea(benchmark::State& state) {
 }
 BENCHMARK(BM_SerialChainRnea)->Arg(6)->Arg(12)->Arg(30);
 
+/// The HR120 with every module at one level, or one module focused (at the low level, the rest high).
+Model hr120At(int which) {
+  static const Scene scene = loadScene(std::string(RSTATION_SOURCE_DIR) + "/scenes/hr120.yaml");
+  auto every = [](Level l) { return LevelOverrides{{"", l}, {"base", l}, {"wrist", l}}; };
+  switch (which) {
+    case 0: return compile(flatten(scene, every(Level::High)));
+    case 1: return compile(flatten(scene, every(Level::Intermediate)));
+    case 2: return compile(flatten(scene, every(Level::Low)));
+    case 3: return compile(flatten(scene, {{"base", Level::High}, {"wrist", Level::Low}}));
+    default: return compile(flatten(scene, {{"base", Level::Low}, {"wrist", Level::High}}));
+  }
+}
+
+/// The paper's Tables I and II: inverse dynamics of the 1,000-sample pick motion, per level.
+void BM_Hr120PickMotion1000Samples(benchmark::State& state) {
+  static const Scene scene = loadScene(std::string(RSTATION_SOURCE_DIR) + "/scenes/hr120.yaml");
+  const Model m = hr120At(static_cast<int>(state.range(0)));
+  const Motion motion = loadSceneMotion(scene, "pick");
+  for (auto _ : state) benchmark::DoNotOptimize(inverseDynamicsAlong(m, motion, 1000).tau.back().data());
+  const char* names[] = {"high", "intermediate", "low", "wrist low, base high", "base low, wrist high"};
+  state.SetLabel(names[state.range(0)]);
+}
+BENCHMARK(BM_Hr120PickMotion1000Samples)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+
 }  // namespace
+
