@@ -74,6 +74,9 @@ int main(int argc, char** argv) {
   render->add_flag("--no-grid", render_opts.no_grid, "leave out the ground grid");
   render->add_option("--samples", render_opts.samples, "multisampling samples (default 4; 0: none)");
   render->add_option("-o,--output", render_opts.output, "PNG file (OUT_0000.png, ... for a sequence)")->required();
+  render->add_option("--motion", render_opts.motion, "a motion the scene names: a numbered PNG sequence along it");
+  render->add_option("--frames", render_opts.frames, "frames along the motion (default 30 per second)");
+  render->add_option("--level", render_opts.level, "every module at this level (then --set)");
 
   rs::app::PlotCommandOptions plot_opts;
   auto* plot = cli.add_subcommand("plot", "line plot of CSV columns to PNG");

@@ -1,6 +1,10 @@
 // `rstation render` and `rstation plot` (see render_commands.hpp).
 #include "app/render_commands.hpp"
 
+#include "engine/model/motion_io.hpp"
+#include "engine/model/scene_io.hpp"
+#include "engine/solve/dynamics.hpp"
+
 #include "app/render_scene.hpp"
 #include "app/scene_loading.hpp"
 #include "app/text_format.hpp"
@@ -13,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -229,27 +234,50 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     so.stand_in = o.stand_in;
     so.grid = !o.no_grid;
 
-    const LoadedScene s = loadCompiled(o.scene, parseLevelSets(o.sets));
+    LevelOverrides levels;
+    if (!o.level.empty()) {
+      const auto l = parseLevel(o.level);
+      if (!l) throw UsageError("--level: unknown level '" + o.level + "' (one of kinematic, high, intermediate, low)");
+      levels = uniformLevel(flatten(loadScene(o.scene)), *l);
+    }
+    for (const auto& [path, l] : parseLevelSets(o.sets)) levels[path] = l;
+    const LoadedScene s = loadCompiled(o.scene, levels);
     for (const Diagnostic& d : s.graph.warnings) err << "rstation: warning: " << d.str() << "\n";
     const Model& m = s.model;
     Data data(m);
     // Every configuration first, so a bad one fails before anything is drawn.
     std::vector<VecX> poses;
-    {
+    if (!o.motion.empty()) {
+      if (!o.q.empty()) throw UsageError("render takes --q or --motion, not both");
+      // Poses along the motion, every coordinate solved through the constraints.
+      const Motion motion = loadSceneMotion(s.scene, o.motion);
+      const int n = o.frames > 0 ? o.frames : std::max(2, static_cast<int>(std::ceil(30 * motion.duration())) + 1);
+      std::vector<double> times(n);
+      for (int k = 0; k < n; ++k) times[k] = motion.start_time() + motion.duration() * k / std::max(1, n - 1);
+      poses = inverseDynamicsAt(m, motion, times).q_all;
+    } else {
       std::stringstream in(o.q);
       std::string one;
       while (std::getline(in, one, ';')) poses.push_back(coordinates(m, data, one, o.deg));
       if (poses.empty()) poses.push_back(coordinates(m, data, "", o.deg));
     }
+    if (o.motion.empty() && o.frames > 0) throw UsageError("--frames goes with --motion");
     render::MeshCache meshes;
     std::vector<Diagnostic> warnings;
     const RenderSceneBuilder builder(s.graph, m, so, meshes, warnings);
     for (const Diagnostic& d : warnings) err << "rstation: warning: " << d.str() << "\n";
 
-    // The camera is fitted once, to the first pose, so a sequence does not zoom.
-    forwardKinematics(m, data, poses.front());
+    // The camera is fitted once, to every pose together, so a sequence neither zooms nor
+    // loses the robot out of the frame.
+    render::Scene all_poses;
+    for (const VecX& q : poses) {
+      forwardKinematics(m, data, q);
+      render::Scene one = builder.build(data);
+      all_poses.bodies.insert(all_poses.bodies.end(), one.bodies.begin(), one.bodies.end());
+      all_poses.triads.insert(all_poses.triads.end(), one.triads.begin(), one.triads.end());
+    }
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    const render::Camera camera = parseCamera(o.camera, builder.build(data), aspect);
+    const render::Camera camera = parseCamera(o.camera, all_poses, aspect);
 
     std::unique_ptr<render::OffscreenContext> context = std::make_unique<render::OffscreenContext>();
     render::Renderer renderer;

@@ -26,6 +26,9 @@ struct RenderCommandOptions : SceneOptions {
   bool no_grid = false;                 ///< leave the ground grid out
   int samples = 4;                      ///< multisampling (0 or 1: none)
   std::string output;                   ///< PNG file (numbered OUT_0000.png... for a sequence)
+  std::string motion;                   ///< a motion the scene names: a numbered sequence along it
+  int frames = 0;                       ///< frames along the motion (0: 30 per second of motion)
+  std::string level;                    ///< every module at this level before --set
 };
 
 /// `rstation plot`: columns of a CSV file against one of them.

@@ -74,12 +74,26 @@ DynamicsRun inverseDynamicsAt(const Model& model, const Motion& motion, const st
   double seconds = 0.0;
   for (int k = 0; k < samples; ++k) {
     const double t = times[k];
+    const double t_last = k > 0 ? times[k - 1] : t;
     motion.sample(t, qp, qdp, qddp);
     const auto start = std::chrono::steady_clock::now();
     // Positions, rates and accelerations of every coordinate from the prescribed ones.
+    const VecX q_last = q;
     for (int c = 0; c < np; ++c) q[prescribed[c]] = qp[c];
     if (driven.nc > 0) {
-      const LoopSolveResult closed = solveLoops(driven, ddata, q, 1e-12, 50);
+      LoopSolveResult closed = solveLoops(driven, ddata, q, 1e-12, 50);
+      if (!closed.converged && k > 0) {
+        // Far from the last sample: follow the motion there in small steps (continuation).
+        q = q_last;
+        VecX qs, qds, qdds;
+        const int steps = 32;
+        for (int n = 1; n <= steps; ++n) {
+          motion.sample(t_last + (t - t_last) * n / steps, qs, qds, qdds);
+          for (int c = 0; c < np; ++c) q[prescribed[c]] = qs[c];
+          closed = solveLoops(driven, ddata, q, 1e-12, 50);
+          if (!closed.converged) break;
+        }
+      }
       if (!closed.converged) {
         std::ostringstream msg;
         msg << "at t = " << t << " s the constraints do not close for the motion's joints (residual " << closed.residual

@@ -77,6 +77,40 @@ void renderPuma(benchmark::State& state, int samples) {
   for (auto _ : state) benchmark::DoNotOptimize(r->render(f.scene, f.camera, o));
 }
 
+/// The HR120 with every module at the low level (all gears, shafts and rotors drawn), at its
+/// assembly configuration, with a fitted iso camera.
+const PumaFrame& hr120LowFrame() {
+  static const PumaFrame f = [] {
+    const std::string path = std::string(RSTATION_SOURCE_DIR) + "/scenes/hr120.yaml";
+    const rs::LevelOverrides low{{"", rs::Level::Low}, {"base", rs::Level::Low}, {"wrist", rs::Level::Low}};
+    const rs::app::LoadedScene s = rs::app::loadCompiled(path, low);
+    rs::Data data(s.model);
+    rs::forwardKinematics(s.model, data, s.model.q_init);
+    rs::render::MeshCache meshes;
+    std::vector<rs::Diagnostic> warnings;
+    PumaFrame out;
+    out.scene = rs::app::buildRenderScene(s.graph, s.model, data, meshes, {}, warnings);
+    out.camera = rs::render::fitCamera(rs::render::CameraPreset::Iso, rs::render::scenePoints(out.scene), 1280.0f / 720);
+    return out;
+  }();
+  return f;
+}
+
+void BM_RenderHr120Low1280x720Msaa4(benchmark::State& state) {
+  rs::render::Renderer* r = renderer();
+  if (!r) {
+    state.SkipWithError("no OSMesa context");
+    return;
+  }
+  const PumaFrame& f = hr120LowFrame();
+  rs::render::RenderOptions o;
+  o.width = 1280;
+  o.height = 720;
+  benchmark::DoNotOptimize(r->render(f.scene, f.camera, o));
+  for (auto _ : state) benchmark::DoNotOptimize(r->render(f.scene, f.camera, o));
+}
+BENCHMARK(BM_RenderHr120Low1280x720Msaa4)->Unit(benchmark::kMillisecond);
+
 void BM_RenderPuma1280x720Msaa4(benchmark::State& state) { renderPuma(state, 4); }
 BENCHMARK(BM_RenderPuma1280x720Msaa4)->Unit(benchmark::kMillisecond);
 

@@ -61,6 +61,19 @@ TEST(RenderCommand, SeveralPosesMakeANumberedSequence) {
             rs::render::readPng(rs::render::numberedPath(o.output, 2)).rgba);
 }
 
+TEST(RenderCommand, AMotionOfTheSceneMakesANumberedSequenceOfMovingFrames) {
+  RSTATION_REQUIRE_GL();
+  RenderCommandOptions o = renderOptions("scenes/parallelogram_arm.yaml", "lift.png");
+  o.motion = "lift";
+  o.frames = 4;
+  o.level = "low";  // the crank and rod drawn, the loop closed at every frame
+  std::ostringstream out, err;
+  ASSERT_EQ(runRender(o, out, err), kDone) << err.str();
+  for (int i = 0; i < 4; ++i) EXPECT_TRUE(std::filesystem::exists(rs::render::numberedPath(o.output, i))) << i;
+  EXPECT_NE(rs::render::readPng(rs::render::numberedPath(o.output, 0)).rgba,
+            rs::render::readPng(rs::render::numberedPath(o.output, 2)).rgba);
+}
+
 TEST(RenderCommand, BadOptionsExitTwoWithAMessage) {
   struct Bad {
     const char* what;
