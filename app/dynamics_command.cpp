@@ -32,12 +32,16 @@ std::string csvText(const DynamicsRun& run, const Model& model) {
       motors.push_back(static_cast<int>(c));
       s << ",tau_motor_" << run.actuators[c];
     }
+  for (const auto& g : run.gateways)
+    for (const char* c : {"mx", "my", "mz", "fx", "fy", "fz"}) s << ",F_" << g << "_" << c;
   s << "\n";
   for (size_t k = 0; k < run.t.size(); ++k) {
     s << run.t[k];
     for (size_t j = 0; j < run.main_joints.size(); ++j)
       s << "," << run.q[k][j] << "," << run.qd[k][j] << "," << run.qdd[k][j] << "," << run.tau[k][j];
     for (int c : motors) s << "," << run.tau_actuator[k][c];
+    for (const Vec6& F : run.gateway_wrench[k])
+      for (int i = 0; i < 6; ++i) s << "," << F[i];
     s << "\n";
   }
   return s.str();
@@ -93,7 +97,17 @@ int runDynamics(const DynamicsOptions& o, std::ostream& out, std::ostream& err) 
         stats(run.tau_actuator, c, peak, rms);
         actuators[run.actuators[c]] = {{"peak_torque", peak}, {"rms_torque", rms}};
       }
+      json gateways = json::object();
+      for (size_t g = 0; g < run.gateways.size(); ++g) {
+        double fmax = 0, mmax = 0;
+        for (const auto& sample : run.gateway_wrench) {
+          fmax = std::max(fmax, sample[g].tail<3>().norm());
+          mmax = std::max(mmax, sample[g].head<3>().norm());
+        }
+        gateways[run.gateways[g]] = {{"peak_force", fmax}, {"peak_moment", mmax}};
+      }
       out << json{{"scene", o.scene},
+                  {"gateways", gateways},
                   {"levels", levels_json},
                   {"samples", run.t.size()},
                   {"duration", motion.duration()},
@@ -123,6 +137,18 @@ int runDynamics(const DynamicsOptions& o, std::ostream& out, std::ostream& err) 
         arows.push_back({run.actuators[c], number(peak, 6), number(rms, 6)});
       }
       out << "\n" << table(arows);
+    }
+    if (!run.gateways.empty()) {
+      std::vector<std::vector<std::string>> grows{{"gateway (bearing load)", "peak force [N]", "peak moment [N·m]"}};
+      for (size_t g = 0; g < run.gateways.size(); ++g) {
+        double fmax = 0, mmax = 0;
+        for (const auto& sample : run.gateway_wrench) {
+          fmax = std::max(fmax, sample[g].tail<3>().norm());
+          mmax = std::max(mmax, sample[g].head<3>().norm());
+        }
+        grows.push_back({run.gateways[g], number(fmax, 6), number(mmax, 6)});
+      }
+      out << "\n" << table(grows);
     }
     if (!o.csv.empty()) out << "\nwrote " << o.csv << "\n";
     return kDone;

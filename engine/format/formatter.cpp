@@ -234,6 +234,23 @@ static Model compileStructure(const FlatGraph& g) {
     m.link_motion.push_back(JointMotion::of(M, S));
   }
 
+  // Tree joints through a module's gateway port: the wrench into the module at every sample.
+  for (int k = 1; k < m.nlinks; ++k) {
+    const FlatJoint& fj = g.joints[m.link_joint[k]];
+    const std::string& here = span.reversed[m.link_flat[k]] ? fj.parent_port_name : fj.child_port_name;
+    const std::string& there = span.reversed[m.link_flat[k]] ? fj.child_port_name : fj.parent_port_name;
+    for (size_t mod = 1; mod < g.modules.size(); ++mod)
+      for (const std::string& gw : g.modules[mod].gateways)
+        if (gw == here || gw == there) {
+          GatewayJoint gj;
+          gj.name = gw;
+          gj.module = g.modules[mod].path;
+          gj.link = k;
+          gj.port = span.reversed[m.link_flat[k]] ? fj.parent_port : fj.child_port;
+          m.gateway_joints.push_back(gj);
+        }
+  }
+
   // Coordinates: movable tree joints in link order, then movable cut joints.
   auto addCoordinate = [&](int j, int link) {
     const FlatJoint& fj = g.joints[j];

@@ -127,6 +127,15 @@ struct JointMotion {
   }
 };
 
+/// A joint at a module's gateway port: the wrench it passes into the module is reported
+/// (bearing loads between modules), as the wrench on its compiled child link, in the port frame.
+struct GatewayJoint {
+  std::string name;                  ///< the gateway's full port name ("wrist/housing.mount")
+  std::string module;                ///< path of the module whose gateway it is
+  int link = -1;                     ///< compiled link on the tree-outboard side of the joint
+  SE3 port;                          ///< T_link_port of that side's port
+};
+
 /// Why a set of independent coordinates does or does not determine the motion.
 enum class Actuated { Exact, Under, Redundant };
 
@@ -189,6 +198,7 @@ struct Model {
 
   // ---- dynamics
   std::vector<SpringDamper> springs;   ///< spring-dampers present at the levels in force
+  std::vector<GatewayJoint> gateway_joints; ///< tree joints through module gateways
   MatX armature;                       ///< nq × nq reflected rotor inertia (intermediate level), or empty
   Vec3 gravity = Vec3(0.0, 0.0, -9.81); ///< gravitational acceleration in the ground frame [m/s²]
 

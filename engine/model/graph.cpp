@@ -666,6 +666,8 @@ class Flattener {
       fj.parent_port = parent->pose;
       fj.child_link = child->link;
       fj.child_port = child->pose;
+      fj.parent_port_name = parent->port;
+      fj.child_port_name = child->port;
     }
     if (errors_.size() != errors_before || !parent || !child) return;
     if (isLibraryJoint(j.type))

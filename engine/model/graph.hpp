@@ -305,6 +305,8 @@ struct FlatJoint {
   int child_link = -1;
   SE3 parent_port;                ///< T_parentlink_port
   SE3 child_port;                 ///< T_childlink_port
+  std::string parent_port_name;   ///< full name of the parent-side port ("base/L3.flange"; a link name for its origin)
+  std::string child_port_name;    ///< full name of the child-side port
   Vec3 axis = Vec3::UnitZ();      ///< unit axis in the parent port frame
   double pitch = 0.0;
   JointLimits limits;

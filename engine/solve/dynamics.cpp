@@ -63,6 +63,7 @@ DynamicsRun inverseDynamicsAt(const Model& model, const Motion& motion, const st
       D.push_back(i);
   for (int i : D) run.main_joints.push_back(model.q_name[i]);
   for (int i : model.independent) run.actuators.push_back(model.q_name[i]);
+  for (const GatewayJoint& gj : model.gateway_joints) run.gateways.push_back(gj.name);
 
   const int nu = static_cast<int>(model.independent.size());
   const int np = static_cast<int>(prescribed.size());
@@ -133,6 +134,10 @@ DynamicsRun inverseDynamicsAt(const Model& model, const Motion& motion, const st
     rnea(model, data, q, qd, qdd, &f_ext);
     data.tau -= q_force;  // the actuators must overcome the torsional elements
     projectTreeForces(model, data, tau_u);
+    // Bearing loads between modules: the wrench each gateway joint passes on, in its port frame.
+    std::vector<Vec6> through;
+    for (const GatewayJoint& gj : model.gateway_joints) through.push_back(dAd(gj.port, data.body_wrench[gj.link]));
+    run.gateway_wrench.push_back(through);
     for (size_t r = 0; r < D.size(); ++r) {
       for (int c = 0; c < nu; ++c) {
         if (D[r] == model.independent[c]) {

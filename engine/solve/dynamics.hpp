@@ -28,6 +28,8 @@ struct DynamicsRun {
   std::vector<VecX> tau_actuator;         ///< per sample, τ_u on the actuators
   std::vector<VecX> qd_actuator;          ///< per sample, q̇_u of the actuators
   std::vector<VecX> q_all, qd_all;        ///< per sample, every coordinate (nq)
+  std::vector<std::string> gateways;      ///< gateway ports joints pass through (Model::gateway_joints)
+  std::vector<std::vector<Vec6>> gateway_wrench;  ///< per sample, per gateway: (m, f) on the outboard side, port frame
   double seconds_per_sample = 0.0;        ///< wall time of the dynamics per sample
 };
 

@@ -257,3 +257,30 @@ TEST(Hr120Levels, TheTransmissionAddsToTheMainAxisTorquesAtTheIntermediateAndLow
 
 }  // namespace
 }  // namespace rs
+
+namespace rs {
+namespace {
+
+TEST(GatewayWrench, AtRestTheWristMountCarriesTheWholeWeightOfTheWrist) {
+  const Model m = compile(flatten(hr120(), everyModule(Level::High)));
+  // Total mass of the wrist module's bodies, from the link inertias alone.
+  double wrist_mass = 0.0;
+  for (int k = 1; k < m.nlinks; ++k)
+    if (m.link_name[k].rfind("wrist/", 0) == 0) wrist_mass += m.link_mass[k];
+  ASSERT_GT(wrist_mass, 0.0);
+  std::vector<std::string> joints;
+  std::vector<std::vector<double>> columns;
+  for (int i : m.independent) {
+    joints.push_back(m.q_name[i]);
+    columns.push_back({0.3, 0.3});  // held still
+  }
+  const DynamicsRun run = inverseDynamicsAlong(m, Motion::fromSamples(joints, {0.0, 1.0}, columns), 3);
+  const auto it = std::find_if(run.gateways.begin(), run.gateways.end(),
+                               [](const std::string& g) { return g.rfind("wrist/", 0) == 0; });
+  ASSERT_NE(it, run.gateways.end());
+  const Vec6& F = run.gateway_wrench[1][it - run.gateways.begin()];
+  EXPECT_NEAR(F.tail<3>().norm(), wrist_mass * 9.81, 1e-9 * wrist_mass * 9.81);
+}
+
+}  // namespace
+}  // namespace rs
