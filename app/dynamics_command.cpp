@@ -108,6 +108,9 @@ int runDynamics(const DynamicsOptions& o, std::ostream& out, std::ostream& err) 
       }
       out << json{{"scene", o.scene},
                   {"gateways", gateways},
+                  {"actuation", model.actuated == Actuated::Redundant ? "redundant: minimum-norm torques (pseudo-inverse)"
+                                : model.actuated == Actuated::Under  ? "under-actuated"
+                                                                     : "exact"},
                   {"levels", levels_json},
                   {"samples", run.t.size()},
                   {"duration", motion.duration()},
@@ -120,6 +123,9 @@ int runDynamics(const DynamicsOptions& o, std::ostream& out, std::ostream& err) 
     }
     out << "levels:";
     for (const auto& [name, level] : levels_json.items()) out << " " << name << "=" << level.get<std::string>();
+    if (model.actuated == Actuated::Redundant)
+      out << "\nactuation: redundant (" << model.independent.size() << " actuators for " << model.dof
+          << " degrees of freedom): the minimum-norm actuator torques, through the pseudo-inverse";
     out << "\n" << run.t.size() << " samples over " << number(motion.duration()) << " s, "
         << number(run.seconds_per_sample * 1e6, 3) << " µs of dynamics per sample\n\n";
     std::vector<std::vector<std::string>> rows{{"main joint", "peak torque [N·m]", "RMS torque [N·m]"}};

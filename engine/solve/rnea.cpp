@@ -1,6 +1,11 @@
 // Recursive Newton–Euler inverse dynamics in Lie-group form, and its closed-chain projection.
 #include "engine/solve/rnea.hpp"
 
+#include "engine/solve/loops.hpp"
+
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
 namespace rs {
 
 void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const VecX& qdd,
@@ -59,6 +64,18 @@ void closedChainInverseDynamics(const Model& model, Data& data, const VecX& q, c
 void projectTreeForces(const Model& model, const Data& data, VecX& tau_u) {
   const int nu = static_cast<int>(model.independent.size());
   tau_u.resize(nu);
+  if (model.actuated == Actuated::Redundant) {
+    // More actuators than degrees of freedom: the admissible motions are δq = N α (N spans the
+    // null space of Φ_q), so virtual work asks N_uᵀ τ_u = Nᵀ τ_r, and the minimum-norm
+    // actuator forces are τ_u = (N_uᵀ)⁺ Nᵀ τ_r. Needs data.constraint_jacobian at q.
+    Eigen::JacobiSVD<MatX> svd(data.constraint_jacobian, Eigen::ComputeFullV);
+    const int rank = numericalRank(data.constraint_jacobian);
+    const MatX N = svd.matrixV().rightCols(model.nq - rank);
+    MatX Nu(nu, N.cols());
+    for (int c = 0; c < nu; ++c) Nu.row(c) = N.row(model.independent[c]);
+    tau_u = Nu.transpose().completeOrthogonalDecomposition().solve(N.transpose() * data.tau);
+    return;
+  }
   // d'Alembert: the virtual work of the tree's torques over δq = [δq_u; Γ δq_u] is that of τ_u.
   for (int c = 0; c < nu; ++c) {
     double t = data.tau[model.independent[c]];

@@ -24,7 +24,9 @@ void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const V
           const std::vector<Vec6>* f_ext = nullptr);
 
 /// τ_u = τ_ru + Γᵀ τ_rv from the tree forces in data.tau (size nq) and data.gamma; writes
-/// tau_u (size nu). The projection step of closedChainInverseDynamics.
+/// tau_u (size nu). The projection step of closedChainInverseDynamics. With more actuators
+/// than degrees of freedom (Actuated::Redundant) the minimum-norm τ_u = (N_uᵀ)⁺ Nᵀ τ_r, N the
+/// null space of Φ_q (needs data.constraint_jacobian at q, as loopVelocityMap leaves it).
 void projectTreeForces(const Model& model, const Data& data, VecX& tau_u);
 
 /// Generalized forces on the independent coordinates of a closed chain,

@@ -15,6 +15,8 @@
 namespace rs {
 namespace {
 
+using Vec2 = Eigen::Vector2d;
+
 Model loadModel(const std::string& name, const LevelOverrides& levels = {}) {
   return compile(flatten(loadScene(std::string(RSTATION_SOURCE_DIR) + "/scenes/" + name), levels));
 }
@@ -161,6 +163,36 @@ TEST(ClosedChainDynamics, FourBarActuatorTorqueEqualsTheLagrangeMultiplierSoluti
 
 TEST(ClosedChainDynamics, ParallelogramArmTorquesEqualTheLagrangeMultiplierSolution) {
   checkClosedChain(loadModel("parallelogram_arm.yaml", {{"", Level::Low}}));
+}
+
+TEST(ClosedChainDynamics, RedundantActuatorsGetTheMinimumNormTorquesThatStillProduceTheMotion) {
+  const Model exact = loadModel("fourbar.yaml");
+  // Drive the rocker too: two actuators for one degree of freedom.
+  Model m = exact;
+  const int D = m.findCoordinate("D");
+  m.independent.push_back(D);
+  m.dependent.erase(std::find(m.dependent.begin(), m.dependent.end(), D));
+  m.actuated = Actuated::Redundant;
+  Data data(m), exact_data(exact);
+  std::uint64_t rng = 31;
+  for (int trial = 0; trial < 20; ++trial) {
+    const ClosedState s = closedState(exact, exact_data, rng);
+    loopVelocityMap(m, data, s.q);
+    VecX tau_u;
+    closedChainInverseDynamics(m, data, s.q, s.qd, s.qdd, tau_u);
+    ASSERT_EQ(tau_u.size(), 2);
+    // The Lagrange-multiplier dynamics driven by both actuators reproduce the motion...
+    const VecX qdd = lagrangeMultiplierAcceleration(m, data, s, tau_u);
+    EXPECT_LT((qdd - s.qdd).norm(), 1e-6 * std::max(1.0, s.qdd.norm())) << "trial " << trial;
+    // ...and no smaller pair does: moving along the actuators' internal fight (the pair that
+    // does no work on any admissible motion, δq_u ∝ (1, dD/dcrank)) would only add norm.
+    loopVelocityMap(exact, exact_data, s.q);
+    const double ratio = exact_data.gamma(std::find(exact.dependent.begin(), exact.dependent.end(), D) -
+                                              exact.dependent.begin(),
+                                          0);
+    const Vec2 fight(-ratio, 1.0);  // τ along this does no virtual work
+    EXPECT_NEAR(Vec2(tau_u[0], tau_u[1]).dot(fight), 0.0, 1e-9 * std::max(1.0, tau_u.norm()));
+  }
 }
 
 }  // namespace
