@@ -120,6 +120,18 @@ RenderSceneBuilder::RenderSceneBuilder(const FlatGraph& graph, const Model& mode
         render::appendMesh(shape, render::capsuleMesh(r, static_cast<float>(len), 24, 6),
                            Mat4f::alignZ({0, 0, 0}, toVec3f(p.pose.p)));
       }
+      if (l.gear && !l.gear->rack && l.gear->radius() > 0) {
+        // A gear body: real teeth from its tooth count and module (a plain disc when only
+        // its pitch radius is known), on its axis through its pitch centre.
+        const float radius = static_cast<float>(l.gear->radius());
+        const Mat4f place = Mat4f::alignZ(toVec3f(l.gear_center), toVec3f(l.gear_axis));
+        if (l.gear->teeth >= 6 && l.gear->module > 0) {
+          const float m = static_cast<float>(l.gear->module);
+          render::appendMesh(shape, render::gearMesh(l.gear->teeth, m, std::max(6.0f * m, 0.25f * radius)), place);
+        } else {
+          render::appendMesh(shape, render::cylinderMesh(radius, 0.25f * radius, 48), place);
+        }
+      }
       if (shape.indices.empty()) {
         if (k == 0)  // a ground with nothing to span: a base plate under its origin
           render::appendMesh(shape, render::cylinderMesh(3.0f * r, 0.6f * r, 48),

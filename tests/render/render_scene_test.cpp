@@ -29,7 +29,7 @@ Posed pose(const std::string& rel, const std::vector<std::string>& sets = {}) {
   Posed p{loadCompiled(path(rel), parseLevelSets(sets)), nullptr};
   p.data = std::make_unique<Data>(p.s.model);
   VecX q = p.s.model.q_init;
-  if (p.s.model.ncut > 0) solveLoops(p.s.model, *p.data, q);
+  if (p.s.model.nc > 0) solveLoops(p.s.model, *p.data, q);
   forwardKinematics(p.s.model, *p.data, q);
   return p;
 }
@@ -50,6 +50,31 @@ TEST(RenderScene, OneShapePerLinkAndAHubPerMovingJoint) {
   for (const char* l : {"L1", "L2", "L3", "L4", "L5", "L6"}) EXPECT_EQ(bodiesNamed(scene, l), 2) << l;
   EXPECT_TRUE(scene.triads.empty());
   EXPECT_TRUE(scene.labels.empty());
+}
+
+TEST(RenderScene, AGearBodyIsDrawnWithItsTeethOutToTheAddendumCircle) {
+  Posed p = pose("scenes/gearbox.yaml", {"gearbox_bench=low", "reducer=low"});
+  render::MeshCache meshes;
+  std::vector<Diagnostic> warnings;
+  const render::Scene scene = buildRenderScene(p.s.graph, p.s.model, *p.data, meshes, {}, warnings);
+  int gears = 0;
+  for (int k = 0; k < p.s.model.nlinks; ++k) {
+    const FlatLink& l = p.s.graph.links[p.s.model.link_flat[k]];
+    if (!l.gear || l.gear->teeth < 6 || l.gear->module <= 0) continue;
+    const auto it = std::find_if(scene.bodies.begin(), scene.bodies.end(),
+                                 [&](const render::Body& b) { return b.name == l.name; });
+    ASSERT_NE(it, scene.bodies.end()) << l.name;
+    // In the link frame: every tooth has vertices on the tip circle r + m (about the gear axis).
+    const double tip = l.gear->radius() + l.gear->module;
+    int on_tip = 0;
+    for (const render::Vec3f& v : it->mesh->positions) {
+      const Vec3 d = Vec3(v.x, v.y, v.z) - l.gear_center;
+      on_tip += std::abs((d - l.gear_axis * l.gear_axis.dot(d)).norm() - tip) < 1e-3 * tip ? 1 : 0;
+    }
+    EXPECT_GE(on_tip, 2 * l.gear->teeth) << l.name;  // both faces of every tooth tip
+    ++gears;
+  }
+  EXPECT_GE(gears, 4);
 }
 
 TEST(RenderScene, TransmissionLinksAppearOnlyAtTheLowLevel) {
