@@ -241,7 +241,10 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
       levels = uniformLevel(flatten(loadScene(o.scene)), *l);
     }
     for (const auto& [path, l] : parseLevelSets(o.sets)) levels[path] = l;
-    const LoadedScene s = loadCompiled(o.scene, levels);
+    // With --stand-in a missing mesh file is a warning, and the link is drawn procedurally.
+    LoadOptions load;
+    load.missing_mesh_is_warning = o.stand_in;
+    const LoadedScene s = loadCompiled(o.scene, levels, load);
     for (const Diagnostic& d : s.graph.warnings) err << "rstation: warning: " << d.str() << "\n";
     const Model& m = s.model;
     Data data(m);

@@ -7,8 +7,8 @@
 
 namespace rs::app {
 
-LoadedScene loadCompiled(const std::string& path, const LevelOverrides& overrides) {
-  LoadedScene out{loadScene(path), {}, {}};
+LoadedScene loadCompiled(const std::string& path, const LevelOverrides& overrides, const LoadOptions& options) {
+  LoadedScene out{loadScene(path, options), {}, {}};
   out.graph = flatten(out.scene, overrides);
   out.model = compile(out.graph);
   return out;

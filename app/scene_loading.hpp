@@ -4,6 +4,7 @@
 
 #include "engine/format/model.hpp"
 #include "engine/model/graph.hpp"
+#include "engine/model/scene_io.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -25,7 +26,7 @@ struct LoadedScene {
 };
 
 /// Loads, flattens and compiles a scene. Throws SceneError (bad file) or UsageError.
-LoadedScene loadCompiled(const std::string& path, const LevelOverrides& overrides);
+LoadedScene loadCompiled(const std::string& path, const LevelOverrides& overrides, const LoadOptions& options = {});
 
 /// Parses "--set MODULE=LEVEL" values. Throws UsageError naming the bad value.
 LevelOverrides parseLevelSets(const std::vector<std::string>& sets);

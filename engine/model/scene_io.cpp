@@ -91,6 +91,8 @@ struct OpenFile {
 
 class Loader {
  public:
+  explicit Loader(const LoadOptions& options) : options_(options) {}
+
   Scene load(const std::string& path) {
     Scene scene;
     scene.path = path;
@@ -605,9 +607,14 @@ class Loader {
     const fs::path resolved = (dir / mesh.file).lexically_normal();
     mesh.resolved = resolved.string();
     std::error_code ec;
-    if (!fs::is_regular_file(resolved, ec))
-      r.error(file_node, el,
-              "mesh file '" + mesh.file + "' of " + of + " does not exist (looked for '" + mesh.resolved + "')");
+    if (!fs::is_regular_file(resolved, ec)) {
+      const std::string message =
+          "mesh file '" + mesh.file + "' of " + of + " does not exist (looked for '" + mesh.resolved + "')";
+      if (options_.missing_mesh_is_warning)
+        warnings_.push_back({r.mark(file_node), el, message + "; the link is drawn as a procedural stand-in"});
+      else
+        r.error(file_node, el, message);
+    }
     return mesh;
   }
 
@@ -776,6 +783,7 @@ class Loader {
     return {};
   }
 
+  LoadOptions options_;
   std::vector<Diagnostic> errors_, warnings_;
   std::vector<OpenFile> stack_;
 };
@@ -1220,8 +1228,8 @@ void writeAll(const std::vector<PendingFile>& files) {
 
 }  // namespace
 
-Scene loadScene(const std::string& path) {
-  Loader loader;
+Scene loadScene(const std::string& path, const LoadOptions& options) {
+  Loader loader(options);
   return loader.load(path);
 }
 

@@ -8,10 +8,15 @@
 
 namespace rs {
 
+/// How lenient loading is.
+struct LoadOptions {
+  bool missing_mesh_is_warning = false;  ///< a mesh file that does not exist only warns (renderer stand-ins)
+};
+
 /// Reads the scene file at `path` and every module file it includes, and checks that the
 /// result flattens. Throws SceneError listing every problem, each with file:line:col and the
 /// element; never returns half a scene.
-Scene loadScene(const std::string& path);
+Scene loadScene(const std::string& path, const LoadOptions& options = {});
 
 /// Writes the top module to `path` and each module included from a file to that file,
 /// relative to its including file's directory, so that loading the result gives the same

@@ -109,6 +109,17 @@ TEST(RenderCommand, AMissingMeshNamesTheFileTheLinkAndWhere) {
   EXPECT_NE(err.str().find("hand"), std::string::npos) << err.str();
 }
 
+TEST(RenderCommand, AMissingMeshRendersTheRestWithAStandInOnlyWhenAsked) {
+  RSTATION_REQUIRE_GL();
+  RenderCommandOptions o = renderOptions("tests/render/data/missing_mesh.yaml", "missing_standin.png");
+  o.stand_in = true;
+  std::ostringstream out, err;
+  ASSERT_EQ(runRender(o, out, err), kDone) << err.str();
+  EXPECT_NE(err.str().find("rstation: warning: "), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("no_such_hand.stl"), std::string::npos) << err.str();
+  EXPECT_TRUE(std::filesystem::exists(o.output));
+}
+
 TEST(RenderCommand, ABrokenMeshFailsUnlessStandInIsAsked) {
   RSTATION_REQUIRE_GL();
   RenderCommandOptions o = renderOptions("tests/render/data/broken_mesh.yaml", "broken.png");
