@@ -403,13 +403,34 @@ CouplingComparison compareCoupling(const Scene& scene, const FlatGraph& graph, c
     }
     csv << "\n";
   }
+  // Only the joints the coupling moves off their command: commanded and realised above, the
+  // deviation realised − commanded below.
+  render::Panel deviation;
+  deviation.title = "deviation caused by the coupling";
+  deviation.x = {"t", "s", {}, {}};
+  deviation.y = {"realised − commanded", "rad", {}, {}};
   for (size_t r = 0; r < D.size(); ++r) {
+    render::Series dev;
+    dev.name = low.q_name[D[r]];
+    dev.x = commanded[r].x;
+    double worst = 0;
+    for (size_t k = 0; k < commanded[r].y.size(); ++k) {
+      dev.y.push_back(realised[r].y[k] - commanded[r].y[k]);
+      worst = std::max(worst, std::abs(dev.y.back()));
+    }
+    if (worst < 1e-9) continue;
+    const render::Color c = render::paletteColor(static_cast<int>(deviation.series.size()));
     commanded[r].name = low.q_name[D[r]] + " commanded";
     realised[r].name = low.q_name[D[r]] + " realised";
+    commanded[r].color = render::Color{c.r * 0.55f, c.g * 0.55f, c.b * 0.55f, 1};
+    realised[r].color = c;
+    dev.color = c;
     panel.series.push_back(commanded[r]);
     panel.series.push_back(realised[r]);
+    deviation.series.push_back(dev);
   }
   plot.panels.push_back(panel);
+  plot.panels.push_back(deviation);
   out.csv = "coupling.csv";
   writeFileAtomically((dir / out.csv).string(), csv.str());
   try {
@@ -417,7 +438,7 @@ CouplingComparison compareCoupling(const Scene& scene, const FlatGraph& graph, c
     render::Renderer renderer;
     render::PlotOptions po;
     po.width = 900;
-    po.height = 460;
+    po.height = 640;
     writePngAtomically(renderer.renderPlot(plot, po), dir / "coupling.png");
     out.plot = Picture{"coupling.png",
                        "Commanded against realised main-joint angles when each motor is commanded as if it drove its "
