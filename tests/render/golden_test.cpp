@@ -29,7 +29,7 @@ using rs::app::ColorBy;
 struct SceneCase {
   const char* name;        ///< golden name (tests/golden/NAME.png)
   const char* scene;       ///< relative to the source tree
-  const char* sets;        ///< "MODULE=LEVEL" or ""
+  const char* sets;        ///< "MODULE=LEVEL ..." (space-separated) or ""
   const char* q_deg;       ///< all or the independent coordinates, degrees (m for prismatic); "" = assembly
   const char* camera;      ///< preset
   int width, height;       ///< image size
@@ -48,6 +48,14 @@ const SceneCase kCases[] = {
     {"fourbar_top_crank60_ports", "scenes/fourbar.yaml", "", "60", "top", 320, 240, false, true, "", ColorBy::Module},
     {"parallelogram_high_iso", "scenes/parallelogram_arm.yaml", "", "", "iso", 320, 240, false, false, "",
      ColorBy::Module},
+    {"hr120_high_iso", "scenes/hr120.yaml", "", "", "iso", 320, 240, false, false, "", ColorBy::Module},
+    {"hr120_low_iso", "scenes/hr120.yaml", "base=low wrist=low", "", "iso", 320, 240, false, false, "",
+     ColorBy::Module},
+    {"bendix_wrist_iso", "scenes/bendix_wrist.yaml", "", "", "iso", 320, 240, false, false, "", ColorBy::Module},
+    {"three_axis_wrist_iso", "scenes/three_axis_wrist.yaml", "", "", "iso", 320, 240, false, false, "",
+     ColorBy::Module},
+    {"planetary_iso", "scenes/planetary.yaml", "", "", "iso", 320, 240, false, false, "", ColorBy::Module},
+    {"gearbox_iso", "scenes/gearbox.yaml", "", "", "iso", 320, 240, false, false, "", ColorBy::Module},
     {"parallelogram_low_iso", "scenes/parallelogram_arm.yaml", "parallelogram_arm=low", "", "iso", 320, 240, false,
      false, "", ColorBy::Module},
     {"parallelogram_low_side_level", "scenes/parallelogram_arm.yaml", "parallelogram_arm=low", "", "side", 320, 240,
@@ -71,8 +79,9 @@ std::vector<std::string> split(const std::string& s) {
 /// Renders a case; `recolor` and `dq` change it for the comparison-must-fail tests.
 rs::render::Image renderCase(const SceneCase& c, const rs::render::Color* recolor = nullptr, double dq_deg = 0) {
   const std::string path = std::string(RSTATION_SOURCE_DIR) + "/" + c.scene;
-  std::vector<std::string> sets;
-  if (*c.sets) sets.push_back(c.sets);
+  std::vector<std::string> sets;  // space-separated MODULE=LEVEL items
+  std::istringstream items(c.sets);
+  for (std::string item; items >> item;) sets.push_back(item);
   const rs::app::LoadedScene s = rs::app::loadCompiled(path, rs::app::parseLevelSets(sets));
   const rs::Model& m = s.model;
   rs::Data data(m);
@@ -86,7 +95,7 @@ rs::render::Image renderCase(const SceneCase& c, const rs::render::Color* recolo
     for (size_t k = 0; k < v.size(); ++k) q[m.independent[k]] = v[k] * scale(m.independent[k]);
   }
   if (dq_deg != 0) q[m.independent.front()] += dq_deg * std::numbers::pi / 180;
-  if (m.ncut > 0) {
+  if (m.nc > 0) {
     EXPECT_TRUE(rs::solveLoops(m, data, q).converged) << c.name;
   }
   rs::forwardKinematics(m, data, q);
