@@ -22,21 +22,8 @@ using nlohmann::json;
 
 constexpr double kDeg = M_PI / 180.0;
 
-/// Runs a command body, turning every failure into "rstation: error: …" and its exit status.
-int guarded(std::ostream& err, const std::function<int()>& body) {
-  try {
-    return body();
-  } catch (const SceneError& e) {
-    for (const Diagnostic& d : e.diagnostics()) err << "rstation: error: " << d.str() << "\n";
-    return kBadInput;
-  } catch (const UsageError& e) {
-    err << "rstation: error: " << e.what() << "\n";
-    return kBadInput;
-  } catch (const std::exception& e) {
-    err << "rstation: error: " << e.what() << "\n";
-    return kBadInput;
-  }
-}
+/// Runs a command body; every failure, bad input or not, exits 2 for these commands.
+int guarded(std::ostream& err, const std::function<int()>& body) { return runReportingErrors(err, body, kBadInput); }
 
 void printWarnings(const LoadedScene& s, std::ostream& err) {
   for (const Diagnostic& d : s.graph.warnings) err << "rstation: warning: " << d.str() << "\n";

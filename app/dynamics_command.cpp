@@ -50,7 +50,7 @@ std::string csvText(const DynamicsRun& run, const Model& model) {
 }  // namespace
 
 int runDynamics(const DynamicsOptions& o, std::ostream& out, std::ostream& err) {
-  try {
+  return runReportingErrors(err, [&] {
     const int sources = !o.motion.empty() + !o.traj.empty() + !o.profile.empty();
     if (sources != 1) throw UsageError("dynamics needs exactly one of --motion NAME, --traj FILE.csv, --profile FILE.yaml");
     if (o.samples < 2) throw UsageError("--samples must be at least 2");
@@ -73,13 +73,9 @@ int runDynamics(const DynamicsOptions& o, std::ostream& out, std::ostream& err) 
 
     // Peak and RMS per main joint and per actuator.
     auto stats = [&](const std::vector<VecX>& series, size_t j, double& peak, double& rms) {
-      peak = 0.0;
-      rms = 0.0;
-      for (const VecX& v : series) {
-        peak = std::max(peak, std::abs(v[j]));
-        rms += v[j] * v[j];
-      }
-      rms = std::sqrt(rms / series.size());
+      const PeakRms s = peakAndRms(series, j);
+      peak = s.peak;
+      rms = s.rms;
     };
     json levels_json = json::object();
     for (size_t m = 0; m < graph.modules.size(); ++m)
@@ -158,16 +154,7 @@ int runDynamics(const DynamicsOptions& o, std::ostream& out, std::ostream& err) 
     }
     if (!o.csv.empty()) out << "\nwrote " << o.csv << "\n";
     return kDone;
-  } catch (const SceneError& e) {
-    for (const Diagnostic& d : e.diagnostics()) err << "rstation: error: " << d.str() << "\n";
-    return kBadInput;
-  } catch (const UsageError& e) {
-    err << "rstation: error: " << e.what() << "\n";
-    return kBadInput;
-  } catch (const std::exception& e) {
-    err << "rstation: error: " << e.what() << "\n";
-    return kAnalysisFailed;
-  }
+  }, kAnalysisFailed);
 }
 
 }  // namespace rs::app

@@ -526,7 +526,7 @@ std::string toHtml(const std::string& md, const std::string& title) {
 }  // namespace
 
 int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
-  try {
+  return runReportingErrors(err, [&] {
     const int sources = !o.motion.empty() + !o.profile.empty() + !o.traj.empty();
     if (sources > 1) throw UsageError("report takes at most one of --motion, --profile, --traj");
     if (o.samples < 2) throw UsageError("--samples must be at least 2");
@@ -589,14 +589,9 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     for (const LevelRun& r : runs) {
       if (!r.run) continue;
       for (size_t j = 0; j < r.run->main_joints.size(); ++j) {
-        double peak = 0, rms = 0;
-        for (const VecX& tau : r.run->tau) {
-          peak = std::max(peak, std::abs(tau[j]));
-          rms += tau[j] * tau[j];
-        }
-        rms = std::sqrt(rms / r.run->tau.size());
-        md << "| " << r.set.name << " | " << r.run->main_joints[j] << " | " << number(peak, 5) << " | "
-           << number(rms, 5) << " |\n";
+        const PeakRms s = peakAndRms(r.run->tau, j);
+        md << "| " << r.set.name << " | " << r.run->main_joints[j] << " | " << number(s.peak, 5) << " | "
+           << number(s.rms, 5) << " |\n";
       }
     }
     md << "\n";
@@ -625,16 +620,7 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     out << "wrote " << (dir / "index.html").string() << " and index.md with " << pictures.size() + plots.size()
         << " pictures and " << runs.size() << " dynamics runs\n";
     return kDone;
-  } catch (const SceneError& e) {
-    for (const Diagnostic& d : e.diagnostics()) err << "rstation: error: " << d.str() << "\n";
-    return kBadInput;
-  } catch (const UsageError& e) {
-    err << "rstation: error: " << e.what() << "\n";
-    return kBadInput;
-  } catch (const std::exception& e) {
-    err << "rstation: error: " << e.what() << "\n";
-    return kAnalysisFailed;
-  }
+  }, kAnalysisFailed);
 }
 
 }  // namespace rs::app

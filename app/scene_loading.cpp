@@ -3,6 +3,7 @@
 
 #include "engine/model/scene_io.hpp"
 
+#include <ostream>
 #include <sstream>
 
 namespace rs::app {
@@ -47,6 +48,21 @@ std::vector<double> parseNumbers(const std::string& text, const std::string& opt
     }
   }
   return out;
+}
+
+int runReportingErrors(std::ostream& err, const std::function<int()>& body, int otherwise) {
+  try {
+    return body();
+  } catch (const SceneError& e) {
+    for (const Diagnostic& d : e.diagnostics()) err << "rstation: error: " << d.str() << "\n";
+    return 2;
+  } catch (const UsageError& e) {
+    err << "rstation: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    err << "rstation: error: " << e.what() << "\n";
+    return otherwise;
+  }
 }
 
 LevelOverrides uniformLevel(const FlatGraph& graph, Level level) {

@@ -6,6 +6,8 @@
 #include "engine/model/graph.hpp"
 #include "engine/model/scene_io.hpp"
 
+#include <functional>
+#include <iosfwd>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -33,6 +35,10 @@ LevelOverrides parseLevelSets(const std::vector<std::string>& sets);
 
 /// Parses whitespace- or comma-separated numbers. Throws UsageError naming the option.
 std::vector<double> parseNumbers(const std::string& text, const std::string& option);
+
+/// Runs a command body, turning every failure into "rstation: error: …" on err: a bad scene
+/// (SceneError) or bad usage gives 2, any other failure `otherwise` (1: the analysis failed).
+int runReportingErrors(std::ostream& err, const std::function<int()>& body, int otherwise);
 
 /// All modules of a flat graph set to one level (for per-level counts).
 LevelOverrides uniformLevel(const FlatGraph& graph, Level level);

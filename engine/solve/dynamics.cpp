@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -26,6 +27,16 @@ std::string names(const Model& m, const std::vector<int>& idx) {
 bool contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 
 }  // namespace
+
+PeakRms peakAndRms(const std::vector<VecX>& series, size_t column) {
+  PeakRms out;
+  for (const VecX& v : series) {
+    out.peak = std::max(out.peak, std::abs(v[column]));
+    out.rms += v[column] * v[column];
+  }
+  out.rms = series.empty() ? 0.0 : std::sqrt(out.rms / series.size());
+  return out;
+}
 
 DynamicsRun inverseDynamicsAlong(const Model& model, const Motion& motion, int samples) {
   if (samples < 2) throw std::runtime_error("a dynamics run needs at least 2 samples");

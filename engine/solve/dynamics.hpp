@@ -33,6 +33,15 @@ struct DynamicsRun {
   double seconds_per_sample = 0.0;        ///< wall time of the dynamics per sample
 };
 
+/// Largest absolute value and root mean square of one column of a series of samples.
+struct PeakRms {
+  double peak = 0.0;  ///< max |x|
+  double rms = 0.0;   ///< √(Σ x² / n)
+};
+
+/// Peak and RMS of column `column` over the samples.
+PeakRms peakAndRms(const std::vector<VecX>& series, size_t column);
+
 /// Runs inverse dynamics at `samples` evenly spaced times over the motion (at least 2).
 /// The motion's joints must be coordinates of the model and must determine its motion.
 /// Throws std::runtime_error naming the joint or time when they do not.
