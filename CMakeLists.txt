@@ -17,7 +17,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# -fno-math-errno: nothing reads errno after a math call, and it lets sin and cos of one
+# angle become one sincos call on the kinematics hot path.
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -fno-math-errno)
 
 add_subdirectory(engine)
 add_subdirectory(render)

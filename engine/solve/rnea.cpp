@@ -33,7 +33,9 @@ void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const V
   }
 
   // Backward pass: wrenches from the tips inwards; each child's wrench is carried to its parent.
-  for (int k = 0; k < model.nlinks; ++k) {
+  // The ground's own wrench is never used: start at link 1.
+  data.body_wrench[0].setZero();
+  for (int k = 1; k < model.nlinks; ++k) {
     const Mat6& J = model.link_inertia[k];
     const Vec6 momentum = J * data.body_twist[k];
     // F_k = J V̇ − ad*_V (J V) − F_ext  (Eigen's vectorized 6×6 product beats the structured one here)
@@ -50,8 +52,10 @@ void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const V
   for (int k = model.nlinks - 1; k > 0; --k) {
     const int i = model.link_q[k];
     if (i >= 0) data.tau[i] += model.link_S[k].dot(data.body_wrench[k]);
-    // F_p += Ad*_{T_pk⁻¹} F_k: the child's wrench re-expressed in the parent's frame.
-    data.body_wrench[model.link_parent[k]] += dAdInv(data.link_rel[k], data.body_wrench[k]);
+    // F_p += Ad*_{T_pk⁻¹} F_k: the child's wrench re-expressed in the parent's frame (the
+    // ground takes the reaction; nothing reads it).
+    const int p = model.link_parent[k];
+    if (p > 0) data.body_wrench[p] += dAdInv(data.link_rel[k], data.body_wrench[k]);
   }
 }
 
