@@ -243,9 +243,5 @@ struct Data {
 /// close at q_init, ...), naming the element.
 Model compile(const FlatGraph& graph);
 
-/// Counts of the compiled model per level, for `rstation info`.
-struct ModelSummary {
-  int links = 0, joints = 0, ports = 0, transmission = 0;
-};
 
 }  // namespace rs
