@@ -62,13 +62,13 @@ const PumaFrame& pumaFrame() {
   return f;
 }
 
-void renderPuma(benchmark::State& state, int samples) {
+/// Renders a prepared frame at 1280×720 (the first frame, with uploads, not timed).
+void renderFrame(benchmark::State& state, const PumaFrame& f, int samples) {
   rs::render::Renderer* r = renderer();
   if (!r) {
     state.SkipWithError("no OSMesa context");
     return;
   }
-  const PumaFrame& f = pumaFrame();
   rs::render::RenderOptions o;
   o.width = 1280;
   o.height = 720;
@@ -96,25 +96,13 @@ const PumaFrame& hr120LowFrame() {
   return f;
 }
 
-void BM_RenderHr120Low1280x720Msaa4(benchmark::State& state) {
-  rs::render::Renderer* r = renderer();
-  if (!r) {
-    state.SkipWithError("no OSMesa context");
-    return;
-  }
-  const PumaFrame& f = hr120LowFrame();
-  rs::render::RenderOptions o;
-  o.width = 1280;
-  o.height = 720;
-  benchmark::DoNotOptimize(r->render(f.scene, f.camera, o));
-  for (auto _ : state) benchmark::DoNotOptimize(r->render(f.scene, f.camera, o));
-}
+void BM_RenderHr120Low1280x720Msaa4(benchmark::State& state) { renderFrame(state, hr120LowFrame(), 4); }
 BENCHMARK(BM_RenderHr120Low1280x720Msaa4)->Unit(benchmark::kMillisecond);
 
-void BM_RenderPuma1280x720Msaa4(benchmark::State& state) { renderPuma(state, 4); }
+void BM_RenderPuma1280x720Msaa4(benchmark::State& state) { renderFrame(state, pumaFrame(), 4); }
 BENCHMARK(BM_RenderPuma1280x720Msaa4)->Unit(benchmark::kMillisecond);
 
-void BM_RenderPuma1280x720NoMsaa(benchmark::State& state) { renderPuma(state, 0); }
+void BM_RenderPuma1280x720NoMsaa(benchmark::State& state) { renderFrame(state, pumaFrame(), 0); }
 BENCHMARK(BM_RenderPuma1280x720NoMsaa)->Unit(benchmark::kMillisecond);
 
 void BM_RenderPlot1280x720(benchmark::State& state) {
