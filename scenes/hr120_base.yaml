@@ -69,7 +69,7 @@
 # annulus r..r+0.04 m; the intermediate shafts add a steel bar r 25 mm × 0.25 m (composites by
 # the parallel-axis theorem).
 #
-# Balancer (springs: in hr120_base.springs.yaml until the loader reads them): a spring unit in
+# Balancer (the `springs:` entry at the end of this file): a spring unit in
 # tension between A = waist.bal_a (0.60 m behind O at O's height) and B = lower_arm.bal_b (a
 # lever 0.15 m behind O). At q_L = 0 A, B and O are in line, and
 #   |AB|² = a² + b² − 2ab cos q_L,  a = 0.60, b = 0.15;  with tension T = k·|AB| (a zero-free-

@@ -52,7 +52,7 @@ Data::Data(const Model& model)
       gamma(MatX::Zero(model.dependent.size(), model.independent.size())),
       dependent_pinv(MatX::Zero(model.dependent.size(), model.nc)),
       q_work(VecX::Zero(model.nq)),
-      link_rel(model.nlinks),
+      joint_rel(model.nlinks),
       body_twist(model.nlinks, Vec6::Zero()),
       body_accel(model.nlinks, Vec6::Zero()),
       body_wrench(model.nlinks, Vec6::Zero()),
@@ -514,9 +514,52 @@ static void addReflectedRotorInertia(const FlatGraph& g, Model& m) {
   }
 }
 
+/// The joint frame of a tree joint with screw S = (ω, v) in its link's frame: z along the
+/// axis, origin on it. A turning screw has its axis through r = ω × v / |ω|² with pitch
+/// h = ω·v / |ω|², so S' = Ad_{X⁻¹} S = (|ω| ẑ, h|ω| ẑ); a sliding one (ω = 0) gives (0, |v| ẑ).
+static JointFrame jointFrameOf(const Vec6& S) {
+  JointFrame f;
+  const Vec3 w = S.head<3>(), v = S.tail<3>();
+  Vec3 z;
+  if (w.squaredNorm() > 0.0) {
+    f.w = w.norm();
+    f.v = w.dot(v) / f.w;
+    z = w / f.w;
+    f.X.p = w.cross(v) / w.squaredNorm();
+  } else if (v.squaredNorm() > 0.0) {
+    f.v = v.norm();
+    z = v / f.v;
+  } else {
+    return f;  // fixed: the link's own frame
+  }
+  // x: the coordinate axis least aligned with z, made orthogonal to it; y = z × x.
+  Eigen::Index least = 0;
+  z.cwiseAbs().minCoeff(&least);
+  Vec3 x = Vec3::Unit(least) - z * z[least];
+  x.normalize();
+  f.X.R.col(0) = x;
+  f.X.R.col(1) = z.cross(x);
+  f.X.R.col(2) = z;
+  return f;
+}
+
+/// Joint frames for the RNEA: X_k, M'_k = X_p⁻¹ M_k X_k, S'_k and the inertia in the joint
+/// frame, J'_k = Ad_{X_k}ᵀ J_k Ad_{X_k}.
+static void addJointFrames(Model& m) {
+  m.link_joint_frame.assign(m.nlinks, JointFrame{});
+  for (int k = 1; k < m.nlinks; ++k) {
+    JointFrame f = m.link_q[k] >= 0 ? jointFrameOf(m.link_S[k]) : JointFrame{};
+    const SE3& X_parent = m.link_joint_frame[m.link_parent[k]].X;
+    f.M = X_parent.inverse() * m.link_M[k] * f.X;
+    f.inertia = transformInertia(f.X.inverse(), m.link_inertia[k]);
+    m.link_joint_frame[k] = f;
+  }
+}
+
 Model compile(const FlatGraph& g) {
   Model m = compileStructure(g);
   addReflectedRotorInertia(g, m);
+  addJointFrames(m);
   return m;
 }
 

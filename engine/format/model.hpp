@@ -127,6 +127,17 @@ struct JointMotion {
   }
 };
 
+/// A tree joint seen from its joint frame: a frame on the link whose z axis is the joint's
+/// screw axis, so that its screw is S' = Ad_{X⁻¹} S = (0, 0, w, 0, 0, v) and exp([S'] q) is a
+/// turn w·q about z and a slide v·q along z. The RNEA works in these frames: a z-axis screw
+/// makes the joint transform, the velocity product ad_V S' and τ = S'ᵀF a few multiplications.
+struct JointFrame {
+  SE3 X;                     ///< T_link,joint: the joint frame on its link (identity when fixed)
+  SE3 M;                     ///< X_p⁻¹ M_k X_k: the joint frame in its parent's joint frame at q = 0
+  double w = 0.0, v = 0.0;   ///< S' = (0, 0, w, 0, 0, v): turn and slide per unit of q
+  Mat6 inertia = Mat6::Zero(); ///< the link's generalized inertia in the joint frame
+};
+
 /// A joint at a module's gateway port: the wrench it passes into the module is reported
 /// (bearing loads between modules), as the wrench on its compiled child link, in the port frame.
 struct GatewayJoint {
@@ -163,6 +174,7 @@ struct Model {
   std::vector<int> link_joint;          ///< index into FlatGraph::joints of its tree joint (-1 ground)
   std::vector<Mat6> link_inertia;       ///< generalized inertia in the link frame at the level in force
   std::vector<double> link_mass;        ///< mass at the level in force [kg]
+  std::vector<JointFrame> link_joint_frame; ///< the RNEA's working frame of each link's tree joint
 
   // ---- coordinates (nq)
   std::vector<std::string> q_name;      ///< full joint names
@@ -230,11 +242,12 @@ struct Data {
   VecX gamma_bias;              ///< nv: q̈_v = Γ q̈_u + γ
   VecX q_work;                  ///< nq scratch
 
-  // ---- dynamics (engine/solve/rnea): body-frame quantities per link, [0] the ground
-  std::vector<SE3> link_rel;    ///< T_parent,k = M_k exp([S_k] q_k)
-  std::vector<Vec6> body_twist; ///< V_k in link k's frame
-  std::vector<Vec6> body_accel; ///< V̇_k in link k's frame (gravity included as base acceleration)
-  std::vector<Vec6> body_wrench;///< F_k: wrench the tree joint of k transmits to k, in k's frame
+  // ---- dynamics (engine/solve/rnea): body quantities per link in its joint frame
+  //      (model.link_joint_frame[k]), [0] the ground
+  std::vector<SE3> joint_rel;   ///< T_parent,k = M'_k exp([S'_k] q_k) between joint frames
+  std::vector<Vec6> body_twist; ///< V_k in link k's joint frame
+  std::vector<Vec6> body_accel; ///< V̇_k in link k's joint frame (gravity included as base acceleration)
+  std::vector<Vec6> body_wrench;///< F_k: wrench the tree joint of k transmits to k, in k's joint frame
   VecX tau;                     ///< nq: joint forces and torques of the spanning tree
 };
 

@@ -147,7 +147,7 @@ DynamicsRun inverseDynamicsAt(const Model& model, const Motion& motion, const st
     projectTreeForces(model, data, tau_u);
     // Bearing loads between modules: the wrench each gateway joint passes on, in its port frame.
     std::vector<Vec6> through;
-    for (const GatewayJoint& gj : model.gateway_joints) through.push_back(dAd(gj.port, data.body_wrench[gj.link]));
+    for (const GatewayJoint& gj : model.gateway_joints) through.push_back(dAd(model.link_joint_frame[gj.link].X.inverseTimes(gj.port), data.body_wrench[gj.link]));
     run.gateway_wrench.push_back(through);
     for (size_t r = 0; r < D.size(); ++r) {
       for (int c = 0; c < nu; ++c) {

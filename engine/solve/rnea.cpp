@@ -6,8 +6,13 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
+#include <cmath>
+
 namespace rs {
 
+// Every link works in its joint frame (Model::link_joint_frame), where its screw is
+// S' = (0, 0, w, 0, 0, v): exp([S'] q) = (Rz(w q), (0, 0, v q)), S' q̇ adds to two entries,
+// ad_V S' = (w ω × ẑ, v ω × ẑ + w v_lin × ẑ) with a × ẑ = (a_y, −a_x, 0), and τ = w F_z + v f_z.
 void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const VecX& qdd,
           const std::vector<Vec6>* f_ext) {
   // Gravity enters as an upward acceleration of the ground: V̇_0 = (0, −g).
@@ -19,29 +24,55 @@ void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const V
   for (int k = 1; k < model.nlinks; ++k) {
     const int p = model.link_parent[k];
     const int i = model.link_q[k];
-    const Vec6& S = model.link_S[k];
+    const JointFrame& f = model.link_joint_frame[k];
+    SE3& T = data.joint_rel[k];
     if (i < 0) {
-      data.link_rel[k] = model.link_M[k];
-      data.body_twist[k] = AdInv(data.link_rel[k], data.body_twist[p]);
-      data.body_accel[k] = AdInv(data.link_rel[k], data.body_accel[p]);
+      T = f.M;
+      data.body_twist[k] = AdInv(T, data.body_twist[p]);
+      data.body_accel[k] = AdInv(T, data.body_accel[p]);
       continue;
     }
-    data.link_rel[k] = model.link_motion[k].at(q[i]);
-    // V_k = Ad_{T⁻¹} V_p + S q̇;  V̇_k = Ad_{T⁻¹} V̇_p + ad_{V_k} S q̇ + S q̈
-    data.body_twist[k] = AdInv(data.link_rel[k], data.body_twist[p]) + S * qd[i];
-    data.body_accel[k] = AdInv(data.link_rel[k], data.body_accel[p]) + ad(data.body_twist[k], S) * qd[i] + S * qdd[i];
+    // T_pk = M' exp([S'] q): R = R_M Rz(w q), p = p_M + v q · (R_M ẑ)
+    const double qi = q[i], qdi = qd[i], qddi = qdd[i];
+    if (f.w != 0.0) {
+      double s, c;
+      sincos(f.w * qi, &s, &c);
+      T.R.col(0) = c * f.M.R.col(0) + s * f.M.R.col(1);
+      T.R.col(1) = c * f.M.R.col(1) - s * f.M.R.col(0);
+      T.R.col(2) = f.M.R.col(2);
+    } else {
+      T.R = f.M.R;
+    }
+    T.p = f.M.p + (f.v * qi) * f.M.R.col(2);
+    // V_k = Ad_{T⁻¹} V_p + S' q̇
+    Vec6& V = data.body_twist[k];
+    V = AdInv(T, data.body_twist[p]);
+    V[2] += f.w * qdi;
+    V[5] += f.v * qdi;
+    // V̇_k = Ad_{T⁻¹} V̇_p + ad_{V_k} S' q̇ + S' q̈
+    Vec6& A = data.body_accel[k];
+    A = AdInv(T, data.body_accel[p]);
+    const double wq = f.w * qdi, vq = f.v * qdi;
+    A[0] += wq * V[1];
+    A[1] -= wq * V[0];
+    A[2] += f.w * qddi;
+    A[3] += vq * V[1] + wq * V[4];
+    A[4] -= vq * V[0] + wq * V[3];
+    A[5] += f.v * qddi;
   }
 
   // Backward pass: wrenches from the tips inwards; each child's wrench is carried to its parent.
   // The ground's own wrench is never used: start at link 1.
   data.body_wrench[0].setZero();
   for (int k = 1; k < model.nlinks; ++k) {
-    const Mat6& J = model.link_inertia[k];
+    const JointFrame& f = model.link_joint_frame[k];
+    const Mat6& J = f.inertia;
     const Vec6 momentum = J * data.body_twist[k];
     // F_k = J V̇ − ad*_V (J V) − F_ext  (Eigen's vectorized 6×6 product beats the structured one here)
     data.body_wrench[k].noalias() = J * data.body_accel[k];
     data.body_wrench[k] -= dad(data.body_twist[k], momentum);
-    if (f_ext) data.body_wrench[k] -= (*f_ext)[k];
+    // F_ext is given in the link's frame: in the joint frame it is Ad_Xᵀ F_ext.
+    if (f_ext) data.body_wrench[k] -= dAd(f.X, (*f_ext)[k]);
   }
   // Reflected rotor inertia (intermediate level): τ += A q̈.
   if (model.armature.size() > 0) {
@@ -51,11 +82,13 @@ void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const V
   }
   for (int k = model.nlinks - 1; k > 0; --k) {
     const int i = model.link_q[k];
-    if (i >= 0) data.tau[i] += model.link_S[k].dot(data.body_wrench[k]);
+    const JointFrame& f = model.link_joint_frame[k];
+    const Vec6& F = data.body_wrench[k];
+    if (i >= 0) data.tau[i] += f.w * F[2] + f.v * F[5];  // τ = S'ᵀ F
     // F_p += Ad*_{T_pk⁻¹} F_k: the child's wrench re-expressed in the parent's frame (the
     // ground takes the reaction; nothing reads it).
     const int p = model.link_parent[k];
-    if (p > 0) data.body_wrench[p] += dAdInv(data.link_rel[k], data.body_wrench[k]);
+    if (p > 0) data.body_wrench[p] += dAdInv(data.joint_rel[k], F);
   }
 }
 

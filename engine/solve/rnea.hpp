@@ -7,6 +7,8 @@
 // Backward pass, children before parents:
 //   F_k = J_k V̇_k − ad*_{V_k}(J_k V_k) − F_ext,k + Σ_{c child of k} Ad*_{T_kc⁻¹} F_c
 //   τ_k = S_kᵀ F_k
+// Both passes run in each link's joint frame (Model::link_joint_frame: z along the joint's
+// screw axis), where S_k = (0, 0, w, 0, 0, v) and every product with it is a few scalars.
 // Closed chains (DESIGN.md §4): the tree's τ_r projected by d'Alembert,
 //   τ_u = τ_ru + Γᵀ τ_rv.
 #pragma once
