@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -242,17 +243,72 @@ TEST(MixedLevels, EveryModuleSetToOneLevelEqualsThatLevelNumberForNumber) {
   }
 }
 
-TEST(Hr120Levels, TheTransmissionAddsToTheMainAxisTorquesAtTheIntermediateAndLowLevels) {
+/// RMS over the samples of the difference of one main joint's torque between two runs.
+double rmsDifference(const DynamicsRun& a, const DynamicsRun& b, int joint) {
+  double sum = 0.0;
+  for (size_t k = 0; k < a.tau.size(); ++k) sum += std::pow(a.tau[k][joint] - b.tau[k][joint], 2);
+  return std::sqrt(sum / static_cast<double>(a.tau.size()));
+}
+
+// The paper (sec. 4, Figs. 18–19): on the waist S the low level differs most from the others.
+// Here the intermediate level also carries the rotors' reflected inertia N²·I (DESIGN.md §3),
+// which the paper's lumping left out, so it moves towards the low level; the low level still
+// stands furthest from the high one, by what only it has: the reducer shafts spinning at their
+// own speed instead of riding rigidly on the waist, and the rotors' gyroscopic torques.
+TEST(Hr120Levels, OnTheWaistTheLowLevelDiffersMostFromTheHighLevel) {
   const Motion motion = loadSceneMotion(hr120(), "pick");
-  auto peak = [&](Level level, int joint) {
-    const DynamicsRun run = inverseDynamicsAlong(compile(flatten(hr120(), everyModule(level))), motion, 101);
-    double p = 0;
-    for (const VecX& tau : run.tau) p = std::max(p, std::abs(tau[joint]));
-    return p;
+  const DynamicsRun high = inverseDynamicsAlong(compile(flatten(hr120(), everyModule(Level::High))), motion, 101);
+  const DynamicsRun mid = inverseDynamicsAlong(compile(flatten(hr120(), everyModule(Level::Intermediate))), motion, 101);
+  const DynamicsRun low = inverseDynamicsAlong(compile(flatten(hr120(), everyModule(Level::Low))), motion, 101);
+  ASSERT_EQ(high.main_joints[0], "base/S");
+  const double low_high = rmsDifference(low, high, 0);
+  EXPECT_GT(low_high, rmsDifference(mid, high, 0));
+  EXPECT_GT(low_high, rmsDifference(low, mid, 0));
+  // The transmission is a real share of the waist's load, not a rounding difference.
+  EXPECT_GT(low_high, 0.1 * peakAndRms(high.tau, 0).rms);
+}
+
+/// The HR120 with the base module's balancer taken out.
+Scene hr120WithoutBalancer() {
+  Scene scene = hr120();
+  for (Module& module : scene.top.modules)
+    if (module.name == "base") module.springs.clear();
+  return scene;
+}
+
+// The balancer (hr120_base.yaml) is a spring between A on the waist, a = 0.60 m behind the
+// shoulder O, and B on a lever b = 0.15 m behind O, in line with O at q_L = 0. Its tension is
+// T = k (|AB| − L0) + P with |AB|² = a² + b² − 2ab cos q_L, and its moment about the shoulder
+// T·ab sin q_L / |AB| relieves the L actuator. It is a body only at the low level: held still,
+// the low-minus-intermediate L torque changes by exactly that moment when it is taken out.
+TEST(Hr120Levels, TheBalancerRelievesTheShoulderByItsSpringMomentAtTheLowLevelOnly) {
+  const double k = 30117, L0 = 0.45, P = 13553, a = 0.60, b = 0.15;
+  const Scene without = hr120WithoutBalancer();
+  auto heldStill = [](const Scene& scene, Level level, double q_L) {
+    const Model m = compile(flatten(scene, everyModule(level)));
+    const Model high = compile(flatten(scene, everyModule(Level::High)));
+    std::vector<std::string> joints;
+    std::vector<std::vector<double>> columns;
+    for (int i : high.independent) {
+      joints.push_back(high.q_name[i]);
+      const double q = high.q_name[i] == "base/L" ? q_L : 0.2;
+      columns.push_back({q, q});
+    }
+    const DynamicsRun run = inverseDynamicsAlong(m, Motion::fromSamples(joints, {0.0, 1.0}, columns), 2);
+    EXPECT_EQ(run.main_joints[1], "base/L");
+    return run.tau[0][1];
   };
-  // Axis S (waist): the reflected rotor inertia and the rotors' masses raise the peak torque.
-  EXPECT_GT(peak(Level::Intermediate, 0), 1.1 * peak(Level::High, 0));
-  EXPECT_GT(peak(Level::Low, 0), 1.1 * peak(Level::High, 0));
+  for (double q_L : {-0.5, 0.3, 0.9, 1.3}) {
+    const double with = heldStill(hr120(), Level::Low, q_L) - heldStill(hr120(), Level::Intermediate, q_L);
+    const double wout = heldStill(without, Level::Low, q_L) - heldStill(without, Level::Intermediate, q_L);
+    const double ab = std::sqrt(a * a + b * b - 2 * a * b * std::cos(q_L));
+    const double moment = (k * (ab - L0) + P) * a * b * std::sin(q_L) / ab;
+    // Positive q_L leans the arm forward, where gravity pulls it: the actuator holds it with a
+    // negative torque, and the spring's moment adds back +moment.
+    EXPECT_NEAR(with - wout, moment, 1e-9 * std::abs(moment)) << "q_L = " << q_L;
+    EXPECT_LT(std::abs(heldStill(hr120(), Level::Low, q_L)), std::abs(heldStill(without, Level::Low, q_L)))
+        << "the balancer relieves the shoulder at q_L = " << q_L;
+  }
 }
 
 }  // namespace
