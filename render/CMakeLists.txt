@@ -2,8 +2,10 @@
 #
 # GL functions come through glad2, generated at build time (offline, from the Khronos XML
 # that python3-glad ships) into the build tree, core 3.3 without extensions; nothing is
-# vendored. The context is OSMesa's (headless); libGL/libOpenGL are never linked (PLATFORM.md).
+# vendored. The contexts are OSMesa's (headless) and GLFW's (a window); libGL/libOpenGL are
+# never linked (PLATFORM.md): GLFW opens libGL itself when a window is made.
 find_package(assimp 5.2 REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
@@ -33,6 +35,7 @@ set_source_files_properties(${RSTATION_IMGUI_GL3_SOURCE} PROPERTIES
 
 add_library(rstation_render STATIC
   camera.cpp
+  context_glfw.cpp
   context_osmesa.cpp
   image.cpp
   math.cpp
@@ -49,4 +52,4 @@ add_library(rstation_render STATIC
 target_include_directories(rstation_render
   PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${RSTATION_GLAD_DIR}/include /usr/include/imgui/backends)
-target_link_libraries(rstation_render PRIVATE assimp::assimp PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::STB)
+target_link_libraries(rstation_render PRIVATE assimp::assimp PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::STB glfw)

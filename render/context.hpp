@@ -1,7 +1,8 @@
 // The OpenGL 3.3 core context the renderer draws in. Context creation is the only
 // platform-specific part of render/: one small file per platform (context_osmesa.cpp for
-// headless rendering now; a GLFW window context can follow), each loading the GL functions
-// through glad from its own GetProcAddress.
+// headless rendering, context_glfw.cpp for a window), each loading the GL functions through
+// glad from its own GetProcAddress. One kind of context per process: glad's function
+// pointers are global.
 #pragma once
 
 #include <memory>
@@ -29,6 +30,38 @@ class OffscreenContext {
   /// Makes this context current on the calling thread again.
   void makeCurrent();
   /// "GL_VERSION, GL_RENDERER", e.g. "4.5 (Core Profile) Mesa 22.3.6, llvmpipe (...)".
+  std::string description() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// A window with an OpenGL 3.3 core context (GLFW; under X11, also Xvfb), current on the
+/// creating thread. The renderer draws into it with Renderer::draw.
+class WindowContext {
+ public:
+  /// Opens a width × height window (hidden when `visible` is false) with `samples` MSAA
+  /// samples in its framebuffer, makes its context current and loads the GL functions.
+  /// Throws ContextError (no display, no 3.3 core profile, no GL functions).
+  WindowContext(int width, int height, const std::string& title, int samples = 4, bool visible = true);
+  ~WindowContext();
+  WindowContext(const WindowContext&) = delete;
+  WindowContext& operator=(const WindowContext&) = delete;
+
+  /// Makes this context current on the calling thread again.
+  void makeCurrent();
+  /// Shows the frame drawn since the last call.
+  void swapBuffers();
+  /// Handles pending window events (input, resize, close).
+  void pollEvents();
+  /// True once the user asked to close the window.
+  bool shouldClose() const;
+  /// Size of the window's framebuffer in pixels.
+  void framebufferSize(int& width, int& height) const;
+  /// The GLFWwindow*, for input handling and the ImGui GLFW backend.
+  void* nativeHandle() const;
+  /// "GL_VERSION, GL_RENDERER".
   std::string description() const;
 
  private:

@@ -416,9 +416,13 @@ struct Renderer::Impl {
     ov.end();
   }
 
-  Image readBack(int width, int height) {
+  Image readBack(int width, int height) { return readBack(resolved.fbo, width, height); }
+
+  /// The bottom-left width × height pixels of framebuffer `fbo`, top row first.
+  Image readBack(GLuint fbo, int width, int height) {
     readback.resize(static_cast<std::size_t>(width) * height * 4);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved.fbo);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+    if (fbo == 0) glReadBuffer(GL_BACK);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, readback.data());
     Image img;
@@ -514,6 +518,12 @@ Image Renderer::renderPlot(const Plot& plot, const PlotOptions& options) {
   drawPlot(ov, dl, plot, options.width, options.height, font);
   ov.end();
   Image img = m.readBack(options.width, options.height);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return img;
+}
+
+Image Renderer::readWindow(int width, int height) {
+  Image img = impl_->readBack(0, width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return img;
 }

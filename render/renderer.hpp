@@ -49,6 +49,10 @@ class Renderer {
   /// options.height; multisampling is then the framebuffer's own.
   void draw(const Scene& scene, const Camera& camera, const RenderOptions& options);
 
+  /// Reads the bottom-left width × height pixels of the window's back buffer (framebuffer
+  /// 0, e.g. after draw) into an image: screenshots of a window.
+  Image readWindow(int width, int height);
+
   /// Draws a plot into an image.
   Image renderPlot(const Plot& plot, const PlotOptions& options);
 

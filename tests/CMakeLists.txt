@@ -31,6 +31,25 @@ foreach(src ${RSTATION_RENDER_TEST_SOURCES})
     PROPERTIES ENVIRONMENT "RSTATION_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()
 
+# The window test: a real GLFW window, run through xvfb-run where it is installed (the
+# setup script installs it); without it the test skips itself with the reason.
+add_executable(window_test ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.cpp)
+target_include_directories(window_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render)
+target_link_libraries(window_test PRIVATE rstation_app rstation_render GTest::gtest_main)
+target_compile_definitions(window_test PRIVATE
+  RSTATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RSTATION_BINARY_DIR="${PROJECT_BINARY_DIR}")
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME Window.UnderXvfb
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:window_test>)
+else()
+  add_test(NAME Window.UnderXvfb COMMAND window_test)
+endif()
+set_tests_properties(Window.UnderXvfb PROPERTIES
+  SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
+  ENVIRONMENT "RSTATION_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+
 if(RSTATION_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
