@@ -92,6 +92,16 @@ RenderSceneBuilder::RenderSceneBuilder(const FlatGraph& graph, const Model& mode
     }
   }
 
+  // Ring gears: the larger member of an internal mesh has its teeth on the inside.
+  std::vector<bool> ring(graph.links.size(), false);
+  for (const FlatMesh& mesh : graph.meshes) {
+    if (mesh.type != MeshType::Internal) continue;
+    const FlatLink& a = graph.links[mesh.a];
+    const FlatLink& b = graph.links[mesh.b];
+    if (!a.gear || !b.gear) continue;
+    ring[a.gear->radius() > b.gear->radius() ? mesh.a : mesh.b] = true;
+  }
+
   for (int k = 0; k < model.nlinks; ++k) {
     const FlatLink& l = graph.links[model.link_flat[k]];
     const bool lit = std::find(options.highlight.begin(), options.highlight.end(), l.name) != options.highlight.end();
@@ -127,7 +137,8 @@ RenderSceneBuilder::RenderSceneBuilder(const FlatGraph& graph, const Model& mode
         const Mat4f place = Mat4f::alignZ(toVec3f(l.gear_center), toVec3f(l.gear_axis));
         if (l.gear->teeth >= 6 && l.gear->module > 0) {
           const float m = static_cast<float>(l.gear->module);
-          render::appendMesh(shape, render::gearMesh(l.gear->teeth, m, std::max(6.0f * m, 0.25f * radius)), place);
+          render::appendMesh(shape, render::gearMesh(l.gear->teeth, m, std::max(6.0f * m, 0.25f * radius), ring[model.link_flat[k]]),
+                             place);
         } else {
           render::appendMesh(shape, render::cylinderMesh(radius, 0.25f * radius, 48), place);
         }

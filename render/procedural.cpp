@@ -119,7 +119,7 @@ Mesh arrowMesh(float shaft_radius, float head_radius, float head_length, int seg
   return m;
 }
 
-Mesh gearMesh(int teeth, float module, float face_width) {
+Mesh gearMesh(int teeth, float module, float face_width, bool internal) {
   if (teeth < 6) throw std::invalid_argument("gearMesh: a gear needs at least 6 teeth, got " + std::to_string(teeth));
   if (!(module > 0) || !(face_width > 0))
     throw std::invalid_argument("gearMesh: module and face width must be positive");
@@ -127,23 +127,27 @@ Mesh gearMesh(int teeth, float module, float face_width) {
   const float alpha = 20.0f * kPi / 180.0f;      // pressure angle
   const float rp = module * z / 2;                // pitch radius
   const float rb = rp * std::cos(alpha);          // base radius
-  const float ra = rp + module;                   // addendum (tip) radius
-  const float rf = rp - 1.25f * module;           // dedendum (root) radius
-  const float bore = rf / 2;
+  // Tip and root: outside the pitch circle for an external gear, inside for a ring's tip.
+  const float ra = internal ? rp - module : rp + module;
+  const float rf = internal ? rp + 1.25f * module : rp - 1.25f * module;
+  // The plain circle the tooth outline is joined to: the bore, or the ring's outer rim.
+  const float rim = internal ? rf + 2 * module : rf / 2;
   // Half the tooth's angular thickness at radius ρ, the tooth centred on angle 0: the
   // circular thickness at the pitch circle is π m / 2, i.e. a half angle of π / (2z), and the
   // flank is the involute, whose polar angle grows by inv(α_ρ) − inv(α) from the pitch
   // circle to radius ρ (α_ρ = acos(rb / ρ)). Below the base circle the flank is radial.
+  // A ring's tooth is the space of the external gear of equal z: π / z minus that.
   auto half_thickness = [&](float rho) {
     const float r = std::max(rho, rb);
-    return kPi / (2 * z) + involute(alpha) - involute(std::acos(std::min(1.0f, rb / r)));
+    const float external = kPi / (2 * z) + involute(alpha) - involute(std::acos(std::min(1.0f, rb / r)));
+    return internal ? kPi / z - external : external;
   };
-  // Radii sampled along a flank, from the root up; the tip is cut where the two flanks
-  // would meet (a pointed tooth on very small gears).
+  // Radii sampled along a flank, from the root to the tip; the tip is cut where the two
+  // flanks would meet (a pointed tooth on very small gears).
   std::vector<float> radii;
   const int flank_samples = 8;
-  if (rf < rb) radii.push_back(rf);
-  const float r0 = std::max(rf, rb);
+  if (!internal && rf < rb) radii.push_back(rf);
+  const float r0 = internal ? rf : std::max(rf, rb);
   for (int i = 0; i <= flank_samples; ++i) {
     const float r = r0 + (ra - r0) * static_cast<float>(i) / static_cast<float>(flank_samples);
     if (half_thickness(r) <= 0.002f) break;
@@ -152,7 +156,7 @@ Mesh gearMesh(int teeth, float module, float face_width) {
   const float r_tip = radii.back();
 
   // The outline as polar points (angle increasing, counter-clockwise): for each tooth the
-  // root arc leading to it, its right flank outward, its tip arc, its left flank inward.
+  // root arc leading to it, its right flank towards the tip, its tip arc, its left flank back.
   struct Polar {
     float angle, radius;
   };
@@ -179,13 +183,14 @@ Mesh gearMesh(int teeth, float module, float face_width) {
   auto xy = [](float angle, float radius, float zz) {
     return Vec3f{radius * std::cos(angle), radius * std::sin(angle), zz};
   };
-  // Faces: a strip between the outline and the bore circle sampled at the same angles; the
+  // Faces: a strip between the outline and the plain circle sampled at the same angles; the
   // outline is angularly monotonic and star-shaped about the axis, so the strip is simple.
+  // The circle lies inside the outline (bore) or outside it (rim): that sets the winding.
   for (float side : {1.0f, -1.0f}) {
     const auto base = static_cast<std::uint32_t>(m.positions.size());
     for (const Polar& p : outline) {
       m.positions.push_back(xy(p.angle, p.radius, side * h));
-      m.positions.push_back(xy(p.angle, bore, side * h));
+      m.positions.push_back(xy(p.angle, rim, side * h));
       m.normals.push_back({0, 0, side});
       m.normals.push_back({0, 0, side});
     }
@@ -193,39 +198,45 @@ Mesh gearMesh(int teeth, float module, float face_width) {
       const std::uint32_t p0 = base + static_cast<std::uint32_t>(2 * i), b0 = p0 + 1;
       const std::uint32_t p1 = base + static_cast<std::uint32_t>(2 * ((i + 1) % n)), b1 = p1 + 1;
       // Below the base circle the flank is radial: two outline points at one angle span no
-      // area with the bore, so that quad is left out.
+      // area with the circle, so that quad is left out.
       if (outline[i].angle == outline[(i + 1) % n].angle) continue;
-      if (side > 0)
+      if ((side > 0) != internal)
         m.indices.insert(m.indices.end(), {p0, p1, b1, p0, b1, b0});
       else
         m.indices.insert(m.indices.end(), {p0, b1, p1, p0, b0, b1});
     }
   }
-  // Outer wall: one flat quad per outline edge, normal to its right (outward for a
-  // counter-clockwise outline).
+  // Toothed wall: one flat quad per outline edge, facing away from the gear's material
+  // (outwards for an external gear's counter-clockwise outline, towards the axis for a ring).
   for (std::size_t i = 0; i < n; ++i) {
     const Polar& a = outline[i];
     const Polar& b = outline[(i + 1) % n];
     const Vec3f pa = xy(a.angle, a.radius, 0), pb = xy(b.angle, b.radius, 0);
     const Vec3f d = pb - pa;
     if (length(d) <= 0) continue;
-    const Vec3f normal = normalize(Vec3f{d.y, -d.x, 0});
-    quad(m, {pa.x, pa.y, -h}, {pb.x, pb.y, -h}, {pb.x, pb.y, h}, {pa.x, pa.y, h}, normal);
+    if (internal)
+      quad(m, {pb.x, pb.y, -h}, {pa.x, pa.y, -h}, {pa.x, pa.y, h}, {pb.x, pb.y, h}, normalize(Vec3f{-d.y, d.x, 0}));
+    else
+      quad(m, {pa.x, pa.y, -h}, {pb.x, pb.y, -h}, {pb.x, pb.y, h}, {pa.x, pa.y, h}, normalize(Vec3f{d.y, -d.x, 0}));
   }
-  // Bore wall, facing the axis.
-  const int bore_segments = std::max(24, teeth);
+  // Plain wall: the bore facing the axis, or the rim facing out.
+  const int circle_segments = std::max(24, teeth);
+  const float facing = internal ? 1.0f : -1.0f;
   const auto base = static_cast<std::uint32_t>(m.positions.size());
-  for (int j = 0; j <= bore_segments; ++j) {
-    const float phi = 2 * kPi * static_cast<float>(j % bore_segments) / static_cast<float>(bore_segments);
-    const Vec3f in{-std::cos(phi), -std::sin(phi), 0};
-    m.positions.push_back(xy(phi, bore, -h));
-    m.positions.push_back(xy(phi, bore, h));
-    m.normals.push_back(in);
-    m.normals.push_back(in);
+  for (int j = 0; j <= circle_segments; ++j) {
+    const float phi = 2 * kPi * static_cast<float>(j % circle_segments) / static_cast<float>(circle_segments);
+    const Vec3f normal{facing * std::cos(phi), facing * std::sin(phi), 0};
+    m.positions.push_back(xy(phi, rim, -h));
+    m.positions.push_back(xy(phi, rim, h));
+    m.normals.push_back(normal);
+    m.normals.push_back(normal);
   }
-  for (int j = 0; j < bore_segments; ++j) {
+  for (int j = 0; j < circle_segments; ++j) {
     const std::uint32_t b0 = base + 2 * j, t0 = b0 + 1, b1 = b0 + 2, t1 = b0 + 3;
-    m.indices.insert(m.indices.end(), {b0, t1, b1, b0, t0, t1});
+    if (internal)
+      m.indices.insert(m.indices.end(), {b0, b1, t1, b0, t1, t0});
+    else
+      m.indices.insert(m.indices.end(), {b0, t1, b1, b0, t0, t1});
   }
   return m;
 }

@@ -26,9 +26,10 @@ Mesh arrowMesh(float shaft_radius = 0.035f, float head_radius = 0.08f, float hea
 
 /// A spur gear with `teeth` involute teeth of module `module` (pitch diameter m·z,
 /// addendum m, dedendum 1.25 m, 20° pressure angle), axis +z, faces at z = ±face_width/2,
-/// with a bore of half the root diameter. Throws std::invalid_argument when teeth < 6 or
-/// module or face_width is not positive.
-Mesh gearMesh(int teeth, float module, float face_width);
+/// with a bore of half the root diameter. Internal (a ring gear): the teeth point inwards,
+/// tip circle r_p − m, root circle r_p + 1.25 m, an outer rim 2 m beyond the root. Throws
+/// std::invalid_argument when teeth < 6 or module or face_width is not positive.
+Mesh gearMesh(int teeth, float module, float face_width, bool internal = false);
 
 /// Appends `part`, mapped by `transform` (rigid, or with positive scale), to `mesh`.
 void appendMesh(Mesh& mesh, const Mesh& part, const Mat4f& transform);

@@ -172,6 +172,35 @@ TEST(Procedural, GearHasItsTeethOnTheAddendumAndDedendumCircles) {
   EXPECT_THROW(gearMesh(20, -1, 0.01f), std::invalid_argument);
 }
 
+TEST(Procedural, RingGearHasItsTeethInsideOnTheTipCircleRpMinusM) {
+  for (int z : {36, 72, 180}) {
+    const float m = 0.003f, w = 0.02f;
+    const Mesh g = gearMesh(z, m, w, true);
+    EXPECT_EQ(misalignedTriangles(g), 0) << z;
+    // Tip circle m(z − 2)/2 inside, root circle m(z + 2.5)/2, the rim 2 m beyond the root.
+    const float r_tip = m * (z - 2) / 2, rf = m * (z + 2.5f) / 2, rim = rf + 2 * m;
+    float rmin = 1e9f, rmax = 0;
+    for (const Vec3f& p : g.positions) {
+      rmin = std::min(rmin, std::hypot(p.x, p.y));
+      rmax = std::max(rmax, std::hypot(p.x, p.y));
+    }
+    EXPECT_NEAR(rmin, r_tip, 1e-6f) << z;
+    EXPECT_NEAR(rmax, rim, 2e-6f) << z;
+    std::vector<float> tips;
+    for (const Vec3f& p : g.positions)
+      if (p.z > 0 && std::fabs(std::hypot(p.x, p.y) - r_tip) < 1e-6f) tips.push_back(std::atan2(p.y, p.x));
+    std::sort(tips.begin(), tips.end());
+    int runs = tips.empty() ? 0 : 1;
+    for (size_t i = 1; i < tips.size(); ++i) runs += tips[i] - tips[i - 1] > kPi / z;
+    if (runs > 1 && tips.back() - tips.front() > 2 * kPi - kPi / z) --runs;  // a run split at ±π
+    EXPECT_EQ(runs, z);
+    // The solid: the rim annulus outside the root circle, plus teeth reaching to the tip.
+    const double v = volume(g);
+    EXPECT_GT(v, std::numbers::pi * (rim * rim - rf * rf) * w) << z;
+    EXPECT_LT(v, std::numbers::pi * (rim * rim - r_tip * r_tip) * w) << z;
+  }
+}
+
 TEST(Procedural, AppendMeshMovesPointsAndKeepsNormalsUnit) {
   Mesh m;
   appendMesh(m, boxMesh({1, 1, 1}), Mat4f::translation({1, 0, 0}) * Mat4f::scaling({2, 1, 1}));
