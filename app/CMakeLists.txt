@@ -7,6 +7,10 @@ add_library(rstation_app STATIC
   dynamics_command.cpp
   report_command.cpp
   gears_command.cpp
+  exchange_command.cpp
+  workspace_command.cpp
+  collision_shapes.cpp
+  interference_command.cpp
   atomic_file.cpp
   scene_loading.cpp
   text_format.cpp

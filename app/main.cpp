@@ -4,6 +4,9 @@
 #include "app/dynamics_command.hpp"
 #include "app/report_command.hpp"
 #include "app/gears_command.hpp"
+#include "app/exchange_command.hpp"
+#include "app/workspace_command.hpp"
+#include "app/interference_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -93,6 +96,47 @@ int main(int argc, char** argv) {
   auto* gears = cli.add_subcommand("gears", "gear loops: carriers, joints and coefficients; actuated-to-main coupling");
   addSceneOptions(gears, gears_opts);
 
+  rs::app::InterferenceOptions interference_opts;
+  auto* interference =
+      cli.add_subcommand("interference", "clearance of every pair of bodies that may not touch, at a pose or along a motion");
+  addSceneOptions(interference, interference_opts);
+  interference->add_option("--q", interference_opts.q, "pose: all or the independent coordinates (default: assembly)");
+  interference->add_flag("--deg", interference_opts.deg, "--q angles in degrees");
+  interference->add_option("--motion", interference_opts.motion, "a motion the scene names, checked densely");
+  interference->add_option("--margin", interference_opts.margin, "design margin [m]: closer pairs are reported");
+  interference->add_option("--allow", interference_opts.allow, "LINK_A:LINK_B may touch (repeatable)");
+  interference->add_option("-o,--output", interference_opts.output, "PNG of the pose, offending links red");
+  interference->add_option("--size", interference_opts.size, "image size WxH (default 800x600)");
+
+  rs::app::WorkspaceCommandOptions ws_opts;
+  auto* ws = cli.add_subcommand("workspace", "reachable set of a frame by sampling: volume, reach, manipulability, singular surfaces");
+  addSceneOptions(ws, ws_opts);
+  ws->add_option("--frame", ws_opts.frame, "frame to sample (link or link.port; default: the tool port of the last link)");
+  ws->add_option("--samples", ws_opts.samples, "configurations drawn (default 1000000)");
+  ws->add_option("--voxel", ws_opts.voxel, "voxel edge [m] (default: reach / 64)");
+  ws->add_option("--threads", ws_opts.threads, "worker threads (default: every core)");
+  ws->add_option("--seed", ws_opts.seed, "sampling seed (default 1)");
+  ws->add_option("--level", ws_opts.level, "every module at this level (default kinematic; then --set)");
+  ws->add_option("--size", ws_opts.size, "picture size WIDTHxHEIGHT (default 1600x1200)");
+  ws->add_option("-o,--output", ws_opts.output, "PNG: iso view and three sections, coloured by manipulability");
+
+  rs::app::ImportCommandOptions import_opts;
+  auto* import_cmd = cli.add_subcommand("import", "URDF to a scene file (one module, the high level)");
+  import_cmd->add_option("urdf", import_opts.urdf, "URDF file")->required();
+  import_cmd->add_option("-o,--output", import_opts.output, "scene file to write (YAML)")->required();
+  import_cmd->add_option("--package-path", import_opts.package_paths,
+                         "directory searched for package:// and relative meshes (repeatable)");
+  import_cmd->add_flag("--allow-missing-meshes", import_opts.allow_missing_meshes, "a mesh not found only warns");
+  import_cmd->add_flag("--accept-unphysical-inertia", import_opts.accept_unphysical_inertia,
+                       "an inertia that is not physical only warns (published data, as inertia_check: warn)");
+
+  rs::app::ExportCommandOptions export_opts;
+  auto* export_cmd = cli.add_subcommand("export", "the compiled tree to URDF or MJCF; lists what the format cannot hold");
+  addSceneOptions(export_cmd, export_opts);
+  export_cmd->add_option("--format", export_opts.format, "urdf or mjcf")->required();
+  export_cmd->add_option("--level", export_opts.level, "every module at this level (default high; then --set)");
+  export_cmd->add_option("-o,--output", export_opts.output, "file to write")->required();
+
   rs::app::ReportOptions report_opts;
   auto* report = cli.add_subcommand("report", "the analysis report: pictures, torque plots per level, timing, CSVs");
   report->add_option("scene", report_opts.scene, "scene file (YAML)")->required();
@@ -122,5 +166,9 @@ int main(int argc, char** argv) {
   if (*plot) return rs::app::runPlot(plot_opts, std::cout, std::cerr);
   if (*dyn) return rs::app::runDynamics(dyn_opts, std::cout, std::cerr);
   if (*gears) return rs::app::runGears(gears_opts, std::cout, std::cerr);
+  if (*import_cmd) return rs::app::runImport(import_opts, std::cout, std::cerr);
+  if (*export_cmd) return rs::app::runExport(export_opts, std::cout, std::cerr);
+  if (*interference) return rs::app::runInterference(interference_opts, std::cout, std::cerr);
+  if (*ws) return rs::app::runWorkspace(ws_opts, std::cout, std::cerr);
   return rs::app::kBadInput;
 }

@@ -76,31 +76,6 @@ std::string trim(const std::string& s) {
   return s.substr(a, b - a + 1);
 }
 
-/// Coordinates from one "--q" configuration: all nq, or the independent ones (the dependent
-/// ones then start from the assembly configuration); loops are closed.
-VecX coordinates(const Model& m, Data& data, const std::string& text, bool deg) {
-  VecX q = m.q_init;
-  auto scale = [&](int i) { return deg && m.q_type[i] != JointType::Prismatic ? kDeg : 1.0; };
-  if (!trim(text).empty()) {
-    const std::vector<double> v = parseNumbers(text, "--q");
-    const int nu = static_cast<int>(m.independent.size());
-    if (static_cast<int>(v.size()) == m.nq) {
-      for (int i = 0; i < m.nq; ++i) q[i] = v[i] * scale(i);
-    } else if (static_cast<int>(v.size()) == nu) {
-      for (int c = 0; c < nu; ++c) q[m.independent[c]] = v[c] * scale(m.independent[c]);
-    } else {
-      throw UsageError("--q has " + std::to_string(v.size()) + " values; expected " + std::to_string(m.nq) +
-                       " (every coordinate) or " + std::to_string(nu) + " (the independent ones)");
-    }
-  }
-  if (m.nc > 0) {
-    const LoopSolveResult r = solveLoops(m, data, q);
-    if (!r.converged)
-      throw std::runtime_error("the loops do not close for these coordinates (residual " + number(r.residual) + ")");
-  }
-  return q;
-}
-
 render::Camera parseCamera(const std::string& text, const render::Scene& scene, float aspect) {
   if (auto preset = render::parseCameraPreset(text)) return render::fitCamera(*preset, render::scenePoints(scene), aspect);
   std::vector<double> v;
@@ -261,8 +236,8 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     } else {
       std::stringstream in(o.q);
       std::string one;
-      while (std::getline(in, one, ';')) poses.push_back(coordinates(m, data, one, o.deg));
-      if (poses.empty()) poses.push_back(coordinates(m, data, "", o.deg));
+      while (std::getline(in, one, ';')) poses.push_back(parseConfiguration(m, data, one, o.deg));
+      if (poses.empty()) poses.push_back(parseConfiguration(m, data, "", o.deg));
     }
     if (o.motion.empty() && o.frames > 0) throw UsageError("--frames goes with --motion");
     render::MeshCache meshes;

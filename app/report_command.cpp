@@ -4,6 +4,7 @@
 // [SECTION] pictures
 // [SECTION] dynamics per level and focused
 // [SECTION] kinematic comparison through the gear coupling
+// [SECTION] workspace
 // [SECTION] the documents (Markdown and HTML)
 #include "app/report_command.hpp"
 
@@ -11,6 +12,7 @@
 #include "app/render_scene.hpp"
 #include "app/scene_loading.hpp"
 #include "app/text_format.hpp"
+#include "app/workspace_command.hpp"
 #include "engine/model/motion_io.hpp"
 #include "engine/model/scene_io.hpp"
 #include "engine/solve/dynamics.hpp"
@@ -451,6 +453,39 @@ CouplingComparison compareCoupling(const Scene& scene, const FlatGraph& graph, c
   return out;
 }
 
+// [SECTION] workspace ------------------------------------------------------------------------
+
+/// The workspace section: the default frame sampled at the kinematic level (as the paper does),
+/// its picture (workspace.png) when a GL context can be made, and its table.
+std::string workspaceSection(const Scene& scene, const fs::path& dir, std::vector<Diagnostic>& warnings) {
+  std::ostringstream md;
+  try {
+    const FlatGraph graph = flatten(scene, uniformLevel(flatten(scene), Level::Kinematic));
+    const Model model = compile(graph);
+    WorkspaceOptions o;
+    o.samples = 500000;
+    o.voxel_divisions = 48;  // coarser than the command's reach / 64: enough hits per voxel in 3D at this count
+    const WorkspaceResult r = computeWorkspace(model, o);
+    md << "The reachable set of `" << r.frame << "`: " << r.samples << " configurations drawn uniformly within the "
+       << "joint limits at the kinematic level, in voxels of " << number(r.grid.size, 3) << " m, on " << r.threads << " threads; voxels coloured by Yoshikawa's "
+       << "manipulability (`rstation workspace` for more samples or another frame).\n\n";
+    for (const std::string& w : r.warnings) md << "Note: " << w << ".\n\n";
+    try {
+      render::OffscreenContext context;
+      render::Renderer renderer;
+      writePngAtomically(workspaceImage(graph, model, r, renderer, 1600, 1200, warnings), dir / "workspace.png");
+      md << "![Workspace: iso view and sections](workspace.png)\n\n";
+    } catch (const render::ContextError& e) {
+      md << "No picture: " << e.what() << "\n\n";
+    }
+    md << "| quantity | value |\n|---|---|\n";
+    for (const auto& row : workspaceTable(r)) md << "| " << row[0] << " | " << row[1] << " |\n";
+  } catch (const std::exception& e) {
+    md << "Not computed: " << e.what() << "\n";
+  }
+  return md.str();
+}
+
 // [SECTION] the documents ----------------------------------------------------------------------
 
 /// Minimal Markdown → HTML for what the report writes: headings, paragraphs, tables, images.
@@ -542,7 +577,7 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     fs::create_directories(dir);
 
     const std::vector<LevelSet> sets = levelSets(graph);
-    Progress progress(err, static_cast<int>(sets.size()) + 6, o.progress);
+    Progress progress(err, static_cast<int>(sets.size()) + 7, o.progress);
     progress.step("pictures: the robot");
     std::vector<Diagnostic> warnings = graph.warnings;
     std::vector<Picture> pictures;
@@ -566,6 +601,8 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     }
     progress.step("gear coupling");
     const CouplingComparison coupling = compareCoupling(scene, graph, motion, dir);
+    progress.step("workspace");
+    const std::string workspace = workspaceSection(scene, dir, warnings);
 
     // ---- the document
     std::ostringstream md;
@@ -598,6 +635,7 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     for (const Picture& p : plots) md << "![" << p.caption << "](" << p.file << ")\n\n";
     md << "## Kinematics through the gear coupling\n\n" << coupling.text << "\n";
     if (coupling.plot) md << "![" << coupling.plot->caption << "](" << coupling.plot->file << ")\n\n";
+    md << "## Workspace\n\n" << workspace << "\n";
     md << "## Computation time per level\n\n";
     md << "Inverse dynamics of a 1,000-sample motion, single thread, measured now (the paper's Tables I and II).\n\n";
     md << "| levels | µs per sample | ms per 1,000-sample motion |\n|---|---|---|\n";
@@ -608,7 +646,9 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
       if (!r.csv.empty()) md << "- [" << r.csv << "](" << r.csv << ")\n";
     if (!coupling.csv.empty()) md << "- [" << coupling.csv << "](" << coupling.csv << ")\n";
     md << "\n## Not yet in this report\n\n";
-    md << "Interference checking and workspace analysis (issue 6) are not built yet.\n";
+    md << "Interference along the motion is not a section of this report yet: `rstation interference SCENE "
+          "--motion NAME --margin M -o OUT.png` gives the clearances, the first contacts and a picture with the "
+          "offending links red.\n";
     if (!warnings.empty()) {
       md << "\n## Warnings\n\n";
       for (const Diagnostic& d : warnings) md << "`" << d.str() << "`\n\n";

@@ -1,8 +1,12 @@
 // Loading a scene for a command, and parsing its command-line values.
 #include "app/scene_loading.hpp"
 
-#include "engine/model/scene_io.hpp"
+#include "app/text_format.hpp"
 
+#include "engine/model/scene_io.hpp"
+#include "engine/solve/loops.hpp"
+
+#include <cmath>
 #include <ostream>
 #include <sstream>
 
@@ -63,6 +67,29 @@ int runReportingErrors(std::ostream& err, const std::function<int()>& body, int 
     err << "rstation: error: " << e.what() << "\n";
     return otherwise;
   }
+}
+
+VecX parseConfiguration(const Model& m, Data& data, const std::string& text, bool deg) {
+  VecX q = m.q_init;
+  auto scale = [&](int i) { return deg && m.q_type[i] != JointType::Prismatic ? M_PI / 180.0 : 1.0; };
+  if (text.find_first_not_of(" \t\r") != std::string::npos) {
+    const std::vector<double> v = parseNumbers(text, "--q");
+    const int nu = static_cast<int>(m.independent.size());
+    if (static_cast<int>(v.size()) == m.nq) {
+      for (int i = 0; i < m.nq; ++i) q[i] = v[i] * scale(i);
+    } else if (static_cast<int>(v.size()) == nu) {
+      for (int c = 0; c < nu; ++c) q[m.independent[c]] = v[c] * scale(m.independent[c]);
+    } else {
+      throw UsageError("--q has " + std::to_string(v.size()) + " values; expected " + std::to_string(m.nq) +
+                       " (every coordinate) or " + std::to_string(nu) + " (the independent ones)");
+    }
+  }
+  if (m.nc > 0) {
+    const LoopSolveResult r = solveLoops(m, data, q);
+    if (!r.converged)
+      throw std::runtime_error("the loops do not close for these coordinates (residual " + number(r.residual) + ")");
+  }
+  return q;
 }
 
 LevelOverrides uniformLevel(const FlatGraph& graph, Level level) {

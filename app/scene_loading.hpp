@@ -40,6 +40,12 @@ std::vector<double> parseNumbers(const std::string& text, const std::string& opt
 /// (SceneError) or bad usage gives 2, any other failure `otherwise` (1: the analysis failed).
 int runReportingErrors(std::ostream& err, const std::function<int()>& body, int otherwise);
 
+/// Coordinates from one "--q" configuration: all nq values, or the independent ones (the
+/// dependent ones then start from the assembly configuration), angles in degrees when `deg`;
+/// empty text gives q_init. Loops are closed. Throws UsageError for a wrong count and
+/// std::runtime_error when the loops do not close.
+VecX parseConfiguration(const Model& model, Data& data, const std::string& text, bool deg);
+
 /// All modules of a flat graph set to one level (for per-level counts).
 LevelOverrides uniformLevel(const FlatGraph& graph, Level level);
 

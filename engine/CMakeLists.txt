@@ -14,7 +14,17 @@ add_library(rstation_engine STATIC
   solve/motion.cpp
   solve/dynamics.cpp
   solve/forces.cpp
+  solve/workspace.cpp
+  collide/interference.cpp
   model/motion_io.cpp
+  exchange/export_tree.cpp
+  exchange/mjcf_export.cpp
+  exchange/urdf_export.cpp
+  exchange/urdf_import.cpp
 )
 target_include_directories(rstation_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(rstation_engine PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+find_package(tinyxml2 REQUIRED)  # URDF and MJCF exchange (engine/exchange)
+# FCL (collision, distance, broad phase): its CMake target, not its pkg-config file, which
+# would add -std=c++11 (PLATFORM.md); only collide/interference.cpp includes it.
+find_package(fcl 0.7 REQUIRED)
+target_link_libraries(rstation_engine PUBLIC Eigen3::Eigen PRIVATE yaml-cpp tinyxml2::tinyxml2 fcl)

@@ -50,6 +50,44 @@ set_tests_properties(Window.UnderXvfb PROPERTIES
   SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
   ENVIRONMENT "RSTATION_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 
+# Cross-validation against engines RStation did not write (tests/engine/exchange): MuJoCo and
+# KDL are linked into their own test only, and the test skips itself when one is missing.
+find_package(tinyxml2 REQUIRED)
+# MuJoCo's CMake config names /usr/include/libqhull_r, which Debian's libmujoco-dev does not
+# pull in: find the library and header directly.
+find_library(MUJOCO_LIBRARY mujoco)
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+if(TARGET mjcf_export_test)
+  target_link_libraries(mjcf_export_test PRIVATE tinyxml2::tinyxml2)
+  if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
+    target_include_directories(mjcf_export_test SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
+    target_link_libraries(mjcf_export_test PRIVATE ${MUJOCO_LIBRARY})
+    target_compile_definitions(mjcf_export_test PRIVATE RSTATION_HAVE_MUJOCO=1)
+  else()
+    message(STATUS "MuJoCo not found (libmujoco-dev): mjcf_export_test skips the cross-validation")
+  endif()
+endif()
+find_library(OROCOS_KDL_LIBRARY orocos-kdl)
+find_library(KDL_PARSER_LIBRARY kdl_parser)
+find_path(KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp)
+find_path(URDFDOM_HEADERS_DIR urdf_model/model.h PATH_SUFFIXES urdfdom_headers)
+find_path(TINYXML_INCLUDE_DIR tinyxml.h)
+set(RSTATION_HAVE_KDL OFF)
+if(OROCOS_KDL_LIBRARY AND KDL_PARSER_LIBRARY AND KDL_PARSER_INCLUDE_DIR AND URDFDOM_HEADERS_DIR AND TINYXML_INCLUDE_DIR)
+  set(RSTATION_HAVE_KDL ON)
+endif()
+if(TARGET urdf_export_test)
+  target_link_libraries(urdf_export_test PRIVATE tinyxml2::tinyxml2)
+  if(RSTATION_HAVE_KDL)
+    target_include_directories(urdf_export_test SYSTEM PRIVATE ${KDL_PARSER_INCLUDE_DIR} ${URDFDOM_HEADERS_DIR} ${TINYXML_INCLUDE_DIR})
+    target_link_libraries(urdf_export_test PRIVATE ${KDL_PARSER_LIBRARY} ${OROCOS_KDL_LIBRARY})
+    target_compile_definitions(urdf_export_test PRIVATE RSTATION_HAVE_KDL=1)
+  else()
+    message(STATUS "KDL or kdl_parser not found (liborocos-kdl-dev, libkdl-parser-dev): urdf_export_test skips the cross-validation")
+  endif()
+endif()
+
 if(RSTATION_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+

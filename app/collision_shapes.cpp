@@ -1,0 +1,107 @@
+// Collision shapes from the renderer's meshes and stand-ins (see collision_shapes.hpp).
+#include "app/collision_shapes.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <map>
+
+namespace rs::app {
+
+namespace {
+
+/// A pose whose z axis points along `dir` (unit), at `origin`.
+SE3 alongZ(const Vec3& origin, const Vec3& dir) {
+  return SE3(Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), dir).toRotationMatrix(), origin);
+}
+
+}  // namespace
+
+std::vector<std::vector<CollisionShape>> collisionShapes(const FlatGraph& graph, const Model& model,
+                                                         render::MeshCache& meshes, std::vector<Diagnostic>& warnings) {
+  // r as the renderer sizes its stand-ins: 5 % of the longest origin-to-port distance.
+  double longest = 0;
+  for (int k = 0; k < model.nlinks; ++k)
+    for (const Port& p : graph.links[model.link_flat[k]].ports) longest = std::max(longest, p.pose.p.norm());
+  const double r = 0.05 * std::max(longest, 0.02);
+
+  // Ring gears (the larger member of an internal mesh) are solid to their rim.
+  std::vector<bool> ring(graph.links.size(), false);
+  for (const FlatMesh& mesh : graph.meshes) {
+    if (mesh.type != MeshType::Internal) continue;
+    const FlatLink& a = graph.links[mesh.a];
+    const FlatLink& b = graph.links[mesh.b];
+    if (a.gear && b.gear) ring[a.gear->radius() > b.gear->radius() ? mesh.a : mesh.b] = true;
+  }
+
+  std::map<std::pair<std::string, std::array<double, 3>>, std::shared_ptr<const TriangleMesh>> triangles;
+  std::vector<std::vector<CollisionShape>> shapes(model.nlinks);
+  for (int k = 0; k < model.nlinks; ++k) {
+    const FlatLink& l = graph.links[model.link_flat[k]];
+    std::vector<CollisionShape>& out = shapes[k];
+    if (l.mesh) {
+      const std::string& path = l.mesh->resolved.empty() ? l.mesh->file : l.mesh->resolved;
+      auto& shared = triangles[{path, {l.mesh->scale.x(), l.mesh->scale.y(), l.mesh->scale.z()}}];
+      if (!shared) {
+        std::shared_ptr<const render::Mesh> drawn;
+        try {
+          drawn = meshes.get(path);
+        } catch (const render::MeshLoadError& e) {
+          throw SceneError({Diagnostic{l.mark, l.name, std::string("cannot load the link's mesh: ") + e.what()}});
+        }
+        auto tm = std::make_shared<TriangleMesh>();
+        tm->name = l.mesh->file;
+        for (const render::Vec3f& p : drawn->positions)
+          tm->vertices.push_back(Vec3(p.x, p.y, p.z).cwiseProduct(l.mesh->scale));
+        for (size_t i = 0; i + 2 < drawn->indices.size(); i += 3)
+          tm->triangles.push_back({static_cast<int>(drawn->indices[i]), static_cast<int>(drawn->indices[i + 1]),
+                                   static_cast<int>(drawn->indices[i + 2])});
+        const std::string problem = meshManifoldProblem(*tm);
+        if (!problem.empty()) {
+          warnings.push_back(Diagnostic{l.mark, l.name, "collision mesh '" + l.mesh->file + "': " + problem + "; checked as it is"});
+        }
+        shared = tm;
+      }
+      CollisionShape s;
+      s.kind = CollisionShape::Kind::Mesh;
+      s.mesh = shared;
+      s.pose = l.mesh->offset;
+      out.push_back(s);
+      continue;
+    }
+    for (const Port& p : l.ports) {
+      const double len = p.pose.p.norm();
+      if (len < 0.05 * r) continue;
+      CollisionShape s;
+      s.kind = CollisionShape::Kind::Capsule;
+      s.size = Vec3(r, len, 0);
+      s.pose = alongZ(0.5 * p.pose.p, p.pose.p / len);
+      out.push_back(s);
+    }
+    if (l.gear && !l.gear->rack && l.gear->radius() > 0) {
+      const double radius = l.gear->radius(), m = l.gear->module;
+      CollisionShape s;
+      s.kind = CollisionShape::Kind::Cylinder;
+      // The tip circle (a ring: its rim, r_p + 1.25 m + 2 m), over the drawn face width.
+      const double outer = m > 0 ? (ring[model.link_flat[k]] ? radius + 3.25 * m : radius + m) : radius;
+      s.size = Vec3(outer, m > 0 && l.gear->teeth >= 6 ? std::max(6.0 * m, 0.25 * radius) : 0.25 * radius, 0);
+      s.pose = alongZ(l.gear_center, l.gear_axis);
+      out.push_back(s);
+    }
+    if (out.empty()) {
+      CollisionShape s;
+      if (k == 0) {  // a ground with nothing to span: the base plate under its origin
+        s.kind = CollisionShape::Kind::Cylinder;
+        s.size = Vec3(3.0 * r, 0.6 * r, 0);
+        s.pose.p = Vec3(0, 0, -0.3 * r);
+      } else {
+        s.kind = CollisionShape::Kind::Sphere;
+        s.size = Vec3(1.3 * r, 0, 0);
+      }
+      out.push_back(s);
+    }
+  }
+  return shapes;
+}
+
+}  // namespace rs::app

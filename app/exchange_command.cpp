@@ -1,0 +1,65 @@
+// `rstation import` and `rstation export` (see exchange_command.hpp).
+#include "app/exchange_command.hpp"
+
+#include "app/atomic_file.hpp"
+#include "app/scene_loading.hpp"
+#include "engine/exchange/mjcf_export.hpp"
+#include "engine/exchange/urdf_export.hpp"
+#include "engine/exchange/urdf_import.hpp"
+
+#include <filesystem>
+#include <ostream>
+
+namespace rs::app {
+
+int runImport(const ImportCommandOptions& options, std::ostream& out, std::ostream& err) {
+  return runReportingErrors(err, [&] {
+    UrdfImportOptions o;
+    o.search_path = options.package_paths;
+    o.missing_mesh_is_warning = options.allow_missing_meshes;
+    o.unphysical_inertia_is_warning = options.accept_unphysical_inertia;
+    const Scene scene = importUrdf(options.urdf, o);
+    for (const Diagnostic& d : scene.warnings) err << "rstation: warning: " << d.str() << "\n";
+    saveScene(scene, options.output);  // temporary file, renamed into place
+    const Scene back = loadScene(options.output);  // what was written loads
+    int movable = 0;
+    for (const Joint& j : back.top.joints) movable += j.type != JointType::Fixed;
+    out << "imported '" << back.top.name << "': " << back.top.links.size() << " links, " << back.top.joints.size()
+        << " joints (" << movable << " movable), ground '" << back.ground << "' -> " << options.output << "\n";
+    return kDone;
+  }, kAnalysisFailed);
+}
+
+int runExport(const ExportCommandOptions& options, std::ostream& out, std::ostream& err) {
+  return runReportingErrors(err, [&] {
+    if (options.format != "urdf" && options.format != "mjcf")
+      throw UsageError("--format must be urdf or mjcf, got '" + options.format + "'");
+    const auto level = parseLevel(options.level);
+    if (!level) throw UsageError("--level: unknown level '" + options.level + "' (kinematic, high, intermediate or low)");
+    const LoadedScene first = loadCompiled(options.scene, {});
+    LevelOverrides levels = uniformLevel(first.graph, *level);
+    for (const auto& [path, l] : parseLevelSets(options.sets)) levels[path] = l;
+    const LoadedScene s = loadCompiled(options.scene, levels);
+    for (const Diagnostic& d : s.scene.warnings) err << "rstation: warning: " << d.str() << "\n";
+    ExportOptions o;
+    o.name = s.scene.top.name;
+    for (size_t i = 0; i < s.scene.top.gateways.size() && i < s.graph.modules[0].gateways.size(); ++i)
+      o.frames.emplace_back(s.scene.top.gateways[i].name, s.graph.modules[0].gateways[i]);
+    o.output_dir = std::filesystem::absolute(options.output).parent_path().string();
+    ExportReport report;
+    const std::string text = options.format == "urdf" ? exportUrdf(s.model, s.graph, o, report)
+                                                      : exportMjcf(s.model, s.graph, o, report);
+    writeFileAtomically(options.output, text);
+    out << "exported '" << o.name << "' at the " << options.level << " level to " << options.output << ": "
+        << s.model.nlinks - 1 << " bodies, " << s.model.nq << " joints\n";
+    if (report.cannot_hold.empty()) {
+      out << options.format << " holds everything exported\n";
+    } else {
+      out << "not held by " << (options.format == "urdf" ? "URDF" : "MJCF") << " (" << report.cannot_hold.size() << "):\n";
+      for (const std::string& s : report.cannot_hold) out << "  - " << s << "\n";
+    }
+    return kDone;
+  }, kAnalysisFailed);
+}
+
+}  // namespace rs::app

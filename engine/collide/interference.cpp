@@ -1,0 +1,390 @@
+// Interference checking with FCL (see interference.hpp). FCL is included here only.
+#include "engine/collide/interference.hpp"
+
+#include "engine/solve/dynamics.hpp"
+#include "engine/solve/kinematics.hpp"
+#include "engine/solve/loops.hpp"
+#include "engine/solve/motion.hpp"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+namespace rs {
+
+std::string meshManifoldProblem(const TriangleMesh& mesh) {
+  // Weld vertices by position (1 µm grid): files repeat a vertex per face.
+  std::map<std::array<long long, 3>, int> welded;
+  std::vector<int> id(mesh.vertices.size());
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Vec3& v = mesh.vertices[i];
+    const std::array<long long, 3> key{std::llround(v.x() * 1e6), std::llround(v.y() * 1e6), std::llround(v.z() * 1e6)};
+    id[i] = welded.emplace(key, static_cast<int>(welded.size())).first->second;
+  }
+  // A closed 2-manifold has every edge in exactly two triangles.
+  std::map<std::pair<int, int>, int> edges;
+  for (const auto& t : mesh.triangles)
+    for (int e = 0; e < 3; ++e) {
+      const int a = id[t[e]], b = id[t[(e + 1) % 3]];
+      if (a != b) ++edges[{std::min(a, b), std::max(a, b)}];
+    }
+  long open = 0, shared = 0;
+  for (const auto& [edge, count] : edges) {
+    if (count == 1) ++open;
+    if (count > 2) ++shared;
+  }
+  if (open == 0 && shared == 0) return "";
+  std::string why;
+  if (open > 0) why += std::to_string(open) + " open edge" + (open == 1 ? "" : "s");
+  if (shared > 0) why += std::string(why.empty() ? "" : ", ") + std::to_string(shared) + " edge" + (shared == 1 ? "" : "s") +
+                         " shared by more than two triangles";
+  return why + ": not a closed 2-manifold";
+}
+
+namespace {
+
+using Object = fcl::CollisionObjectd;
+
+/// A collision object whose world box can be grown by a margin for the broad phase.
+class MarginObject : public Object {
+ public:
+  using Object::Object;
+  /// The world AABB of the shape at its current pose, grown by `grow` on every side.
+  void computeGrownAABB(double grow) {
+    computeAABB();
+    aabb.min_ -= fcl::Vector3d::Constant(grow);
+    aabb.max_ += fcl::Vector3d::Constant(grow);
+  }
+};
+
+fcl::Transform3d toFcl(const SE3& T) {
+  fcl::Transform3d X = fcl::Transform3d::Identity();
+  X.linear() = T.R;
+  X.translation() = T.p;
+  return X;
+}
+
+std::string pairKey(const Model& m, int a, int b) { return m.link_name[a] + " – " + m.link_name[b]; }
+
+}  // namespace
+
+struct InterferenceChecker::Impl {
+  const Model& model;
+  std::vector<std::vector<CollisionShape>> shapes;
+  std::vector<std::unique_ptr<MarginObject>> objects;  ///< one per shape
+  std::vector<int> object_link;                        ///< link of each object
+  std::vector<SE3> object_offset;                      ///< T_link_shape of each object
+  std::vector<std::vector<int>> link_objects;          ///< objects of each link
+  std::vector<ExcludedPair> excluded;
+  std::vector<std::array<int, 2>> checked;
+  std::set<std::pair<int, int>> excluded_set;
+  std::vector<std::vector<int>> outboard;              ///< links in the subtree of each link (itself included)
+
+  explicit Impl(const Model& m) : model(m) {}
+
+  /// Places every object at the link poses in `data`.
+  void place(const Data& data) const {
+    for (size_t o = 0; o < objects.size(); ++o) {
+      objects[o]->setTransform(toFcl(data.link_pose[object_link[o]] * object_offset[o]));
+      objects[o]->computeAABB();
+    }
+  }
+
+  /// Minimum distance between links a and b over their shapes; fills `out`.
+  PairClearance measure(int a, int b) const {
+    PairClearance best;
+    best.a = a;
+    best.b = b;
+    best.distance = std::numeric_limits<double>::infinity();
+    for (int oa : link_objects[a])
+      for (int ob : link_objects[b]) {
+        fcl::CollisionRequestd creq(1, true);
+        fcl::CollisionResultd cres;
+        fcl::collide(objects[oa].get(), objects[ob].get(), creq, cres);
+        if (cres.isCollision()) {
+          const fcl::Contactd& c = cres.getContact(0);
+          if (!best.colliding || c.penetration_depth > best.depth) {
+            best.colliding = true;
+            best.distance = 0.0;
+            best.depth = c.penetration_depth;
+            best.point_a = best.point_b = c.pos;
+          }
+          continue;
+        }
+        if (best.colliding) continue;
+        fcl::DistanceRequestd dreq(true);
+        fcl::DistanceResultd dres;
+        fcl::distance(objects[oa].get(), objects[ob].get(), dreq, dres);
+        if (dres.min_distance < best.distance) {
+          best.distance = std::max(0.0, dres.min_distance);
+          best.point_a = dres.nearest_points[0];
+          best.point_b = dres.nearest_points[1];
+        }
+      }
+    return best;
+  }
+
+  /// Largest distance from `point` to the world boxes of the shapes of `links`.
+  double reachFrom(const Vec3& point, const std::vector<int>& links) const {
+    double r = 0.0;
+    for (int k : links)
+      for (int o : link_objects[k]) {
+        const fcl::AABBd& box = objects[o]->getAABB();
+        // The farthest corner of a box from a point: per axis the farther face.
+        Vec3 far;
+        for (int i = 0; i < 3; ++i)
+          far[i] = std::max(std::abs(box.min_[i] - point[i]), std::abs(box.max_[i] - point[i]));
+        r = std::max(r, far.norm());
+      }
+    return r;
+  }
+};
+
+InterferenceChecker::InterferenceChecker(const Model& model, const FlatGraph& graph,
+                                         std::vector<std::vector<CollisionShape>> shapes,
+                                         const std::vector<ExcludedPair>& designer_pairs)
+    : impl_(std::make_unique<Impl>(model)) {
+  Impl& m = *impl_;
+  if (static_cast<int>(shapes.size()) != model.nlinks)
+    throw std::invalid_argument("interference: shapes for " + std::to_string(shapes.size()) + " links, the model has " +
+                                std::to_string(model.nlinks));
+  m.shapes = std::move(shapes);
+  m.link_objects.resize(model.nlinks);
+  // BVH models are built once per mesh and shared by every shape that uses it.
+  std::map<const TriangleMesh*, std::shared_ptr<fcl::CollisionGeometryd>> bvh;
+  for (int k = 0; k < model.nlinks; ++k) {
+    for (const CollisionShape& s : m.shapes[k]) {
+      std::shared_ptr<fcl::CollisionGeometryd> g;
+      const std::string where = "link '" + model.link_name[k] + "'";
+      auto positive = [&](double v, const char* what) {
+        if (!(v > 0.0)) throw std::invalid_argument(where + ": collision " + what + " must be positive, got " + std::to_string(v));
+      };
+      switch (s.kind) {
+        case CollisionShape::Kind::Box:
+          positive(s.size.minCoeff(), "box size");
+          g = std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
+          break;
+        case CollisionShape::Kind::Sphere:
+          positive(s.size.x(), "sphere radius");
+          g = std::make_shared<fcl::Sphered>(s.size.x());
+          break;
+        case CollisionShape::Kind::Capsule:
+          positive(s.size.x(), "capsule radius");
+          g = std::make_shared<fcl::Capsuled>(s.size.x(), std::max(0.0, s.size.y()));
+          break;
+        case CollisionShape::Kind::Cylinder:
+          positive(s.size.x(), "cylinder radius");
+          positive(s.size.y(), "cylinder length");
+          g = std::make_shared<fcl::Cylinderd>(s.size.x(), s.size.y());
+          break;
+        case CollisionShape::Kind::Mesh: {
+          if (!s.mesh || s.mesh->triangles.empty())
+            throw std::invalid_argument(where + ": collision mesh '" + (s.mesh ? s.mesh->name : std::string("?")) +
+                                        "' has no triangles");
+          auto& shared = bvh[s.mesh.get()];
+          if (!shared) {
+            auto model_bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+            std::vector<fcl::Vector3d> points(s.mesh->vertices.begin(), s.mesh->vertices.end());
+            std::vector<fcl::Triangle> tris;
+            tris.reserve(s.mesh->triangles.size());
+            for (const auto& t : s.mesh->triangles) tris.emplace_back(t[0], t[1], t[2]);
+            model_bvh->beginModel(static_cast<int>(tris.size()), static_cast<int>(points.size()));
+            model_bvh->addSubModel(points, tris);
+            model_bvh->endModel();
+            model_bvh->computeLocalAABB();
+            shared = model_bvh;
+          }
+          g = shared;
+          break;
+        }
+      }
+      g->computeLocalAABB();
+      m.link_objects[k].push_back(static_cast<int>(m.objects.size()));
+      m.objects.push_back(std::make_unique<MarginObject>(g));
+      m.object_link.push_back(k);
+      m.object_offset.push_back(s.pose);
+    }
+  }
+
+  // Exclusions the model implies: joints, gear meshes; then the designer's.
+  std::vector<int> compiled(graph.links.size(), -1);
+  for (int k = 0; k < model.nlinks; ++k) compiled[model.link_flat[k]] = k;
+  auto exclude = [&](int a, int b, const std::string& reason) {
+    if (a < 0 || b < 0 || a == b) return;
+    if (a > b) std::swap(a, b);
+    if (m.excluded_set.insert({a, b}).second) m.excluded.push_back({a, b, reason});
+  };
+  for (const FlatJoint& j : graph.joints) exclude(compiled[j.parent_link], compiled[j.child_link], "joint " + j.name);
+  for (const FlatMesh& gm : graph.meshes) exclude(compiled[gm.a], compiled[gm.b], "gear mesh " + gm.name);
+  for (const ExcludedPair& p : designer_pairs) exclude(p.a, p.b, p.reason.empty() ? "designer" : p.reason);
+
+  // Subtrees, for the speed bound of alongMotion.
+  m.outboard.assign(model.nlinks, {});
+  for (int k = model.nlinks - 1; k >= 0; --k) {
+    m.outboard[k].push_back(k);
+    const int p = model.link_parent[k];
+    if (p >= 0) m.outboard[p].insert(m.outboard[p].end(), m.outboard[k].begin(), m.outboard[k].end());
+  }
+
+  // Pairs touching at the assembly configuration are modelled contact.
+  Data data(model);
+  VecX q = model.q_init;
+  if (model.nc > 0) solveLoops(model, data, q);
+  forwardKinematics(model, data, q);
+  m.place(data);
+  for (int a = 0; a < model.nlinks; ++a)
+    for (int b = a + 1; b < model.nlinks; ++b) {
+      if (m.link_objects[a].empty() || m.link_objects[b].empty() || m.excluded_set.count({a, b})) continue;
+      if (m.measure(a, b).colliding)
+        exclude(a, b, "touching at the assembly configuration");
+      else
+        m.checked.push_back({a, b});
+    }
+}
+
+InterferenceChecker::~InterferenceChecker() = default;
+
+const std::vector<ExcludedPair>& InterferenceChecker::excluded() const { return impl_->excluded; }
+
+const std::vector<std::array<int, 2>>& InterferenceChecker::checked() const { return impl_->checked; }
+
+std::vector<PairClearance> InterferenceChecker::atPose(const Data& data) const {
+  impl_->place(data);
+  std::vector<PairClearance> out;
+  out.reserve(impl_->checked.size());
+  for (const auto& [a, b] : impl_->checked) out.push_back(impl_->measure(a, b));
+  return out;
+}
+
+double InterferenceChecker::pairDistance(const Data& data, int a, int b) const {
+  for (int o : impl_->link_objects[a])
+    impl_->objects[o]->setTransform(toFcl(data.link_pose[a] * impl_->object_offset[o]));
+  for (int o : impl_->link_objects[b])
+    impl_->objects[o]->setTransform(toFcl(data.link_pose[b] * impl_->object_offset[o]));
+  return impl_->measure(a, b).distance;
+}
+
+namespace {
+
+/// What the broad-phase callback needs: each object's user data points at its link index.
+struct BroadPhaseVisit {
+  const std::set<std::pair<int, int>>* excluded = nullptr;
+  std::set<std::pair<int, int>> candidates;  ///< link pairs whose grown boxes overlap
+};
+
+bool collectCandidate(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* user) {
+  auto* visit = static_cast<BroadPhaseVisit*>(user);
+  int a = *static_cast<const int*>(o1->getUserData()), b = *static_cast<const int*>(o2->getUserData());
+  if (a > b) std::swap(a, b);
+  if (a != b && !visit->excluded->count({a, b})) visit->candidates.insert({a, b});
+  return false;  // keep going: every overlapping pair
+}
+
+}  // namespace
+
+MotionInterference InterferenceChecker::alongMotion(const Motion& motion, const MotionCheckOptions& options) const {
+  if (options.margin < 0.0) throw std::invalid_argument("interference: the margin must not be negative, got " + std::to_string(options.margin));
+  Impl& m = *impl_;
+  const Model& model = m.model;
+  MotionInterference result;
+  result.step_distance = options.step_distance > 0.0 ? options.step_distance
+                                                     : (options.margin > 0.0 ? 0.5 * options.margin : 0.002);
+  // Pairs closer than this at a sample are reported: the margin, and at least half a step
+  // (what a dip between two samples can hide).
+  const double threshold = std::max(options.margin, 0.5 * result.step_distance);
+
+  // The speed bound v = 2 Σ_j |q̇_j| (|w_j| ρ_j + |v_j|) at coarse samples; the fine step is
+  // Δt = δ / (1.5 v_max): 1.5 covers the speed growing between the coarse samples.
+  const int coarse_n = std::max(options.min_samples, 2);
+  std::vector<double> coarse(coarse_n);
+  for (int k = 0; k < coarse_n; ++k) coarse[k] = motion.start_time() + motion.duration() * k / (coarse_n - 1);
+  const DynamicsRun coarse_run = inverseDynamicsAt(model, motion, coarse);
+  Data data(model);
+  double v_max = 0.0;
+  for (int k = 0; k < coarse_n; ++k) {
+    forwardKinematics(model, data, coarse_run.q_all[k]);
+    m.place(data);
+    double v = 0.0;
+    for (int link = 1; link < model.nlinks; ++link) {
+      const int i = model.link_q[link];
+      if (i < 0) continue;
+      const JointFrame& f = model.link_joint_frame[link];
+      const Vec3 axis_point = data.link_pose[link].R * f.X.p + data.link_pose[link].p;
+      const double rho = std::abs(f.w) > 0.0 ? m.reachFrom(axis_point, m.outboard[link]) : 0.0;
+      v += std::abs(coarse_run.qd_all[k][i]) * (std::abs(f.w) * rho + std::abs(f.v));
+    }
+    v_max = std::max(v_max, 2.0 * v);
+  }
+  int n = coarse_n;
+  if (v_max > 0.0)
+    n = std::max(n, static_cast<int>(std::ceil(motion.duration() * 1.5 * v_max / result.step_distance)) + 1);
+  std::vector<double> times(n);
+  for (int k = 0; k < n; ++k) times[k] = motion.start_time() + motion.duration() * k / (n - 1);
+  const DynamicsRun run = inverseDynamicsAt(model, motion, times);
+  result.samples = n;
+
+  // Broad phase: FCL's dynamic AABB tree over every object, boxes grown by half the threshold.
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+  std::vector<fcl::CollisionObjectd*> raw;
+  for (size_t o = 0; o < m.objects.size(); ++o) {
+    m.objects[o]->setUserData(const_cast<int*>(&m.object_link[o]));
+    raw.push_back(m.objects[o].get());
+  }
+  manager.registerObjects(raw);
+  std::map<std::pair<int, int>, PairAlongMotion> seen;
+  std::vector<std::pair<int, int>> order;
+  std::vector<bool> past_limit(model.nq, false);
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < model.nq; ++i) {
+      const double qi = run.q_all[k][i];
+      if (past_limit[i] || (qi >= model.q_lower[i] - 1e-9 && qi <= model.q_upper[i] + 1e-9)) continue;
+      past_limit[i] = true;
+      result.warnings.push_back("the motion takes joint '" + model.q_name[i] + "' to " + std::to_string(qi) +
+                                ", outside its limits [" + std::to_string(model.q_lower[i]) + ", " +
+                                std::to_string(model.q_upper[i]) + "], at t = " + std::to_string(times[k]) + " s");
+    }
+    forwardKinematics(model, data, run.q_all[k]);
+    for (size_t o = 0; o < m.objects.size(); ++o) {
+      m.objects[o]->setTransform(toFcl(data.link_pose[m.object_link[o]] * m.object_offset[o]));
+      m.objects[o]->computeGrownAABB(0.5 * threshold);
+    }
+    if (k == 0) manager.setup(); else manager.update();
+    BroadPhaseVisit visit;
+    visit.excluded = &m.excluded_set;
+    manager.collide(&visit, collectCandidate);
+    // The narrow phase measures at the true (not grown) boxes.
+    for (auto& o : m.objects) o->computeAABB();
+    for (const auto& [a, b] : visit.candidates) {
+      if (m.link_objects[a].empty() || m.link_objects[b].empty()) continue;
+      ++result.narrow_phase_queries;
+      const PairClearance c = m.measure(a, b);
+      if (c.distance > threshold) continue;
+      auto [it, fresh] = seen.try_emplace({a, b});
+      PairAlongMotion& p = it->second;
+      if (fresh) {
+        p.a = a, p.b = b, p.first_time = times[k], p.min_distance = c.distance, p.min_time = times[k];
+        order.push_back({a, b});
+      }
+      if (c.distance < p.min_distance || (c.colliding && c.depth > p.max_depth)) {
+        if (c.distance < p.min_distance) p.min_distance = c.distance, p.min_time = times[k];
+        if (c.colliding) p.max_depth = std::max(p.max_depth, c.depth);
+      }
+    }
+  }
+  for (const auto& key : order) result.pairs.push_back(seen[key]);
+  return result;
+}
+
+}  // namespace rs

@@ -1,0 +1,422 @@
+// URDF import (see urdf_import.hpp).
+#include "engine/exchange/urdf_import.hpp"
+
+#include <tinyxml2.h>
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <initializer_list>
+#include <map>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace rs {
+namespace {
+
+using tinyxml2::XMLElement;
+
+/// One pass over a URDF document, collecting every problem before throwing.
+class UrdfReader {
+ public:
+  UrdfReader(std::string file, const UrdfImportOptions& options) : file_(std::move(file)), options_(options) {}
+
+  Scene read() {
+    tinyxml2::XMLDocument doc;
+    if (doc.LoadFile(file_.c_str()) != tinyxml2::XML_SUCCESS) {
+      const int line = doc.ErrorLineNum();
+      throw SceneError({{{file_, line, line > 0 ? 1 : 0}, "", std::string("cannot read URDF: ") + doc.ErrorStr()}});
+    }
+    const XMLElement* robot = doc.RootElement();
+    if (!robot || std::string(robot->Name()) != "robot")
+      throw SceneError({{mark(robot), "", "the root element must be <robot>"}});
+    Scene scene;
+    scene.path = file_;
+    Module& top = scene.top;
+    top.name = top.declared_name = sanitized(attr(robot, "name", "robot"), robot, "robot");
+    top.source_path = file_;
+    top.level = Level::High;
+    top.mark = mark(robot);
+
+    for (const XMLElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      const std::string tag = e->Name();
+      if (tag == "link") readLink(e, top);
+      else if (tag == "joint") readJoint(e, top);
+      else if (tag == "material") continue;  // colours: nothing of the model
+      else if (tag == "transmission" || tag == "gazebo")
+        warn(e, "<" + tag + ">", "not imported (RStation's transmissions are gear trains written in the scene)");
+      else
+        warn(e, "<" + tag + ">", "unknown URDF tag, ignored");
+    }
+    connectTree(robot, scene);
+    if (!errors_.empty()) throw SceneError(errors_);
+    scene.warnings = warnings_;
+    (void)flatten(scene);  // the whole scene or a SceneError naming the URDF's lines
+    return scene;
+  }
+
+ private:
+  struct JointInfo {
+    std::string parent, child;
+    const XMLElement* e = nullptr;
+  };
+
+  SourceMark mark(const XMLElement* e) const { return {file_, e ? e->GetLineNum() : 0, e ? 1 : 0}; }
+  void error(const XMLElement* e, const std::string& element, const std::string& message) {
+    errors_.push_back({mark(e), element, message});
+  }
+  void warn(const XMLElement* e, const std::string& element, const std::string& message) {
+    warnings_.push_back({mark(e), element, message});
+  }
+
+  static std::string attr(const XMLElement* e, const char* name, const std::string& fallback = "") {
+    const char* v = e ? e->Attribute(name) : nullptr;
+    return v ? std::string(v) : fallback;
+  }
+
+  /// A name usable in RStation references: '.' and '/' separate ports and modules there.
+  std::string sanitized(const std::string& name, const XMLElement* e, const std::string& what) {
+    std::string out = name;
+    for (char& c : out)
+      if (c == '.' || c == '/') c = '_';
+    if (out != name) warn(e, what + " '" + name + "'", "renamed '" + out + "' ('.' and '/' separate ports and modules in scenes)");
+    return out;
+  }
+
+  /// Parses a number attribute; false (with an error) when present but not a number.
+  bool number(const XMLElement* e, const char* name, const std::string& element, double& out) {
+    const char* v = e->Attribute(name);
+    if (!v) return false;
+    std::istringstream in(v);
+    in.imbue(std::locale::classic());
+    if (!(in >> out) || !(in >> std::ws).eof() || !std::isfinite(out)) {
+      error(e, element, std::string("attribute ") + name + "=\"" + v + "\" is not a number");
+      return false;
+    }
+    return true;
+  }
+
+  /// Parses "x y z"; `fallback` when absent.
+  Vec3 vector(const XMLElement* e, const char* name, const std::string& element, const Vec3& fallback) {
+    const char* v = e ? e->Attribute(name) : nullptr;
+    if (!v) return fallback;
+    std::istringstream in(v);
+    in.imbue(std::locale::classic());
+    Vec3 out;
+    if (!(in >> out.x() >> out.y() >> out.z()) || !(in >> std::ws).eof() || !out.allFinite()) {
+      error(e, element, std::string("attribute ") + name + "=\"" + v + "\" is not three numbers");
+      return fallback;
+    }
+    return out;
+  }
+
+  /// The pose of an element's <origin xyz rpy> (identity when absent).
+  SE3 origin(const XMLElement* parent, const std::string& element) {
+    const XMLElement* o = parent->FirstChildElement("origin");
+    if (!o) return SE3();
+    return poseFromXyzRpy(vector(o, "xyz", element, Vec3::Zero()), vector(o, "rpy", element, Vec3::Zero()));
+  }
+
+  /// Warns about children other than `known`.
+  void onlyChildren(const XMLElement* e, std::initializer_list<const char*> known, const std::string& element) {
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      bool ok = false;
+      for (const char* k : known) ok |= std::string(c->Name()) == k;
+      if (!ok) warn(c, element, "unknown tag <" + std::string(c->Name()) + "> in <" + e->Name() + ">, ignored");
+    }
+  }
+
+  /// Resolves a mesh filename: package://PKG/PATH on the search path, relative paths next to
+  /// the URDF then on the search path. Empty when not found.
+  std::string resolveMesh(const std::string& filename) const {
+    std::vector<fs::path> candidates;
+    const fs::path here = fs::path(file_).parent_path();
+    if (filename.rfind("package://", 0) == 0) {
+      const std::string rest = filename.substr(10);
+      const auto slash = rest.find('/');
+      const std::string pkg = rest.substr(0, slash), sub = slash == std::string::npos ? "" : rest.substr(slash + 1);
+      for (const std::string& dir : options_.search_path) {
+        candidates.push_back(fs::path(dir) / pkg / sub);
+        candidates.push_back(fs::path(dir) / sub);
+      }
+      candidates.push_back(here / sub);
+    } else {
+      const std::string path = filename.rfind("file://", 0) == 0 ? filename.substr(7) : filename;
+      if (fs::path(path).is_absolute()) {
+        candidates.push_back(path);
+      } else {
+        candidates.push_back(here / path);
+        for (const std::string& dir : options_.search_path) candidates.push_back(fs::path(dir) / path);
+      }
+    }
+    for (const fs::path& c : candidates) {
+      std::error_code ec;
+      if (fs::is_regular_file(c, ec)) return fs::absolute(c).lexically_normal().generic_string();
+    }
+    return "";
+  }
+
+  /// The mesh of a <visual> or <collision>, when it has one.
+  std::optional<MeshRef> meshOf(const XMLElement* v, const std::string& element) {
+    const XMLElement* g = v->FirstChildElement("geometry");
+    if (!g) {
+      error(v, element, std::string("<") + v->Name() + "> without <geometry>");
+      return std::nullopt;
+    }
+    const XMLElement* m = g->FirstChildElement("mesh");
+    if (!m) {
+      const XMLElement* shape = g->FirstChildElement();
+      warn(v, element, std::string("<") + (shape ? shape->Name() : "geometry") + "> shapes are not imported (meshes only)");
+      return std::nullopt;
+    }
+    const std::string filename = attr(m, "filename");
+    if (filename.empty()) {
+      error(m, element, "<mesh> without a filename");
+      return std::nullopt;
+    }
+    MeshRef ref;
+    ref.resolved = resolveMesh(filename);
+    if (ref.resolved.empty()) {
+      std::string where = "next to the URDF";
+      for (const std::string& d : options_.search_path) where += ", in " + d;
+      if (options_.missing_mesh_is_warning) {
+        warn(m, element, "mesh '" + filename + "' not found (looked " + where + "); left out");
+        return std::nullopt;
+      }
+      error(m, element, "mesh '" + filename + "' not found (looked " + where + "; add a directory with --package-path)");
+      return std::nullopt;
+    }
+    ref.file = "";  // saveScene writes it relative to the scene file
+    ref.scale = vector(m, "scale", element, Vec3::Ones());
+    ref.offset = origin(v, element);
+    return ref;
+  }
+
+  void readLink(const XMLElement* e, Module& top) {
+    const std::string raw = attr(e, "name");
+    if (raw.empty()) {
+      error(e, "<link>", "a link needs a name");
+      return;
+    }
+    Link l;
+    l.name = sanitized(raw, e, "link");
+    const std::string element = "link '" + l.name + "'";
+    l.mark = mark(e);
+    if (link_line_.count(l.name)) {
+      error(e, element, "a second link of this name (the first is at line " + std::to_string(link_line_[l.name]) + ")");
+      return;
+    }
+    link_line_[l.name] = e->GetLineNum();
+    onlyChildren(e, {"inertial", "visual", "collision"}, element);
+    if (const XMLElement* in = e->FirstChildElement("inertial")) {
+      onlyChildren(in, {"origin", "mass", "inertia"}, element);
+      const SE3 frame = origin(in, element);
+      double mass = 0.0;
+      const XMLElement* me = in->FirstChildElement("mass");
+      if (!me || !number(me, "value", element, mass)) error(me ? me : in, element, "<inertial> needs <mass value=\"...\"/>");
+      Mat3 I = Mat3::Zero();
+      if (const XMLElement* ie = in->FirstChildElement("inertia")) {
+        const char* names[6] = {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"};
+        double v[6] = {0, 0, 0, 0, 0, 0};
+        for (int i = 0; i < 6; ++i)
+          if (!number(ie, names[i], element, v[i]) && !ie->Attribute(names[i]))
+            error(ie, element, std::string("<inertia> needs ") + names[i]);
+        I << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+      } else {
+        error(in, element, "<inertial> needs <inertia .../>");
+      }
+      // The tensor is given in the inertial frame: in link axes I = R I' Rᵀ.
+      l.inertia.mass = mass;
+      l.inertia.com = frame.p;
+      l.inertia.I_com = frame.R * I * frame.R.transpose();
+      const bool massless = mass == 0.0 && I.cwiseAbs().maxCoeff() == 0.0;
+      l.has_inertia = !massless;
+      if (!massless) {
+        const std::string problem = inertiaProblem(l.inertia);
+        if (!problem.empty() && options_.unphysical_inertia_is_warning) {
+          l.inertia_check_warn = true;  // kept as written, as the scene's `inertia_check: warn`
+          warn(in, element, "inertia is not physical: " + problem + " (accepted as published)");
+        } else if (!problem.empty()) {
+          error(in, element, "inertia is not physical: " + problem);
+        }
+      }
+    }
+    bool have_visual = false;
+    for (const char* tag : {"visual", "collision"}) {
+      for (const XMLElement* v = e->FirstChildElement(tag); v; v = v->NextSiblingElement(tag)) {
+        auto m = meshOf(v, element);
+        if (!m) continue;
+        if (!l.mesh) {
+          l.mesh = m;
+          have_visual = std::string(tag) == "visual";
+        } else if (m->resolved != l.mesh->resolved || !m->offset.isApprox(l.mesh->offset, 0.0) || m->scale != l.mesh->scale) {
+          warn(v, element, std::string("a second mesh (") + tag + ") differs from the " + (have_visual ? "visual" : "first") +
+                               " one: a scene link has one mesh for drawing and collision; the first is kept");
+        }
+      }
+    }
+    top.links.push_back(std::move(l));
+  }
+
+  void readJoint(const XMLElement* e, Module& top) {
+    const std::string raw = attr(e, "name");
+    if (raw.empty()) {
+      error(e, "<joint>", "a joint needs a name");
+      return;
+    }
+    Joint j;
+    j.name = sanitized(raw, e, "joint");
+    const std::string element = "joint '" + j.name + "'";
+    j.mark = mark(e);
+    if (joints_.count(j.name)) {
+      error(e, element, "a second joint of this name (the first is at line " + std::to_string(joints_[j.name].e->GetLineNum()) + ")");
+      return;
+    }
+    onlyChildren(e, {"origin", "parent", "child", "axis", "limit", "mimic", "dynamics", "safety_controller", "calibration"}, element);
+    const std::string type = attr(e, "type");
+    if (type == "revolute" || type == "continuous") j.type = JointType::Revolute;
+    else if (type == "prismatic") j.type = JointType::Prismatic;
+    else if (type == "fixed") j.type = JointType::Fixed;
+    else {
+      // Kept in the tree as fixed so that the one error is not followed by "not connected".
+      error(e, element, "joint type '" + type + "' is not imported (revolute, continuous, prismatic or fixed)");
+      j.type = JointType::Fixed;
+    }
+    const XMLElement* pe = e->FirstChildElement("parent");
+    const XMLElement* ce = e->FirstChildElement("child");
+    JointInfo info;
+    info.e = e;
+    info.parent = pe ? sanitized(attr(pe, "link"), pe, "link") : "";
+    info.child = ce ? sanitized(attr(ce, "link"), ce, "link") : "";
+    if (info.parent.empty() || info.child.empty()) {
+      error(e, element, "a joint needs <parent link=\"...\"/> and <child link=\"...\"/>");
+      return;
+    }
+    if (j.type != JointType::Fixed) {
+      const XMLElement* ae = e->FirstChildElement("axis");
+      const Vec3 axis = vector(ae, "xyz", element, Vec3::UnitX());
+      if (!(axis.norm() > 1e-12))
+        error(ae ? ae : e, element, "axis " + std::string(attr(ae, "xyz")) + " has zero length");
+      else
+        j.axis = axis.normalized();
+      const XMLElement* le = e->FirstChildElement("limit");
+      if (le) {
+        double v = 0.0;
+        if (type != "continuous") {
+          if (number(le, "lower", element, v)) j.limits.lower = v;
+          if (number(le, "upper", element, v)) j.limits.upper = v;
+          if (j.limits.lower > j.limits.upper) error(le, element, "limit lower > upper");
+        }
+        // 0 (as exporters write when the value is unknown) reads as not given.
+        if (number(le, "effort", element, v) && v > 0.0) j.limits.effort = v;
+        if (number(le, "velocity", element, v) && v > 0.0) j.limits.velocity = v;
+      } else if (type != "continuous") {
+        warn(e, element, type + " joint without <limit>: imported without position limits");
+      }
+    }
+    if (const XMLElement* me = e->FirstChildElement("mimic"))
+      warn(me, element, "mimic of joint '" + attr(me, "joint") + "' (multiplier " + attr(me, "multiplier", "1") + ", offset " +
+                            attr(me, "offset", "0") + ") not imported: the joint is driven on its own");
+    if (const XMLElement* de = e->FirstChildElement("dynamics")) {
+      double d = 0.0, f = 0.0;
+      number(de, "damping", element, d);
+      number(de, "friction", element, f);
+      if (d != 0.0 || f != 0.0) warn(de, element, "<dynamics> damping and friction are not imported");
+    }
+    // The joint's origin is a port on the parent link; the child link's origin is the child port.
+    const std::string port = j.name;
+    pending_ports_.push_back({info.parent, {port, origin(e, element), mark(e)}});
+    j.parent = info.parent + "." + port;
+    j.child = info.child;
+    joints_[j.name] = info;
+    joint_order_.push_back(j.name);
+    top.joints.push_back(std::move(j));
+  }
+
+  /// Checks the tree (one parent per link, one root, no cycle), places the ports, picks the
+  /// ground and the gateways.
+  void connectTree(const XMLElement* robot, Scene& scene) {
+    Module& top = scene.top;
+    std::map<std::string, Link*> links;
+    for (Link& l : top.links) links[l.name] = &l;
+    std::map<std::string, std::string> parent_joint;  // child link → joint
+    std::vector<std::string> link_names;
+    for (const Link& l : top.links) link_names.push_back(l.name);
+    for (const std::string& name : joint_order_) {
+      const JointInfo& j = joints_[name];
+      const std::string element = "joint '" + name + "'";
+      bool ok = true;
+      for (const std::string* side : {&j.parent, &j.child})
+        if (!links.count(*side)) {
+          const std::string hint = didYouMean(*side, link_names);
+          error(j.e, element, "no link '" + *side + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+          ok = false;
+        }
+      if (!ok) continue;
+      if (parent_joint.count(j.child)) {
+        const JointInfo& first = joints_[parent_joint[j.child]];
+        error(j.e, element,
+              "link '" + j.child + "' already has a parent joint, '" + parent_joint[j.child] + "' at line " +
+                  std::to_string(first.e->GetLineNum()) + ": a URDF is a tree, so this closes a loop (write loops in the scene)");
+        continue;
+      }
+      parent_joint[j.child] = name;
+    }
+    for (auto& [link, port] : pending_ports_)
+      if (links.count(link)) links[link]->ports.push_back(port);
+    std::vector<std::string> roots;
+    for (const Link& l : top.links)
+      if (!parent_joint.count(l.name)) roots.push_back(l.name);
+    if (top.links.empty()) {
+      error(robot, "robot '" + top.name + "'", "no links");
+      return;
+    }
+    if (roots.empty()) {
+      error(robot, "robot '" + top.name + "'", "every link has a parent: the joints form a loop, and there is no root link");
+      return;
+    }
+    if (roots.size() > 1) {
+      std::string list;
+      for (const std::string& r : roots) list += (list.empty() ? "'" : ", '") + r + "'";
+      error(robot, "robot '" + top.name + "'", "more than one root link (" + list + "): the links are not connected into one tree");
+      return;
+    }
+    // Depth of every link from the root; links never reached sit on a cycle.
+    std::map<std::string, std::vector<std::string>> children;
+    for (const auto& [child, joint] : parent_joint) children[joints_[joint].parent].push_back(child);
+    std::map<std::string, int> depth;
+    std::function<void(const std::string&, int)> walk = [&](const std::string& l, int d) {
+      depth[l] = d;
+      for (const std::string& c : children[l]) walk(c, d + 1);
+    };
+    walk(roots[0], 0);
+    for (const Link& l : top.links)
+      if (!depth.count(l.name))
+        error(joints_[parent_joint[l.name]].e, "link '" + l.name + "'",
+              "on a cycle of joints not reachable from the root '" + roots[0] + "': a URDF is a tree");
+    scene.ground = roots[0];
+    scene.ground_mark = links[roots[0]]->mark;
+    std::string tip = roots[0];
+    for (const Link& l : top.links)
+      if (depth.count(l.name) && depth[l.name] >= depth[tip]) tip = l.name;
+    top.gateways.push_back({"base", roots[0], links[roots[0]]->mark});
+    if (tip != roots[0]) top.gateways.push_back({"flange", tip, links[tip]->mark});
+  }
+
+  std::string file_;
+  const UrdfImportOptions& options_;
+  std::vector<Diagnostic> errors_, warnings_;
+  std::map<std::string, int> link_line_;
+  std::map<std::string, JointInfo> joints_;
+  std::vector<std::string> joint_order_;
+  std::vector<std::pair<std::string, Port>> pending_ports_;
+};
+
+}  // namespace
+
+Scene importUrdf(const std::string& path, const UrdfImportOptions& options) {
+  return UrdfReader(path, options).read();
+}
+
+}  // namespace rs

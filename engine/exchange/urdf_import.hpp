@@ -1,0 +1,39 @@
+// URDF import (ROS URDF XML, read with tinyxml2 for its line numbers): a robot becomes one
+// module of a scene, at the high level.
+//   link     → link: inertial (mass; com = origin xyz; tensor turned into link axes,
+//              I = R I_inertial Rᵀ, R from origin rpy), the first visual mesh (else the
+//              collision mesh), with package:// and relative paths resolved on a search path
+//   joint    → joint: revolute, continuous (no position limits), prismatic, fixed; its origin
+//              becomes a port on the parent link named after the joint; the child link's
+//              origin is the child port; axis (default 1 0 0) normalised; limits (an effort or
+//              velocity of 0 reads as not given)
+//   mimic    → warned about and not imported (see the report: not yet a gear coupling)
+//   root link → the ground; gateways `base` (the root link) and `flange` (the last link of the
+//              longest chain from the root)
+// Bad input throws SceneError with every problem found, each naming the file, the line
+// (tinyxml2's GetLineNum(); the column is given as 1) and the element: a link with two
+// parents or a cycle (URDF is a tree), a missing link or mesh, a zero axis, an inertia that is
+// not positive definite or breaks the triangle inequality, an unsupported joint type. Unknown
+// or ignored tags are warnings in Scene::warnings.
+#pragma once
+
+#include "engine/model/graph.hpp"
+
+#include <string>
+#include <vector>
+
+namespace rs {
+
+/// How a URDF is read.
+struct UrdfImportOptions {
+  /// Directories searched for package://PKG/PATH (as DIR/PKG/PATH, then DIR/PATH) and for
+  /// relative mesh paths not found next to the URDF.
+  std::vector<std::string> search_path;
+  bool missing_mesh_is_warning = false;  ///< a mesh not found only warns (and is left out)
+  bool unphysical_inertia_is_warning = false;  ///< published data: an unphysical inertia only warns (inertia_check: warn)
+};
+
+/// Reads the URDF file at `path` into a Scene (see the header comment). Throws SceneError.
+Scene importUrdf(const std::string& path, const UrdfImportOptions& options = {});
+
+}  // namespace rs

@@ -1,0 +1,45 @@
+// Workspace sampling on the PUMA 560's wrist centre (kinematic level: a 6R chain) and the planar
+// two-link arm: 500 000 samples per call, on one and on two threads, singular-point refinement
+// (at most 2000 points) included. Samples per second = 500 000 / (ns per call · 1e-9); the
+// counter "samples/s" says it directly.
+#include "engine/model/scene_io.hpp"
+#include "engine/solve/workspace.hpp"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace rs;
+
+constexpr long long kSamples = 500000;
+
+const Model& pumaModel() {
+  static const Model m = compile(flatten(loadScene(std::string(RSTATION_SOURCE_DIR) + "/scenes/puma560.yaml")));
+  return m;
+}
+
+const Model& twoLinkModel() {
+  static const Model m =
+      compile(flatten(loadScene(std::string(RSTATION_SOURCE_DIR) + "/tests/engine/solve/data/two_link_planar.yaml")));
+  return m;
+}
+
+void sample(benchmark::State& state, const Model& m, const std::string& frame) {
+  WorkspaceOptions o;
+  o.frame = frame;
+  o.samples = kSamples;
+  o.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    const WorkspaceResult r = computeWorkspace(m, o);
+    benchmark::DoNotOptimize(r.volume);
+  }
+  state.counters["samples/s"] = benchmark::Counter(static_cast<double>(kSamples) * state.iterations(), benchmark::Counter::kIsRate);
+}
+
+void BM_WorkspacePumaWristCentre(benchmark::State& state) { sample(state, pumaModel(), "L4"); }
+BENCHMARK(BM_WorkspacePumaWristCentre)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMillisecond);
+
+void BM_WorkspaceTwoLinkPlanar(benchmark::State& state) { sample(state, twoLinkModel(), "L2.tool"); }
+BENCHMARK(BM_WorkspaceTwoLinkPlanar)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMillisecond);
+
+}  // namespace

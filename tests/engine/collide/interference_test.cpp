@@ -1,0 +1,261 @@
+// Interference checks against geometry whose answer is known in closed form: two unit cubes,
+// a folded planar arm, a thin post that a fast arm would jump over if sampled coarsely.
+#include "engine/collide/interference.hpp"
+
+#include "engine/model/scene_io.hpp"
+#include "engine/solve/kinematics.hpp"
+#include "engine/solve/motion.hpp"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+namespace rs {
+namespace {
+
+/// Loads a scene from text (written to a temporary file) and compiles it.
+struct Compiled {
+  FlatGraph graph;
+  Model model;
+};
+
+Compiled compileText(const std::string& name, const std::string& yaml) {
+  const std::string path = (std::filesystem::temp_directory_path() / (name + ".yaml")).string();
+  std::ofstream(path) << yaml;
+  Compiled c;
+  c.graph = flatten(loadScene(path), {});
+  c.model = compile(c.graph);
+  return c;
+}
+
+int linkOf(const Model& m, const std::string& name) {
+  for (int k = 0; k < m.nlinks; ++k)
+    if (m.link_name[k] == name) return k;
+  ADD_FAILURE() << "no link " << name;
+  return -1;
+}
+
+CollisionShape box(double side) {
+  CollisionShape s;
+  s.kind = CollisionShape::Kind::Box;
+  s.size = Vec3::Constant(side);
+  return s;
+}
+
+/// A capsule of radius r from the link origin to `end` (link frame).
+CollisionShape capsuleTo(const Vec3& end, double r) {
+  CollisionShape s;
+  s.kind = CollisionShape::Kind::Capsule;
+  s.size = Vec3(r, end.norm(), 0);
+  s.pose = SE3(Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), end).toRotationMatrix(), 0.5 * end);
+  return s;
+}
+
+// Cube A fixed at the origin; cube B slides along x from x = 3.
+const char* kCubes = R"(
+module: cubes
+ground: ground
+links:
+  - name: ground
+    ports:
+      - {name: a, xyz: [0, 0, 0]}
+      - {name: b, xyz: [3, 0, 0]}
+  - {name: A, mass: 1, inertia: [0.1667, 0.1667, 0.1667, 0, 0, 0]}
+  - {name: B, mass: 1, inertia: [0.1667, 0.1667, 0.1667, 0, 0, 0]}
+joints:
+  - {name: fix, type: fixed, parent: ground.a, child: A}
+  - {name: slide, type: prismatic, parent: ground.b, child: B, axis: [1, 0, 0], limits: {lower: -3, upper: 3}}
+)";
+
+TEST(Interference, TwoUnitCubesHaveTheClearanceAndPenetrationOfTheirFaces) {
+  const Compiled c = compileText("rs_cubes", kCubes);
+  const Model& m = c.model;
+  std::vector<std::vector<CollisionShape>> shapes(m.nlinks);
+  shapes[linkOf(m, "A")].push_back(box(1.0));
+  shapes[linkOf(m, "B")].push_back(box(1.0));
+  const InterferenceChecker checker(m, c.graph, shapes, {});
+  ASSERT_EQ(checker.checked().size(), 1u);
+  Data data(m);
+  VecX q(1);
+  // B's centre at x = 1.5: the facing faces at 0.5 and 1.0, clearance 0.5.
+  q << -1.5;
+  forwardKinematics(m, data, q);
+  std::vector<PairClearance> r = checker.atPose(data);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_FALSE(r[0].colliding);
+  EXPECT_NEAR(r[0].distance, 0.5, 1e-6);
+  EXPECT_NEAR(r[0].point_a.x(), 0.5, 1e-6);
+  EXPECT_NEAR(r[0].point_b.x(), 1.0, 1e-6);
+  // B's centre at x = 0.8: the cubes overlap by 0.2 along x, the contact between the faces.
+  q << -2.2;
+  forwardKinematics(m, data, q);
+  r = checker.atPose(data);
+  EXPECT_TRUE(r[0].colliding);
+  EXPECT_NEAR(r[0].depth, 0.2, 1e-9);
+  EXPECT_GE(r[0].point_a.x(), 0.3 - 1e-9);
+  EXPECT_LE(r[0].point_a.x(), 0.5 + 1e-9);
+}
+
+// A planar arm of three bars (1, 0.8, 0.8 m) on parallel z axes, capsules of radius 5 cm.
+const char* kArm = R"(
+module: arm3
+ground: ground
+links:
+  - name: ground
+    ports: [{name: o, xyz: [0, 0, 0]}]
+  - name: L1
+    mass: 1
+    com: [0.5, 0, 0]
+    inertia: [0.001, 0.08, 0.08, 0, 0, 0]
+    ports: [{name: end, xyz: [1.0, 0, 0]}]
+  - name: L2
+    mass: 1
+    com: [0.4, 0, 0]
+    inertia: [0.001, 0.05, 0.05, 0, 0, 0]
+    ports: [{name: end, xyz: [0.8, 0, 0]}]
+  - name: L3
+    mass: 1
+    com: [0.4, 0, 0]
+    inertia: [0.001, 0.05, 0.05, 0, 0, 0]
+    ports: [{name: end, xyz: [0.8, 0, 0]}]
+joints:
+  - {name: j1, type: revolute, parent: ground.o, child: L1, axis: [0, 0, 1]}
+  - {name: j2, type: revolute, parent: L1.end, child: L2, axis: [0, 0, 1]}
+  - {name: j3, type: revolute, parent: L2.end, child: L3, axis: [0, 0, 1]}
+)";
+
+std::vector<std::vector<CollisionShape>> armShapes(const Model& m) {
+  std::vector<std::vector<CollisionShape>> shapes(m.nlinks);
+  shapes[linkOf(m, "L1")].push_back(capsuleTo(Vec3(1.0, 0, 0), 0.05));
+  shapes[linkOf(m, "L2")].push_back(capsuleTo(Vec3(0.8, 0, 0), 0.05));
+  shapes[linkOf(m, "L3")].push_back(capsuleTo(Vec3(0.8, 0, 0), 0.05));
+  return shapes;
+}
+
+TEST(Interference, AFoldedArmCollidesWithItselfAndJoinedBarsAreNotReported) {
+  const Compiled c = compileText("rs_arm3", kArm);
+  const Model& m = c.model;
+  const InterferenceChecker checker(m, c.graph, armShapes(m), {});
+  // Joined bars are excluded with their joint named; L1–L3 is the only pair checked.
+  ASSERT_EQ(checker.checked().size(), 1u);
+  EXPECT_EQ(checker.checked()[0], (std::array<int, 2>{linkOf(m, "L1"), linkOf(m, "L3")}));
+  bool j2 = false;
+  for (const ExcludedPair& p : checker.excluded()) j2 |= p.reason == "joint j2";
+  EXPECT_TRUE(j2);
+  Data data(m);
+  VecX q(3);
+  // Straight: L3 spans x = 1.8 … 2.6, 0.8 m beyond L1's end (capsule surfaces 0.7 m apart).
+  q << 0, 0, 0;
+  forwardKinematics(m, data, q);
+  EXPECT_NEAR(checker.atPose(data)[0].distance, 0.7, 1e-6);
+  // Folded back twice by 170°: L2 returns over L1 and L3 crosses it.
+  q << 0, 170 * std::numbers::pi / 180, 170 * std::numbers::pi / 180;
+  forwardKinematics(m, data, q);
+  const std::vector<PairClearance> r = checker.atPose(data);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_TRUE(r[0].colliding);
+  EXPECT_GT(r[0].depth, 0.0);
+  // The designer may allow the pair: then nothing is checked.
+  const InterferenceChecker allowed(m, c.graph, armShapes(m), {{linkOf(m, "L1"), linkOf(m, "L3"), "designer"}});
+  EXPECT_TRUE(allowed.checked().empty());
+}
+
+// An arm of 1 m turning a full turn in 0.1 s past a post 1 mm thick at 0.4…0.6 m: sampled
+// 50 times the arm would jump over it (7° apart, 6 cm at the post); the speed-bounded step
+// finds the contact.
+const char* kPost = R"(
+module: post
+ground: ground
+links:
+  - name: ground
+    ports:
+      - {name: o, xyz: [0, 0, 0]}
+      - {name: p, xyz: [0, 0.5, 0]}
+  - name: arm
+    mass: 1
+    com: [0.5, 0, 0]
+    inertia: [0.001, 0.08, 0.08, 0, 0, 0]
+  - {name: post, mass: 1, inertia: [0.01, 0.01, 0.01, 0, 0, 0]}
+joints:
+  - {name: turn, type: revolute, parent: ground.o, child: arm, axis: [0, 0, 1], limits: {lower: -1, upper: 7}}
+  - {name: fix, type: fixed, parent: ground.p, child: post}
+)";
+
+TEST(Interference, AFastArmDoesNotTunnelThroughAThinPost) {
+  const Compiled c = compileText("rs_post", kPost);
+  const Model& m = c.model;
+  std::vector<std::vector<CollisionShape>> shapes(m.nlinks);
+  shapes[linkOf(m, "arm")].push_back(capsuleTo(Vec3(1.0, 0, 0), 0.001));
+  CollisionShape post;
+  post.kind = CollisionShape::Kind::Box;
+  post.size = Vec3(0.001, 0.2, 0.2);
+  shapes[linkOf(m, "post")].push_back(post);
+  const InterferenceChecker checker(m, c.graph, shapes, {});
+  ASSERT_EQ(checker.checked().size(), 1u);
+  VecX start(1), end(1);
+  start << 0.0;
+  end << 2 * std::numbers::pi;
+  const Motion motion = Motion::fromSegments({"turn"}, start, {{end, 0.1}});
+  MotionCheckOptions o;
+  o.margin = 0.0;
+  const MotionInterference r = checker.alongMotion(motion, o);
+  ASSERT_EQ(r.pairs.size(), 1u) << r.samples << " samples";
+  EXPECT_LE(r.pairs[0].min_distance, 0.5 * r.step_distance);
+  // It first comes near as the arm passes +y, a quarter of the way round (quintic timing:
+  // somewhere in the first half of the motion).
+  EXPECT_GT(r.pairs[0].first_time, 0.0);
+  EXPECT_LT(r.pairs[0].first_time, 0.05);
+  EXPECT_GT(r.samples, 1000);
+  EXPECT_TRUE(r.warnings.empty());
+  // The same check with the turn past the joint's upper limit (7 rad) is warned about.
+  VecX far(1);
+  far << 7.5;
+  const MotionInterference past = checker.alongMotion(Motion::fromSegments({"turn"}, start, {{far, 0.1}}), o);
+  ASSERT_EQ(past.warnings.size(), 1u);
+  EXPECT_NE(past.warnings[0].find("'turn'"), std::string::npos) << past.warnings[0];
+}
+
+TEST(Interference, BadInputIsRefusedOrWarnedAbout) {
+  const Compiled c = compileText("rs_cubes_bad", kCubes);
+  const Model& m = c.model;
+  // A mesh with no triangles.
+  std::vector<std::vector<CollisionShape>> shapes(m.nlinks);
+  CollisionShape empty;
+  empty.kind = CollisionShape::Kind::Mesh;
+  auto nothing = std::make_shared<TriangleMesh>();
+  nothing->name = "empty.stl";
+  empty.mesh = nothing;
+  shapes[linkOf(m, "A")].push_back(empty);
+  try {
+    InterferenceChecker bad(m, c.graph, shapes, {});
+    ADD_FAILURE() << "a mesh with no triangles was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("empty.stl"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'A'"), std::string::npos) << e.what();
+  }
+  // A negative margin.
+  std::vector<std::vector<CollisionShape>> cubes(m.nlinks);
+  cubes[linkOf(m, "A")].push_back(box(1.0));
+  cubes[linkOf(m, "B")].push_back(box(1.0));
+  const InterferenceChecker checker(m, c.graph, cubes, {});
+  VecX a(1), b(1);
+  a << 0;
+  b << -1;
+  MotionCheckOptions o;
+  o.margin = -0.01;
+  EXPECT_THROW(checker.alongMotion(Motion::fromSegments({"slide"}, a, {{b, 1.0}}), o), std::invalid_argument);
+  // A closed tetrahedron is a 2-manifold; with a face missing it is open.
+  TriangleMesh tet;
+  tet.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
+  tet.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  EXPECT_EQ(meshManifoldProblem(tet), "");
+  tet.triangles.pop_back();
+  EXPECT_NE(meshManifoldProblem(tet).find("3 open edges"), std::string::npos) << meshManifoldProblem(tet);
+}
+
+}  // namespace
+}  // namespace rs

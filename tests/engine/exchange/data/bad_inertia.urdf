@@ -1,0 +1,13 @@
+<?xml version="1.0"?>
+<robot name="bad_inertia">
+  <link name="base"/>
+  <link name="a">
+    <inertial>
+      <mass value="2.0"/>
+      <inertia ixx="0.1" ixy="0.3" ixz="0" iyy="0.1" iyz="0" izz="0.1"/>
+    </inertial>
+  </link>
+  <joint name="j1" type="continuous">
+    <parent link="base"/><child link="a"/><axis xyz="0 0 1"/>
+  </joint>
+</robot>

@@ -1,0 +1,9 @@
+<?xml version="1.0"?>
+<robot name="zero_axis">
+  <link name="base"/>
+  <link name="a"/>
+  <joint name="j1" type="continuous">
+    <parent link="base"/><child link="a"/>
+    <axis xyz="0 0 0"/>
+  </joint>
+</robot>
