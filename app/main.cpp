@@ -118,6 +118,8 @@ int main(int argc, char** argv) {
   ws->add_option("--seed", ws_opts.seed, "sampling seed (default 1)");
   ws->add_option("--level", ws_opts.level, "every module at this level (default kinematic; then --set)");
   ws->add_option("--size", ws_opts.size, "picture size WIDTHxHEIGHT (default 1600x1200)");
+  ws->add_flag("--exclude-self-collision", ws_opts.exclude_self_collision,
+              "drop samples where bodies that may not touch overlap (FCL, as rstation interference)");
   ws->add_option("-o,--output", ws_opts.output, "PNG: iso view and three sections, coloured by manipulability");
 
   rs::app::ImportCommandOptions import_opts;

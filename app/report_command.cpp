@@ -5,14 +5,17 @@
 // [SECTION] dynamics per level and focused
 // [SECTION] kinematic comparison through the gear coupling
 // [SECTION] workspace
+// [SECTION] interference along the motion
 // [SECTION] the documents (Markdown and HTML)
 #include "app/report_command.hpp"
 
 #include "app/atomic_file.hpp"
+#include "app/collision_shapes.hpp"
 #include "app/render_scene.hpp"
 #include "app/scene_loading.hpp"
 #include "app/text_format.hpp"
 #include "app/workspace_command.hpp"
+#include "engine/collide/interference.hpp"
 #include "engine/model/motion_io.hpp"
 #include "engine/model/scene_io.hpp"
 #include "engine/solve/dynamics.hpp"
@@ -29,6 +32,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -486,6 +490,73 @@ std::string workspaceSection(const Scene& scene, const fs::path& dir, std::vecto
   return md.str();
 }
 
+// [SECTION] interference along the motion ----------------------------------------------------
+
+/// The interference section: every pair of bodies that may not touch, at the scene's own levels,
+/// checked densely along the motion against a design margin; the closest moment drawn with the
+/// pairs that came within the margin red (interference.png).
+std::string interferenceSection(const Scene& scene, const Motion& motion, const fs::path& dir,
+                                std::vector<Diagnostic>& warnings) {
+  constexpr double kMargin = 0.02;  // [m]
+  std::ostringstream md;
+  try {
+    const FlatGraph graph = flatten(scene, {});
+    const Model model = compile(graph);
+    render::MeshCache meshes;
+    const InterferenceChecker checker(model, graph, collisionShapes(graph, model, meshes, warnings), {});
+    MotionCheckOptions mo;
+    mo.margin = kMargin;
+    const MotionInterference r = checker.alongMotion(motion, mo);
+    md << checker.checked().size() << " pairs of bodies checked at the scene's own levels along the motion, "
+       << r.samples << " samples (no point moves more than " << number(1000 * r.step_distance, 3)
+       << " mm between two), design margin " << number(1000 * kMargin, 3) << " mm (`rstation interference` for "
+       << "other levels, poses and margins). " << checker.excluded().size() << " pairs may touch:\n\n";
+    md << "| pair | why it is not checked |\n|---|---|\n";
+    for (const ExcludedPair& p : checker.excluded())
+      md << "| " << model.link_name[p.a] << " – " << model.link_name[p.b] << " | " << p.reason << " |\n";
+    md << "\n";
+    for (const std::string& w : r.warnings) md << "Note: " << w << ".\n\n";
+    if (r.pairs.empty()) {
+      md << "No pair came within the margin.\n\n";
+      return md.str();
+    }
+    md << "| pair | first within the margin [s] | minimum clearance [mm] | at [s] |\n|---|---|---|---|\n";
+    std::vector<std::string> red;
+    double worst = std::numeric_limits<double>::infinity(), worst_time = motion.start_time();
+    for (const PairAlongMotion& p : r.pairs) {
+      md << "| " << model.link_name[p.a] << " – " << model.link_name[p.b] << " | " << number(p.first_time, 4) << " | "
+         << number(1000 * p.min_distance, 4) << " | " << number(p.min_time, 4) << " |\n";
+      red.push_back(model.link_name[p.a]);
+      red.push_back(model.link_name[p.b]);
+      if (p.min_distance < worst) worst = p.min_distance, worst_time = p.min_time;
+    }
+    md << "\n";
+    try {
+      Data data(model);
+      forwardKinematics(model, data, inverseDynamicsAt(model, motion, {worst_time}).q_all.front());
+      RenderSceneOptions so;
+      std::sort(red.begin(), red.end());
+      red.erase(std::unique(red.begin(), red.end()), red.end());
+      so.highlight = red;
+      const RenderSceneBuilder builder(graph, model, so, meshes, warnings);
+      const render::Scene rs = builder.build(data);
+      render::OffscreenContext context;
+      render::Renderer renderer;
+      render::RenderOptions ro;
+      ro.width = 960;
+      ro.height = 720;
+      const render::Camera camera = render::fitCamera(render::CameraPreset::Iso, render::scenePoints(rs), 960.0f / 720.0f);
+      writePngAtomically(renderer.render(rs, camera, ro), dir / "interference.png");
+      md << "![The closest moment, t = " << number(worst_time, 4) << " s: the pairs within the margin red](interference.png)\n\n";
+    } catch (const render::ContextError& e) {
+      md << "No picture: " << e.what() << "\n\n";
+    }
+  } catch (const std::exception& e) {
+    md << "Not computed: " << e.what() << "\n";
+  }
+  return md.str();
+}
+
 // [SECTION] the documents ----------------------------------------------------------------------
 
 /// Minimal Markdown → HTML for what the report writes: headings, paragraphs, tables, images.
@@ -577,7 +648,7 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     fs::create_directories(dir);
 
     const std::vector<LevelSet> sets = levelSets(graph);
-    Progress progress(err, static_cast<int>(sets.size()) + 7, o.progress);
+    Progress progress(err, static_cast<int>(sets.size()) + 8, o.progress);
     progress.step("pictures: the robot");
     std::vector<Diagnostic> warnings = graph.warnings;
     std::vector<Picture> pictures;
@@ -603,6 +674,8 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     const CouplingComparison coupling = compareCoupling(scene, graph, motion, dir);
     progress.step("workspace");
     const std::string workspace = workspaceSection(scene, dir, warnings);
+    progress.step("interference");
+    const std::string interference = interferenceSection(scene, motion, dir, warnings);
 
     // ---- the document
     std::ostringstream md;
@@ -636,6 +709,7 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     md << "## Kinematics through the gear coupling\n\n" << coupling.text << "\n";
     if (coupling.plot) md << "![" << coupling.plot->caption << "](" << coupling.plot->file << ")\n\n";
     md << "## Workspace\n\n" << workspace << "\n";
+    md << "## Interference along the motion\n\n" << interference << "\n";
     md << "## Computation time per level\n\n";
     md << "Inverse dynamics of a 1,000-sample motion, single thread, measured now (the paper's Tables I and II).\n\n";
     md << "| levels | µs per sample | ms per 1,000-sample motion |\n|---|---|---|\n";
@@ -645,10 +719,6 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     for (const LevelRun& r : runs)
       if (!r.csv.empty()) md << "- [" << r.csv << "](" << r.csv << ")\n";
     if (!coupling.csv.empty()) md << "- [" << coupling.csv << "](" << coupling.csv << ")\n";
-    md << "\n## Not yet in this report\n\n";
-    md << "Interference along the motion is not a section of this report yet: `rstation interference SCENE "
-          "--motion NAME --margin M -o OUT.png` gives the clearances, the first contacts and a picture with the "
-          "offending links red.\n";
     if (!warnings.empty()) {
       md << "\n## Warnings\n\n";
       for (const Diagnostic& d : warnings) md << "`" << d.str() << "`\n\n";

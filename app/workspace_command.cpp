@@ -1,10 +1,12 @@
 // `rstation workspace` (see workspace_command.hpp).
 #include "app/workspace_command.hpp"
 
+#include "app/collision_shapes.hpp"
 #include "app/render_commands.hpp"
 #include "app/render_scene.hpp"
 #include "app/scene_loading.hpp"
 #include "app/text_format.hpp"
+#include "engine/collide/interference.hpp"
 #include "engine/model/scene_io.hpp"
 #include "engine/solve/kinematics.hpp"
 #include "render/camera.hpp"
@@ -17,7 +19,10 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <mutex>
+#include <thread>
 
 namespace rs::app {
 
@@ -296,6 +301,34 @@ int runWorkspace(const WorkspaceCommandOptions& o, std::ostream& out, std::ostre
     wo.voxel = o.voxel;
     wo.threads = o.threads;
     wo.seed = o.seed;
+    // Self-colliding samples: the interference checker's pairs (interference_command), one
+    // checker per worker thread, since a checker poses its own FCL objects.
+    std::vector<std::vector<CollisionShape>> shapes;
+    struct PerThread {
+      std::unique_ptr<InterferenceChecker> checker;
+      std::unique_ptr<Data> data;
+    };
+    std::mutex per_thread_mutex;
+    std::map<std::thread::id, PerThread> per_thread;
+    if (o.exclude_self_collision) {
+      render::MeshCache meshes;
+      std::vector<Diagnostic> shape_warnings;
+      shapes = collisionShapes(s.graph, m, meshes, shape_warnings);
+      for (const Diagnostic& d : shape_warnings) err << "rstation: warning: " << d.str() << "\n";
+      wo.filter = [&](const VecX& q) {
+        PerThread* mine = nullptr;
+        {
+          std::lock_guard<std::mutex> lock(per_thread_mutex);
+          mine = &per_thread[std::this_thread::get_id()];
+          if (!mine->checker) {
+            mine->checker = std::make_unique<InterferenceChecker>(m, s.graph, shapes, std::vector<ExcludedPair>{});
+            mine->data = std::make_unique<Data>(m);
+          }
+        }
+        forwardKinematics(m, *mine->data, q);
+        return !mine->checker->anyCollision(*mine->data);
+      };
+    }
     WorkspaceResult r;
     try {
       r = computeWorkspace(m, wo);

@@ -29,6 +29,7 @@ struct WorkspaceCommandOptions : SceneOptions {
   std::string level;            ///< every module at this level before --set (default kinematic)
   std::string size = "1600x1200"; ///< picture size WIDTHxHEIGHT (four panels)
   std::string output;           ///< PNG file; none: numbers only
+  bool exclude_self_collision = false; ///< drop samples where bodies that may not touch overlap
 };
 
 /// The four-panel picture of a sampled workspace (see the header comment), width × height.

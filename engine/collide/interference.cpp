@@ -228,6 +228,9 @@ InterferenceChecker::InterferenceChecker(const Model& model, const FlatGraph& gr
   };
   for (const FlatJoint& j : graph.joints) exclude(compiled[j.parent_link], compiled[j.child_link], "joint " + j.name);
   for (const FlatMesh& gm : graph.meshes) exclude(compiled[gm.a], compiled[gm.b], "gear mesh " + gm.name);
+  for (const FlatGraph::Contact& c : graph.allowed_contacts)
+    exclude(compiled[c.link_a], compiled[c.link_b],
+            "allowed contact (scene)" + (c.reason.empty() ? std::string() : ": " + c.reason));
   for (const ExcludedPair& p : designer_pairs) exclude(p.a, p.b, p.reason.empty() ? "designer" : p.reason);
 
   // Subtrees, for the speed bound of alongMotion.
@@ -266,6 +269,18 @@ std::vector<PairClearance> InterferenceChecker::atPose(const Data& data) const {
   out.reserve(impl_->checked.size());
   for (const auto& [a, b] : impl_->checked) out.push_back(impl_->measure(a, b));
   return out;
+}
+
+bool InterferenceChecker::anyCollision(const Data& data) const {
+  impl_->place(data);
+  for (const auto& [a, b] : impl_->checked)
+    for (int oa : impl_->link_objects[a])
+      for (int ob : impl_->link_objects[b]) {
+        fcl::CollisionRequestd request;
+        fcl::CollisionResultd result;
+        if (fcl::collide(impl_->objects[oa].get(), impl_->objects[ob].get(), request, result) > 0) return true;
+      }
+  return false;
 }
 
 double InterferenceChecker::pairDistance(const Data& data, int a, int b) const {

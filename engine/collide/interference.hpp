@@ -8,7 +8,7 @@
 // exclusion kept with its reason:
 //   - joined by a joint (tree, cut or fixed),
 //   - meshing gears (a gear mesh, belt or chain between them),
-//   - listed by the designer,
+//   - listed by the designer (the scene's `allowed_contacts`, or the caller's list),
 //   - touching at the assembly configuration q_init (modelled contact, as a designer's
 //     "disabled by default" pair; reported so that a real clash there is not hidden).
 // At a pose: the clearance of every checked pair (minimum distance between their shapes),
@@ -120,6 +120,10 @@ class InterferenceChecker {
   /// Checks a motion of the model's coordinates (as DynamicsRun would drive it), sampled so
   /// that no point moves more than the step distance between samples.
   MotionInterference alongMotion(const Motion& motion, const MotionCheckOptions& options) const;
+
+  /// True when any checked pair overlaps at the link poses in `data` (no distances: the
+  /// quick test for filtering samples). Not thread-safe: one checker per thread.
+  bool anyCollision(const Data& data) const;
 
   /// Distance between the shapes of links a and b at the poses in `data` (benchmarks).
   double pairDistance(const Data& data, int a, int b) const;

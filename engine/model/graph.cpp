@@ -256,6 +256,7 @@ class Flattener {
     gearBodies();
     for (size_t s = 0; s < scopes_.size(); ++s) flattenMeshes(static_cast<int>(s));
     for (size_t s = 0; s < scopes_.size(); ++s) flattenSprings(static_cast<int>(s));
+    for (size_t s = 0; s < scopes_.size(); ++s) flattenContacts(static_cast<int>(s));
     resolveGround();
     if (!errors_.empty()) throw SceneError(errors_);
     std::vector<Diagnostic> warnings = scene_.warnings;
@@ -887,6 +888,23 @@ class Flattener {
         fs.point_b = b->pose.p;
       }
       graph_.springs.push_back(fs);
+    }
+  }
+
+  // ---- allowed contacts: both ends resolved like joint ports
+  void flattenContacts(int s) {
+    const Scope& sc = scopes_[s];
+    for (const AllowedContact& c : sc.module->allowed_contacts) {
+      const std::string who = "allowed contact '" + c.a + "' – '" + c.b + "'";
+      const std::string el = "allowed contact in module " + sc.display;
+      const std::optional<Resolved> a = resolveRef(s, c.a, who, "a", c.mark, el);
+      const std::optional<Resolved> b = resolveRef(s, c.b, who, "b", c.mark, el);
+      if (!a || !b) continue;
+      if (a->link == b->link) {
+        error(c.mark, el, who + " names link '" + graph_.links[a->link].name + "' twice");
+        continue;
+      }
+      graph_.allowed_contacts.push_back({a->link, b->link, c.reason, c.mark});
     }
   }
 

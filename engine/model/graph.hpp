@@ -203,6 +203,14 @@ struct Gateway {
   SourceMark mark;
 };
 
+/// Two bodies the designer allows to touch (a cable guide, a hard stop): interference
+/// checking skips the pair and says why.
+struct AllowedContact {
+  std::string a, b;    ///< the two links, as "link", "link.port" or "submodule.gateway" in the module's scope
+  std::string reason;  ///< why they may touch ("" = not given)
+  SourceMark mark;
+};
+
 /// A group of links, joints and sub-modules seen from outside only through its gateways.
 struct Module {
   std::string name;                  ///< unique among its siblings (the including entry's name)
@@ -215,6 +223,7 @@ struct Module {
   std::vector<Gateway> gateways;     ///< what the outside may connect to
   std::vector<Mesh> meshes;          ///< gear meshes, belts and chains between its gear bodies
   std::vector<Spring> springs;       ///< spring-dampers
+  std::vector<AllowedContact> allowed_contacts; ///< pairs of bodies that may touch
   std::vector<Module> modules;       ///< sub-modules, recursively
   std::string host;                  ///< include entry's `host`: default host of its transmission elements, in the parent's scope
   SourceMark host_mark;              ///< where `host` was written
@@ -322,6 +331,13 @@ struct FlatGraph {
   std::vector<FlatJoint> joints;
   std::vector<FlatMesh> meshes;     ///< gear meshes, belts and chains
   std::vector<FlatSpring> springs;  ///< spring-dampers
+  /// Pairs of flat links the designer allows to touch, with the reason as written.
+  struct Contact {
+    int link_a = -1, link_b = -1;
+    std::string reason;
+    SourceMark mark;
+  };
+  std::vector<Contact> allowed_contacts;
   int ground = 0;                   ///< index of the ground link
   std::vector<Diagnostic> warnings;
   /// Index of the link with this full name, or -1.

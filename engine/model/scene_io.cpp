@@ -37,7 +37,8 @@ namespace {
 // ----------------------------------------------------------------------------------------
 
 const std::vector<std::string> kModuleKeys = {"module", "ground",   "level",  "links",  "joints",
-                                             "gateways", "meshes", "springs", "modules", "motions"};
+                                             "gateways", "meshes", "springs", "allowed_contacts", "modules", "motions"};
+const std::vector<std::string> kContactKeys = {"a", "b", "reason"};
 const std::vector<std::string> kSpringKeys = {"name",    "type",      "a",    "b",        "joint",   "stiffness", "damping",
                                               "rest_length", "rest", "rest_deg", "preload", "table", "host"};
 const std::vector<std::string> kSpringTableKeys = {"length", "force"};
@@ -56,7 +57,7 @@ const std::vector<std::string> kLimitKeys = {"lower", "upper", "lower_deg", "upp
 const std::vector<std::string> kGatewayKeys = {"name", "port"};
 // A sub-module entry: {name, file, level, host} or an inline module {name, level, host, links, ...}.
 const std::vector<std::string> kIncludeKeys = {"name",   "file",     "level",  "host",    "links",
-                                               "joints", "gateways", "meshes", "springs", "modules"};
+                                               "joints", "gateways", "meshes", "springs", "allowed_contacts", "modules"};
 
 const std::vector<std::string> kLevelNames = {"kinematic", "high", "intermediate", "low"};
 const std::vector<std::string> kRoleNames = {"main", "transmission"};
@@ -240,6 +241,7 @@ class Loader {
     each("gateways", [&](const YAML::Node& n) { readGateway(r, n, m, prefix); });
     each("meshes", [&](const YAML::Node& n) { readGearMesh(r, n, m, prefix); });
     each("springs", [&](const YAML::Node& n) { readSpring(r, n, m, prefix); });
+    each("allowed_contacts", [&](const YAML::Node& n) { readContact(r, n, m, element); });
     each("modules", [&](const YAML::Node& n) { readInclude(r, n, m, prefix, dir); });
   }
 
@@ -708,6 +710,20 @@ class Loader {
     m.gateways.push_back(std::move(g));
   }
 
+  // An allowed contact: {a, b, reason}.
+  void readContact(Reader& r, const YAML::Node& node, Module& m, const std::string& element) {
+    const std::string of = "allowed contact in " + element;
+    MapView v(r, node, kContactKeys, of, element);
+    if (!v.ok()) return;
+    AllowedContact c;
+    c.mark = r.mark(node);
+    if (auto s = requiredString(r, v, "a", of, element)) c.a = *s;
+    if (auto s = requiredString(r, v, "b", of, element)) c.b = *s;
+    if (const YAML::Node* n = v.find("reason"))
+      if (auto s = r.string(*n, "reason of " + of, element)) c.reason = *s;
+    m.allowed_contacts.push_back(std::move(c));
+  }
+
   // A sub-module: {name, file, level} read from its own file, or inline {name, level, links, ...}.
   void readInclude(Reader& r, const YAML::Node& node, Module& parent, const std::string& prefix, const fs::path& dir) {
     const std::string path = prefix + peekName(node);
@@ -738,7 +754,7 @@ class Loader {
       parent.modules.push_back(std::move(sub));
       return;
     }
-    for (const char* key : {"links", "joints", "gateways", "meshes", "springs", "modules"})
+    for (const char* key : {"links", "joints", "gateways", "meshes", "springs", "allowed_contacts", "modules"})
       if (const YAML::Node* n = v.find(key))
         r.error(*n, el, "module entry " + of + " names a file; its " + key + " belong in that file, not here");
     const auto written = r.string(*file, "file of " + of, el);
@@ -965,7 +981,7 @@ class Saver {
     std::istringstream in(text);
     std::string line;
     while (std::getline(in, line)) {
-      for (const char* key : {"links:", "joints:", "gateways:", "meshes:", "springs:", "modules:", "motions:"})
+      for (const char* key : {"links:", "joints:", "gateways:", "meshes:", "springs:", "allowed_contacts:", "modules:", "motions:"})
         if (line.rfind(key, 0) == 0) out += '\n';
       out += line + '\n';
     }
@@ -1034,6 +1050,15 @@ class Saver {
           out << YAML::EndSeq << YAML::EndMap;
         }
         if (!sp.host.empty()) out << YAML::Key << "host" << YAML::Value << sp.host;
+        out << YAML::EndMap;
+      }
+      out << YAML::EndSeq;
+    }
+    if (!m.allowed_contacts.empty()) {
+      out << YAML::Key << "allowed_contacts" << YAML::Value << YAML::BeginSeq;
+      for (const AllowedContact& c : m.allowed_contacts) {
+        out << YAML::Flow << YAML::BeginMap << YAML::Key << "a" << YAML::Value << c.a << YAML::Key << "b" << YAML::Value << c.b;
+        if (!c.reason.empty()) out << YAML::Key << "reason" << YAML::Value << c.reason;
         out << YAML::EndMap;
       }
       out << YAML::EndSeq;

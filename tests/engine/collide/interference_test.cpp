@@ -164,6 +164,32 @@ TEST(Interference, AFoldedArmCollidesWithItselfAndJoinedBarsAreNotReported) {
   EXPECT_TRUE(allowed.checked().empty());
 }
 
+TEST(Interference, ThePairsTheSceneAllowsToTouchAreExcludedWithTheirReasonAndSurviveASave) {
+  const std::string yaml = std::string(kArm) + "allowed_contacts:\n  - {a: L1, b: L3.end, reason: hard stop}\n";
+  const Compiled c = compileText("rs_arm3_allowed", yaml);
+  const Model& m = c.model;
+  const InterferenceChecker checker(m, c.graph, armShapes(m), {});
+  EXPECT_TRUE(checker.checked().empty());
+  bool found = false;
+  for (const ExcludedPair& p : checker.excluded()) found |= p.reason == "allowed contact (scene): hard stop";
+  EXPECT_TRUE(found);
+  // load → save → load keeps the contact.
+  const std::string in = (std::filesystem::temp_directory_path() / "rs_arm3_allowed.yaml").string();
+  const std::string out = (std::filesystem::temp_directory_path() / "rs_arm3_allowed_saved.yaml").string();
+  saveScene(loadScene(in), out);
+  const Scene again = loadScene(out);
+  ASSERT_EQ(again.top.allowed_contacts.size(), 1u);
+  EXPECT_EQ(again.top.allowed_contacts[0].b, "L3.end");
+  EXPECT_EQ(again.top.allowed_contacts[0].reason, "hard stop");
+  // A contact naming a link the module does not have is an error naming it.
+  try {
+    compileText("rs_arm3_bad_contact", std::string(kArm) + "allowed_contacts:\n  - {a: L1, b: L9}\n");
+    ADD_FAILURE() << "an unknown link was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("L9"), std::string::npos) << e.what();
+  }
+}
+
 // An arm of 1 m turning a full turn in 0.1 s past a post 1 mm thick at 0.4…0.6 m: sampled
 // 50 times the arm would jump over it (7° apart, 6 cm at the post); the speed-bounded step
 // finds the contact.

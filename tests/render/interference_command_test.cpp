@@ -1,0 +1,72 @@
+// `rstation interference` and `rstation workspace --exclude-self-collision` on a planar arm of
+// three bars that can fold onto itself: the fold is found, and the workspace drops those samples.
+#include "app/interference_command.hpp"
+#include "app/workspace_command.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+/// Bars of 1, 0.8 and 0.8 m on parallel z axes, full-turn joints.
+std::string armScene() {
+  const std::string path = (std::filesystem::temp_directory_path() / "rs_fold_arm.yaml").string();
+  std::ofstream(path) << R"(
+module: fold
+ground: ground
+links:
+  - name: ground
+    ports: [{name: o, xyz: [0, 0, 0]}]
+  - {name: L1, mass: 1, com: [0.5, 0, 0], inertia: [0.001, 0.08, 0.08, 0, 0, 0], ports: [{name: end, xyz: [1.0, 0, 0]}]}
+  - {name: L2, mass: 1, com: [0.4, 0, 0], inertia: [0.001, 0.05, 0.05, 0, 0, 0], ports: [{name: end, xyz: [0.8, 0, 0]}]}
+  - {name: L3, mass: 1, com: [0.4, 0, 0], inertia: [0.001, 0.05, 0.05, 0, 0, 0], ports: [{name: end, xyz: [0.8, 0, 0]}]}
+joints:
+  - {name: j1, type: revolute, parent: ground.o, child: L1, axis: [0, 0, 1], limits: {lower_deg: -180, upper_deg: 180}}
+  - {name: j2, type: revolute, parent: L1.end, child: L2, axis: [0, 0, 1], limits: {lower_deg: -180, upper_deg: 180}}
+  - {name: j3, type: revolute, parent: L2.end, child: L3, axis: [0, 0, 1], limits: {lower_deg: -180, upper_deg: 180}}
+)";
+  return path;
+}
+
+TEST(InterferenceCommand, FindsTheFoldedArmCollidingAndNamesTheJoinedPairsItSkips) {
+  rs::app::InterferenceOptions o;
+  o.scene = armScene();
+  o.q = "0 170 170";
+  o.deg = true;
+  o.json = true;
+  std::ostringstream out, err;
+  ASSERT_EQ(rs::app::runInterference(o, out, err), 0) << err.str();
+  const nlohmann::json j = nlohmann::json::parse(out.str());
+  EXPECT_EQ(j["colliding"], 1);
+  EXPECT_EQ(j["pairs"][0]["a"], "L1");
+  EXPECT_EQ(j["pairs"][0]["b"], "L3");
+  bool joint = false;
+  for (const auto& e : j["excluded"]) joint |= e["reason"] == "joint j2";
+  EXPECT_TRUE(joint);
+  // A negative margin is bad input.
+  o.margin = -1;
+  std::ostringstream out2, err2;
+  EXPECT_EQ(rs::app::runInterference(o, out2, err2), 2);
+  EXPECT_NE(err2.str().find("--margin"), std::string::npos) << err2.str();
+}
+
+TEST(InterferenceCommand, TheWorkspaceWithoutSelfCollisionDropsTheFoldedSamples) {
+  rs::app::WorkspaceCommandOptions o;
+  o.scene = armScene();
+  o.samples = 20000;
+  o.json = true;
+  o.exclude_self_collision = true;
+  std::ostringstream out, err;
+  ASSERT_EQ(rs::app::runWorkspace(o, out, err), 0) << err.str();
+  const nlohmann::json j = nlohmann::json::parse(out.str());
+  // L3 overlaps L1 only in a band of folded configurations: some samples, not most.
+  const double dropped = j["rejected"]["filter"].get<double>() / 20000.0;
+  EXPECT_GT(dropped, 0.01);
+  EXPECT_LT(dropped, 0.5);
+}
+
+}  // namespace
