@@ -84,6 +84,9 @@ DynamicsRun inverseDynamicsAt(const Model& model, const Motion& motion, const st
   std::vector<Vec6> f_ext(model.nlinks, Vec6::Zero());
   VecX q_force = VecX::Zero(model.nq);
   double seconds = 0.0;
+  std::vector<bool> in_joint_loop(model.nq, false);
+  for (const LoopMap& loop : model.loops)
+    for (int i : loop.q) in_joint_loop[i] = true;
   for (int k = 0; k < samples; ++k) {
     const double t = times[k];
     const double t_last = k > 0 ? times[k - 1] : t;
@@ -91,6 +94,18 @@ DynamicsRun inverseDynamicsAt(const Model& model, const Motion& motion, const st
     const auto start = std::chrono::steady_clock::now();
     // Positions, rates and accelerations of every coordinate from the prescribed ones.
     const VecX q_last = q;
+    // Predictor for the dependent coordinates: q(t) ≈ q + q̇ Δt + ½ q̈ Δt² from the last sample,
+    // so that Newton starts next to the solution (on the HR120's pick motion at the low level: 1.0
+    // step per sample instead of 1.44).
+    // Coordinates of joint loops only over short steps (≤ 0.05 rad or m): a long extrapolation
+    // could lead Newton to another assembly branch; gear rows are linear, so no such risk.
+    if (k > 0 && driven.nc > 0) {
+      const double dt = t - t_last;
+      const VecX step = dt * qd + (0.5 * dt * dt) * qdd;
+      bool short_in_loops = true;
+      for (int i = 0; i < model.nq; ++i) short_in_loops &= !in_joint_loop[i] || std::abs(step[i]) <= 0.05;
+      if (short_in_loops) q += step;
+    }
     for (int c = 0; c < np; ++c) q[prescribed[c]] = qp[c];
     if (driven.nc > 0) {
       LoopSolveResult closed = solveLoops(driven, ddata, q, 1e-12, 50);
