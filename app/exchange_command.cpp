@@ -26,6 +26,8 @@ int runImport(const ImportCommandOptions& options, std::ostream& out, std::ostre
     for (const Joint& j : back.top.joints) movable += j.type != JointType::Fixed;
     out << "imported '" << back.top.name << "': " << back.top.links.size() << " links, " << back.top.joints.size()
         << " joints (" << movable << " movable), ground '" << back.ground << "' -> " << options.output << "\n";
+    if (!back.top.meshes.empty())
+      out << back.top.meshes.size() << " mimic joint(s) coupled by belts (their gear loops act at the low level, the module's level)\n";
     return kDone;
   }, kAnalysisFailed);
 }

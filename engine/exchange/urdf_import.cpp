@@ -3,6 +3,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -50,6 +51,8 @@ class UrdfReader {
         warn(e, "<" + tag + ">", "unknown URDF tag, ignored");
     }
     connectTree(robot, scene);
+    if (errors_.empty()) coupleMimics(top);
+    else checkMimicNames();  // an unknown leader is reported with the other errors
     if (!errors_.empty()) throw SceneError(errors_);
     scene.warnings = warnings_;
     (void)flatten(scene);  // the whole scene or a SceneError naming the URDF's lines
@@ -59,6 +62,13 @@ class UrdfReader {
  private:
   struct JointInfo {
     std::string parent, child;
+    const XMLElement* e = nullptr;
+  };
+
+  /// A <mimic joint="leader" multiplier="k" offset="c"/>: q_follower = k q_leader + c.
+  struct Mimic {
+    std::string follower, leader;
+    double multiplier = 1.0, offset = 0.0;
     const XMLElement* e = nullptr;
   };
 
@@ -315,9 +325,20 @@ class UrdfReader {
         warn(e, element, type + " joint without <limit>: imported without position limits");
       }
     }
-    if (const XMLElement* me = e->FirstChildElement("mimic"))
-      warn(me, element, "mimic of joint '" + attr(me, "joint") + "' (multiplier " + attr(me, "multiplier", "1") + ", offset " +
-                            attr(me, "offset", "0") + ") not imported: the joint is driven on its own");
+    if (const XMLElement* me = e->FirstChildElement("mimic")) {
+      Mimic mimic;
+      mimic.follower = j.name;
+      mimic.e = me;
+      mimic.leader = attr(me, "joint");
+      if (mimic.leader.empty()) {
+        error(me, element, "<mimic> needs joint=\"...\" (the joint it follows)");
+      } else {
+        mimic.leader = sanitized(mimic.leader, me, "joint");
+        number(me, "multiplier", element, mimic.multiplier);
+        number(me, "offset", element, mimic.offset);
+        mimics_.push_back(mimic);
+      }
+    }
     if (const XMLElement* de = e->FirstChildElement("dynamics")) {
       double d = 0.0, f = 0.0;
       number(de, "damping", element, d);
@@ -404,6 +425,154 @@ class UrdfReader {
     if (tip != roots[0]) top.gateways.push_back({"flange", tip, links[tip]->mark});
   }
 
+  /// Errors for mimics that name no joint of the URDF, or their own joint.
+  bool checkMimicNames() {
+    bool ok = true;
+    for (const Mimic& mm : mimics_) {
+      const std::string element = "joint '" + mm.follower + "'";
+      if (!joints_.count(mm.leader)) {
+        const std::string hint = didYouMean(mm.leader, joint_order_);
+        error(mm.e, element,
+              "<mimic> names joint '" + mm.leader + "', which this URDF does not have" +
+                  (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+        ok = false;
+      } else if (mm.leader == mm.follower) {
+        error(mm.e, element, "<mimic> names the joint itself");
+        ok = false;
+      }
+    }
+    return ok;
+  }
+
+  /// Mimic joints as belts (see the header comment): q_f = k q_l + c becomes a belt between
+  /// pulleys on the two child links, open or crossed for the sign of k, pitch radii r_f = r_l/|k|;
+  /// c is the follower's `initial`, where the belt engages. What cannot map is warned about.
+  void coupleMimics(Module& top) {
+    if (mimics_.empty() || !checkMimicNames()) return;
+    std::map<std::string, Joint*> joints;
+    for (Joint& j : top.joints) joints[j.name] = &j;
+    std::map<std::string, Link*> links;
+    for (Link& l : top.links) links[l.name] = &l;
+    std::map<std::string, Port> ports;  // joint → its port on the parent link (T_parent,joint)
+    for (const auto& [link, port] : pending_ports_) ports[port.name] = port;
+
+    struct Coupling {
+      const Mimic* mimic = nullptr;
+      double distance = 0.0;  ///< between the two axes [m]
+      bool crossed = false;
+    };
+    std::map<std::string, Coupling> accepted;  // follower → coupling
+    for (const Mimic& mm : mimics_) {
+      const std::string element = "joint '" + mm.follower + "'";
+      const Joint& f = *joints[mm.follower];
+      const Joint& l = *joints[mm.leader];
+      const std::string what = "mimic of joint '" + mm.leader + "' (q = " + formatShort(mm.multiplier) + " q_" + mm.leader +
+                               (mm.offset != 0.0 ? " + " + formatShort(mm.offset) : "") + ") not coupled, the joint is driven on its own: ";
+      auto reject = [&](const std::string& why) { warn(mm.e, element, what + why); };
+      if (f.type == JointType::Fixed || l.type == JointType::Fixed) {
+        reject("a fixed joint has no coordinate to couple");
+        continue;
+      }
+      if (f.type != JointType::Revolute || l.type != JointType::Revolute) {
+        reject("prismatic mimics are not mapped (a belt or gear pair couples two turns; RStation couples a slide "
+               "to a turn only by rack and pinion, and two slides not at all)");
+        continue;
+      }
+      if (mm.multiplier == 0.0) {
+        reject("multiplier 0 holds the joint at its offset, which no pulley ratio gives (r = r_leader / |k|)");
+        continue;
+      }
+      const std::string& pf = joints_[mm.follower].parent;
+      const std::string& pl = joints_[mm.leader].parent;
+      if (pf != pl) {
+        reject("it and joint '" + mm.leader + "' do not share a parent link ('" + pf + "' and '" + pl +
+               "'): a belt couples two joints through its carrier, the link holding both pulley axes, so only two "
+               "joints on one parent link are coupled");
+        continue;
+      }
+      // Both axes in the parent link's frame: u = R_port a, through the port's origin.
+      const Port& port_f = ports[mm.follower];
+      const Port& port_l = ports[mm.leader];
+      const Vec3 uf = port_f.pose.R * f.axis, ul = port_l.pose.R * l.axis;
+      const double sine = uf.cross(ul).norm();
+      if (sine > 1e-9) {
+        reject("its axis and that of joint '" + mm.leader + "' are not parallel (at " +
+               formatShort(std::asin(std::min(1.0, sine)) * 180.0 / M_PI) +
+               "° in '" + pf + "'): a belt needs parallel axes (bevel pairs are not mapped)");
+        continue;
+      }
+      Vec3 d = port_f.pose.p - port_l.pose.p;
+      d -= ul * ul.dot(d);
+      if (d.norm() <= 1e-9) {
+        reject("it turns on the same axis as joint '" + mm.leader + "': no belt runs between two pulleys on one axis");
+        continue;
+      }
+      // Walk the leaders already coupled: a cycle of mimics would constrain the joints twice.
+      bool cycle = false;
+      for (std::string x = mm.leader; accepted.count(x); x = accepted[x].mimic->leader) cycle |= x == mm.follower;
+      if (cycle) {
+        reject("joint '" + mm.leader + "' follows this joint through other mimics (a cycle)");
+        continue;
+      }
+      // Open belt: ε = +1 when the axes point the same way; crossed turns it over. ε must be sign k.
+      accepted[mm.follower] = {&mm, d.norm(), (mm.multiplier > 0.0) != (uf.dot(ul) > 0.0)};
+    }
+    if (accepted.empty()) return;
+
+    // Pitch radii: along each tree of mimics from its root leader (factor 1), r_f = r_l / |k|, all
+    // scaled by R per tree so that every pair's radii sum to half its centre distance (no overlap,
+    // open or crossed). Offsets: initial_f = k initial_l + c.
+    std::function<std::string(const std::string&)> root = [&](const std::string& j) {
+      return accepted.count(j) ? root(accepted[j].mimic->leader) : j;
+    };
+    std::function<double(const std::string&)> factor = [&](const std::string& j) {
+      return accepted.count(j) ? factor(accepted[j].mimic->leader) / std::abs(accepted[j].mimic->multiplier) : 1.0;
+    };
+    std::function<double(const std::string&)> initial = [&](const std::string& j) {
+      const auto it = accepted.find(j);
+      return it == accepted.end() ? joints[j]->initial
+                                  : it->second.mimic->multiplier * initial(it->second.mimic->leader) + it->second.mimic->offset;
+    };
+    std::map<std::string, double> scale;  // root joint → R
+    for (const auto& [follower, c] : accepted) {
+      const double R = c.distance / (2.0 * (factor(c.mimic->leader) + factor(follower)));
+      auto [it, fresh] = scale.try_emplace(root(follower), R);
+      if (!fresh) it->second = std::min(it->second, R);
+    }
+    auto pulley = [&](const std::string& joint) {
+      Link& link = *links[joints_[joint].child];
+      GearSpec g;
+      g.pitch_radius = scale[root(joint)] * factor(joint);
+      link.gear = g;  // its axis: the revolute joint whose child it is
+    };
+    for (const auto& [follower, c] : accepted) {
+      pulley(follower);
+      pulley(c.mimic->leader);
+      Joint& f = *joints[follower];
+      f.actuation = Actuation::Transmission;  // follows the belt at the low level
+      f.initial = initial(follower);
+      Mesh mesh;
+      mesh.name = follower + "_mimic";
+      mesh.type = MeshType::Belt;
+      mesh.a = joints_[c.mimic->leader].child;  // side a (±1): the leader
+      mesh.b = joints_[follower].child;         // side b (±r): the follower
+      mesh.crossed = c.crossed;
+      mesh.center_distance = c.distance;
+      mesh.mark = mark(c.mimic->e);
+      top.meshes.push_back(mesh);
+    }
+    std::sort(top.meshes.begin(), top.meshes.end(), [](const Mesh& x, const Mesh& y) { return x.mark.line < y.mark.line; });
+    top.level = Level::Low;  // a mesh is a transmission element: present at the low level
+  }
+
+  static std::string formatShort(double x) {
+    std::ostringstream s;
+    s.imbue(std::locale::classic());
+    s.precision(6);
+    s << x;
+    return s.str();
+  }
+
   std::string file_;
   const UrdfImportOptions& options_;
   std::vector<Diagnostic> errors_, warnings_;
@@ -411,6 +580,7 @@ class UrdfReader {
   std::map<std::string, JointInfo> joints_;
   std::vector<std::string> joint_order_;
   std::vector<std::pair<std::string, Port>> pending_ports_;
+  std::vector<Mimic> mimics_;
 };
 
 }  // namespace

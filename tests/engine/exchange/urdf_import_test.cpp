@@ -5,13 +5,17 @@
 
 #include "engine/exchange/urdf_export.hpp"
 #include "engine/solve/ik.hpp"
+#include "engine/solve/loops.hpp"
 #include "engine/solve/kinematics.hpp"
 #include "engine/solve/rnea.hpp"
 #include "tests/engine/exchange/exchange_test_util.hpp"
 
 #include <gtest/gtest.h>
+#include <tinyxml2.h>
 
+#include <cmath>
 #include <fstream>
+#include <sstream>
 
 namespace rs {
 namespace {
@@ -146,6 +150,181 @@ TEST(UrdfImport, Hr120ExportedAndImportedAgainHasTheSameTorquesAndToolPose) {
 }
 TEST(UrdfImport, PumaExportedAndImportedAgainHasTheSameTorquesAndToolPose) {
   expectSameDynamicsThroughUrdf("puma560.yaml", "L6");  // the flange is L6's origin
+}
+
+// ---- mimic joints: a belt between pulleys on the two child links (urdf_import.hpp)
+
+/// A two-finger gripper on a turning wrist: `right` mimics `left` (q_r = k q_l + c). The
+/// fingers' axes are +z and `right_axis` in the palm, 0.06 m apart; line 16 is the <mimic>.
+std::string gripperUrdf(double k, double c, const std::string& right_axis = "0 0 1", const std::string& leader = "left",
+                        const std::string& right_parent = "palm") {
+  std::ostringstream u;
+  u.precision(17);
+  u << "<robot name=\"gripper\">\n"                                                           // 1
+       "  <link name=\"base\"/><link name=\"palm\"/><link name=\"finger_l\"/><link name=\"finger_r\"/>\n"
+       "  <joint name=\"wrist\" type=\"continuous\">\n"                                         // 3
+       "    <parent link=\"base\"/><child link=\"palm\"/><axis xyz=\"1 0 0\"/>\n"
+       "    <origin xyz=\"0 0 0.1\" rpy=\"0.1 0.2 0.3\"/>\n"
+       "  </joint>\n"
+       "  <joint name=\"left\" type=\"revolute\">\n"                                            // 7
+       "    <parent link=\"palm\"/><child link=\"finger_l\"/><axis xyz=\"0 0 1\"/>\n"
+       "    <origin xyz=\"0 0.03 0.05\" rpy=\"0 0 0\"/>\n"
+       "    <limit lower=\"-3\" upper=\"3\" effort=\"5\" velocity=\"2\"/>\n"
+       "  </joint>\n"
+       "  <joint name=\"right\" type=\"revolute\">\n"                                           // 12
+       "    <parent link=\"" << right_parent << "\"/><child link=\"finger_r\"/><axis xyz=\"" << right_axis << "\"/>\n"
+       "    <origin xyz=\"0.01 -0.03 0.05\" rpy=\"0 0 0.4\"/>\n"
+       "    <limit lower=\"-3\" upper=\"3\" effort=\"5\" velocity=\"2\"/>\n"
+       "    <mimic joint=\"" << leader << "\" multiplier=\"" << k << "\" offset=\"" << c << "\"/>\n"  // 16
+       "  </joint>\n"
+       "</robot>\n";
+  return u.str();
+}
+
+/// Writes `text` to a scratch file and imports it.
+Scene importText(const std::string& name, const std::string& text) {
+  const std::string path = testing::scratchDir("mimic") + "/" + name + ".urdf";
+  std::ofstream(path) << text;
+  return importUrdf(path);
+}
+
+struct MimicCase {
+  double k, c;
+  std::string right_axis;
+};
+const MimicCase kMimicCases[] = {{2.0, 0.0, "0 0 1"}, {-0.5, 0.0, "0 0 1"}, {2.0, 0.3, "0 0 -1"}, {-0.5, -0.2, "0 0 -1"}};
+
+std::string caseName(const MimicCase& mc) {
+  std::ostringstream s;
+  s << "k " << mc.k << ", c " << mc.c << ", right axis " << mc.right_axis;
+  return s.str();
+}
+
+TEST(UrdfImportMimic, AMimicJointIsABeltThatTakesAwayOneDegreeOfFreedom) {
+  for (const MimicCase& mc : kMimicCases) {
+    SCOPED_TRACE(caseName(mc));
+    const Scene s = importText("dof", gripperUrdf(mc.k, mc.c, mc.right_axis));
+    ASSERT_EQ(s.top.meshes.size(), 1u);
+    EXPECT_EQ(s.top.meshes[0].type, MeshType::Belt);
+    EXPECT_EQ(s.top.meshes[0].mark.line, 16);
+    const Model m = compile(flatten(s));
+    EXPECT_EQ(m.nq, 3);
+    EXPECT_EQ(m.dof, 2);  // wrist and left; right follows the belt
+    ASSERT_EQ(m.ngear, 1);
+    EXPECT_EQ(m.independent, (std::vector<int>{m.findCoordinate("wrist"), m.findCoordinate("left")}));
+    EXPECT_EQ(m.dependent, (std::vector<int>{m.findCoordinate("right")}));
+    EXPECT_EQ(m.actuated, Actuated::Exact);
+    // The same scene above the low level: the belt is absent and the follower is driven again.
+    LevelOverrides high{{"gripper", Level::High}};
+    EXPECT_EQ(compile(flatten(s, high)).dof, 3);
+  }
+}
+
+TEST(UrdfImportMimic, TheFollowerTurnsKTimesTheLeaderPlusTheOffset) {
+  // Forward kinematics of the imported scene: with the leader at q the follower is at k q + c,
+  // and the follower's finger sits where the URDF's numbers put it: palm · origin · Rot(axis, k q + c).
+  for (const MimicCase& mc : kMimicCases) {
+    SCOPED_TRACE(caseName(mc));
+    const Scene s = importText("fk", gripperUrdf(mc.k, mc.c, mc.right_axis));
+    const Model m = compile(flatten(s));
+    Data d(m);
+    const int wrist = m.findCoordinate("wrist"), left = m.findCoordinate("left"), right = m.findCoordinate("right");
+    const Vec3 axis = mc.right_axis == "0 0 1" ? Vec3::UnitZ() : Vec3(-Vec3::UnitZ());
+    const SE3 origin = poseFromXyzRpy(Vec3(0.01, -0.03, 0.05), Vec3(0, 0, 0.4));
+    for (double q : {-1.3, -0.4, 0.0, 0.25, 0.9, 1.7}) {
+      VecX x = m.q_init;
+      x[wrist] = 0.7;
+      x[left] = q;
+      x[right] = 0.0;  // the loop solver finds it
+      ASSERT_TRUE(solveLoops(m, d, x, 1e-14, 50).converged);
+      EXPECT_NEAR(x[right], mc.k * q + mc.c, 1e-12) << "q = " << q;
+      forwardKinematics(m, d, x);
+      const SE3 palm = framePose(m, d, m.findFrame("palm"));
+      const SE3 expected = palm * origin * SE3(Eigen::AngleAxisd(mc.k * q + mc.c, axis).toRotationMatrix(), Vec3::Zero());
+      EXPECT_TRUE(framePose(m, d, m.findFrame("finger_r")).isApprox(expected, 1e-12)) << "q = " << q;
+    }
+  }
+}
+
+TEST(UrdfImportMimic, ImportExportImportKeepsTheMimicsMultiplierAndOffset) {
+  for (const MimicCase& mc : kMimicCases) {
+    SCOPED_TRACE(caseName(mc));
+    const Scene first = importText("roundtrip", gripperUrdf(mc.k, mc.c, mc.right_axis));
+    const FlatGraph g1 = flatten(first);
+    const Model a = compile(g1);
+    ExportReport report;
+    const std::string urdf = exportUrdf(a, g1, framesOf(first, g1), report);
+    for (const std::string& line : report.cannot_hold) EXPECT_EQ(line.find("gear loop"), std::string::npos) << line;
+    tinyxml2::XMLDocument doc;
+    ASSERT_EQ(doc.Parse(urdf.c_str()), tinyxml2::XML_SUCCESS);
+    int mimics = 0;
+    for (auto* j = doc.RootElement()->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint"))
+      if (auto* mim = j->FirstChildElement("mimic")) {
+        ++mimics;
+        EXPECT_STREQ(j->Attribute("name"), "right");
+        EXPECT_STREQ(mim->Attribute("joint"), "left");
+        EXPECT_NEAR(mim->DoubleAttribute("multiplier"), mc.k, 1e-12 * std::abs(mc.k));
+        EXPECT_NEAR(mim->DoubleAttribute("offset"), mc.c, 1e-12);
+      }
+    EXPECT_EQ(mimics, 1);
+    const Scene second = importText("roundtrip_back", urdf);
+    const Model b = compile(flatten(second));
+    EXPECT_EQ(b.dof, a.dof);
+    ASSERT_EQ(b.ngear, 1);
+    EXPECT_EQ(b.q_name, a.q_name);
+    ExportReport again;
+    const FlatGraph g2 = flatten(second);
+    const std::string urdf2 = exportUrdf(b, g2, framesOf(second, g2), again);
+    tinyxml2::XMLDocument doc2;
+    ASSERT_EQ(doc2.Parse(urdf2.c_str()), tinyxml2::XML_SUCCESS);
+    for (auto* j = doc2.RootElement()->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint"))
+      if (auto* mim = j->FirstChildElement("mimic")) {
+        EXPECT_NEAR(mim->DoubleAttribute("multiplier"), mc.k, 1e-12 * std::abs(mc.k));
+        EXPECT_NEAR(mim->DoubleAttribute("offset"), mc.c, 1e-12);
+      }
+  }
+}
+
+TEST(UrdfImportMimic, TheSceneFileKeepsTheBelt) {
+  // What `rstation import` writes loads back with the same coupling.
+  const Scene s = importText("saved", gripperUrdf(-0.5, 0.3, "0 0 -1"));
+  const std::string path = testing::scratchDir("mimic") + "/saved.yaml";
+  saveScene(s, path);
+  const Model a = compile(flatten(s)), b = compile(flatten(loadScene(path)));
+  ASSERT_EQ(b.ngear, 1);
+  EXPECT_EQ(b.dof, a.dof);
+  EXPECT_EQ(b.gear_loops[0].q, a.gear_loops[0].q);
+  for (size_t n = 0; n < a.gear_loops[0].k.size(); ++n) EXPECT_NEAR(b.gear_loops[0].k[n], a.gear_loops[0].k[n], 1e-15);
+  EXPECT_NEAR(b.gear_loops[0].offset, a.gear_loops[0].offset, 1e-15);
+}
+
+TEST(UrdfImportMimic, AMimicOnAnotherParentLinkStaysDrivenAndSaysWhy) {
+  // right hangs from finger_l, left from the palm: no link holds both axes for a belt.
+  const Scene s = importText("other_parent", gripperUrdf(2.0, 0.0, "0 0 1", "left", "finger_l"));
+  EXPECT_TRUE(s.top.meshes.empty());
+  std::string all;
+  for (const Diagnostic& d : s.warnings) all += d.str() + "\n";
+  EXPECT_NE(all.find(":16:1: joint 'right': mimic of joint 'left'"), std::string::npos) << all;
+  EXPECT_NE(all.find("do not share a parent link ('finger_l' and 'palm')"), std::string::npos) << all;
+  EXPECT_EQ(compile(flatten(s)).dof, 3);
+  const Scene tilted = importText("tilted", gripperUrdf(2.0, 0.0, "0 1 0"));
+  EXPECT_TRUE(tilted.top.meshes.empty());
+  all.clear();
+  for (const Diagnostic& d : tilted.warnings) all += d.str() + "\n";
+  EXPECT_NE(all.find("are not parallel (at 90°"), std::string::npos) << all;
+}
+
+TEST(UrdfImportErrors, AMimicOfAnUnknownJointNamesTheElementAndTheLine) {
+  try {
+    importText("unknown_leader", gripperUrdf(2.0, 0.0, "0 0 1", "lefft"));
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    const std::string text = e.what();
+    EXPECT_NE(text.find("unknown_leader.urdf:16:1: joint 'right': <mimic> names joint 'lefft', which this URDF does not "
+                        "have (did you mean 'left'?)"),
+              std::string::npos)
+        << text;
+  }
 }
 
 TEST(UrdfImportErrors, ALinkWithTwoParentsIsALoopNamedWithBothJointsAndTheLine) {
