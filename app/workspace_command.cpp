@@ -108,6 +108,64 @@ Vec3 sectionCenter(const WorkspaceResult& r) {
   return r.axis_point + (mid - r.axis_point).dot(r.axis) * r.axis;
 }
 
+/// Where the camera shows a world point in a width × height image [pixels]; false behind the eye.
+bool pixelOf(const render::Mat4f& view_proj, const Vec3& p, int width, int height, float& px, float& py) {
+  float o[4];
+  for (int r = 0; r < 4; ++r)
+    o[r] = view_proj(r, 0) * static_cast<float>(p.x()) + view_proj(r, 1) * static_cast<float>(p.y()) +
+           view_proj(r, 2) * static_cast<float>(p.z()) + view_proj(r, 3);
+  if (!(o[3] > 0.0f)) return false;
+  px = 0.5f * (o[0] / o[3] + 1.0f) * width;
+  py = 0.5f * (1.0f - o[1] / o[3]) * height;
+  return std::isfinite(px) && std::isfinite(py);
+}
+
+/// A dark dot of radius `radius` pixels (square) at (px, py), clipped to the image.
+void dot(render::Image& image, float px, float py, int radius, std::uint8_t shade) {
+  const int cx = static_cast<int>(std::lround(px)), cy = static_cast<int>(std::lround(py));
+  for (int y = cy - radius; y <= cy + radius; ++y)
+    for (int x = cx - radius; x <= cx + radius; ++x)
+      if (x >= 0 && y >= 0 && x < image.width && y < image.height) {
+        std::uint8_t* q = image.at(x, y);
+        q[0] = q[1] = q[2] = shade;
+        q[3] = 255;
+      }
+}
+
+/// A dark line from (x0, y0) to (x1, y1), `radius` pixels either side.
+void line(render::Image& image, float x0, float y0, float x1, float y1, int radius, std::uint8_t shade) {
+  const float len = std::hypot(x1 - x0, y1 - y0);
+  if (len > 4.0f * (image.width + image.height)) return;  // a segment through the eye plane
+  const int n = 1 + static_cast<int>(len);
+  for (int k = 0; k <= n; ++k) dot(image, x0 + (x1 - x0) * k / n, y0 + (y1 - y0) * k / n, radius, shade);
+}
+
+/// The traced singular curves drawn over a rendered panel: in the iso view every segment; in a
+/// section (normal `axis`, plane at `plane`, slab half-thickness `half`) the segments inside
+/// the slab as lines and those crossing it as dots.
+void drawCurves(render::Image& panel, const WorkspaceResult& r, const render::Mat4f& view_proj, int axis, double plane,
+                double half) {
+  constexpr std::uint8_t kShade = 20;
+  for (const SingularCurve& c : r.singular_curves)
+    for (std::size_t i = 1; i < c.points.size(); ++i) {
+      const Vec3 &a = c.points[i - 1], &b = c.points[i];
+      float ax, ay, bx, by;
+      if (axis < 0) {
+        if (pixelOf(view_proj, a, panel.width, panel.height, ax, ay) && pixelOf(view_proj, b, panel.width, panel.height, bx, by))
+          line(panel, ax, ay, bx, by, 0, kShade);
+        continue;
+      }
+      const double da = a[axis] - plane, db = b[axis] - plane;
+      if (std::abs(da) <= half && std::abs(db) <= half) {
+        if (pixelOf(view_proj, a, panel.width, panel.height, ax, ay) && pixelOf(view_proj, b, panel.width, panel.height, bx, by))
+          line(panel, ax, ay, bx, by, 1, kShade);
+      } else if ((da < 0.0) != (db < 0.0)) {
+        const Vec3 x = a + (b - a) * (da / (da - db));
+        if (pixelOf(view_proj, x, panel.width, panel.height, ax, ay)) dot(panel, ax, ay, 1, kShade);
+      }
+    }
+}
+
 /// Pastes `panel` into `into` at column x, row y.
 void paste(render::Image& into, const render::Image& panel, int x, int y) {
   for (int row = 0; row < panel.height; ++row)
@@ -167,7 +225,9 @@ render::Image workspaceImage(const FlatGraph& graph, const Model& model, const W
     const render::Camera camera = render::fitCamera(render::CameraPreset::Iso, render::scenePoints(scene), aspect);
     labelAtPixel(scene, camera, 10, 8, pw, ph,
                  std::string("iso view") + (cut ? ", front quadrant cut away" : "") + ": " + r.frame);
-    paste(image, renderer.render(scene, camera, ro), 0, 0);
+    render::Image panel = renderer.render(scene, camera, ro);
+    drawCurves(panel, r, camera.projection(aspect, render::sceneBounds(scene)) * camera.view(), -1, 0.0, 0.0);
+    paste(image, panel, 0, 0);
   }
 
   // ---- sections through c: xy seen from +z, xz from −y (front), yz from +x (side)
@@ -224,6 +284,9 @@ render::Image workspaceImage(const FlatGraph& graph, const Model& model, const W
     labelAtPixel(scene, camera, 10, 8, pw, ph, title);
     // The legend (in the xy section): w / w_max per colour, swatches painted after rendering.
     if (s == 0) {
+      if (!r.singular_curves.empty())
+        labelAtPixel(scene, camera, 10 + 1.6f * font, ph - (kBins + 2) * (font + 4) - 8, pw, ph,
+                     "singular set, traced (" + std::to_string(r.singular_curves.size()) + " curves)");
       labelAtPixel(scene, camera, 10, ph - (kBins + 1) * (font + 4) - 8, pw, ph,
                    "manipulability w / w_max (w_max " + number(r.max_manipulability, 3) + ")");
       for (int b = 0; b < kBins; ++b)
@@ -231,7 +294,12 @@ render::Image workspaceImage(const FlatGraph& graph, const Model& model, const W
                      number(static_cast<double>(b) / kBins, 3) + " - " + number(static_cast<double>(b + 1) / kBins, 3));
     }
     render::Image panel = renderer.render(scene, camera, ro);
+    drawCurves(panel, r, camera.projection(aspect, render::sceneBounds(scene)) * camera.view(), a, target[a], h);
     if (s == 0) {
+      if (!r.singular_curves.empty()) {
+        const float y = ph - (kBins + 2) * (font + 4) - 8 + 0.5f * font;
+        line(panel, 10, y, 10 + font, y, 1, 20);
+      }
       for (int b = 0; b < kBins; ++b) {
         const render::Color col = binColor(b);
         const int y0 = static_cast<int>(ph - (kBins - b) * (font + 4) - 8 + 3), x0 = 10;
@@ -268,6 +336,9 @@ std::vector<std::vector<std::string>> workspaceTable(const WorkspaceResult& r) {
           {"manipulability", "max " + number(r.max_manipulability, 5) + " (rank " + std::to_string(r.rank) + ")"},
           {"singular points", std::to_string(r.singular.size()) + " refined of " + std::to_string(r.singular_candidates) +
                                   " samples with sigma_min < " + number(r.singular_threshold, 3) + " m"},
+          {"singular curves", std::to_string(r.singular_curves.size()) + " traced by continuation (" +
+                                  std::to_string(r.curve_points) + " points, " + std::to_string(r.continuation_steps) +
+                                  " steps, " + number(r.continuation_seconds, 3) + " s)"},
           {"time", number(r.seconds, 4) + " s on " + std::to_string(r.threads) + " threads, " +
                        number(r.samples_per_second, 4) + " samples/s"}};
 }
@@ -362,6 +433,10 @@ int runWorkspace(const WorkspaceCommandOptions& o, std::ostream& out, std::ostre
                 {"max_manipulability", r.max_manipulability},
                 {"singular_points", r.singular.size()},
                 {"singular_candidates", r.singular_candidates},
+                {"singular_curves", r.singular_curves.size()},
+                {"singular_curve_points", r.curve_points},
+                {"continuation_steps", r.continuation_steps},
+                {"continuation_seconds", r.continuation_seconds},
                 {"threads", r.threads},
                 {"seconds", r.seconds},
                 {"samples_per_second", r.samples_per_second},

@@ -16,6 +16,22 @@
 // Singular surfaces: a sample with σ_m(J_p) below the threshold is moved onto σ_m = 0 by Newton
 // steps in the manner of Haug's boundary mapping, q ← q − σ_m ∇σ_m / |∇σ_m|² (∇ by central
 // differences in q_u, limits respected), and kept as a singular point when it gets there.
+// Singular curves (Haug, Luh, Adkins & Wang 1996): from the singular points the singular set is
+// traced by predictor–corrector continuation on the smooth augmented system
+//   G(q, η) = [ J_pᵀ E η ; (ηᵀη − 1) / 2 ] = 0      (E: 3 × m, the basis of the plane of motion
+//                                                    when m = 2, I when m = 3)
+// in the coordinates that move the frame (columns of J_p not identically zero): J_pᵀ E η = 0 with
+// |η| = 1 says that η ⊥ range(J_p), i.e. σ_m = 0. The solutions form an (m − 1)-manifold: a
+// curve for a planar arm; for m = 3 a surface, sliced into curves by holding one coordinate
+// fixed (one family of curves per coordinate: for the PUMA's wrist centre q1 fixed gives
+// meridians, q2 fixed circles about axis 1). Predictor: the tangent, the null vector of ∂G/∂x
+// (∂J_p/∂q by central differences); corrector: chord-Newton minimum-norm steps
+// x ← x − (∂G/∂x)⁺ G(x) to |G| ≤ tol; the step halves on a failed correction or a tangent that
+// turns more than 25°, and grows by 1.5 after an easy one; a branch stops at a joint limit
+// (landing on it), where ∂G/∂x loses rank (singular set meeting itself, or the slice not
+// transversal) or back at its start (a closed curve). A start within trace_spacing of a curve
+// already traced in the same family is skipped. The curves map to task space by p(q). Not
+// traced: m = 1, and m = 2 without a fixed plane of motion (a tool point on a sphere).
 // Samples are drawn in fixed chunks, each with its own generator seeded from (seed, chunk), and
 // per-thread accumulators are merged at the end: the result depends on the seed only, not on
 // the number of threads.
@@ -43,6 +59,10 @@ struct WorkspaceOptions {
   double singular_threshold = 0.0; ///< σ_m below which a sample is refined onto the singular surface [m]; 0 = 2 % of the pilot's reach
   int max_singular_points = 2000;  ///< refinements attempted at most (spread over the chunks)
   int refine_steps = 12;           ///< Newton steps per refinement
+  int max_singular_curves = 64;    ///< curves traced at most by continuation from the singular points (0 = none)
+  double trace_step = 0.05;        ///< largest continuation step in (q, η) [rad, m, 1]
+  double trace_spacing = 0.2;      ///< a start this close (in q) to a curve of its family is not traced again
+  int max_curve_points = 4000;     ///< points per curve at most
 };
 
 /// Occupancy and manipulability on a regular grid.
@@ -72,6 +92,15 @@ struct SingularPoint {
   double sigma = 0.0;            ///< σ_m(J_p) there, after refinement [m]
 };
 
+/// A curve of the singular set traced by continuation, in joint space and in task space.
+struct SingularCurve {
+  std::vector<Vec3> points;  ///< p_0F(q) along the curve, in order [m]
+  std::vector<VecX> q;       ///< the configurations (all nq), same order
+  int fixed = -1;            ///< the coordinate held constant (an index into q); −1 = none (m = 2)
+  bool closed = false;       ///< came back to its start (the last point is the first)
+  int limit_ends = 0;        ///< ends stopped at a joint limit (0, 1 or 2)
+};
+
 /// The sampled workspace.
 struct WorkspaceResult {
   std::string frame;                 ///< the frame sampled
@@ -95,8 +124,12 @@ struct WorkspaceResult {
   double singular_threshold = 0.0;   ///< σ_m threshold used [m]
   long long singular_candidates = 0; ///< samples with σ_m below the threshold
   std::vector<SingularPoint> singular; ///< refined points on singular surfaces
+  std::vector<SingularCurve> singular_curves; ///< the singular set traced from them (see the header comment)
+  long long curve_points = 0;        ///< points over all singular_curves
+  long long continuation_steps = 0;  ///< predictor–corrector steps tried (accepted or not)
+  double continuation_seconds = 0.0; ///< wall time of the continuation (part of seconds)
   int threads = 1;                   ///< threads used
-  double seconds = 0.0;              ///< wall time of the sampling (pilot and refinement included)
+  double seconds = 0.0;              ///< wall time of the sampling (pilot, refinement and continuation included)
   double samples_per_second = 0.0;   ///< samples / seconds
   std::vector<std::string> warnings; ///< e.g. a revolute joint without limits sampled over ±π
 };

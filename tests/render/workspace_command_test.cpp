@@ -1,6 +1,6 @@
 // `rstation workspace` as the command line runs it: JSON numbers of the planar two-link arm's
 // annulus, bad input (unknown frame, samples ≤ 0, a revolute joint without limits) with exit
-// status 2 or a warning, and the four-panel picture.
+// status 2 or a warning, the traced singular curves, and the four-panel picture with them drawn.
 #include "app/workspace_command.hpp"
 #include "render/image.hpp"
 #include "render_test_util.hpp"
@@ -47,6 +47,12 @@ TEST(WorkspaceCommand, JsonGivesTheAnnulus) {
   EXPECT_EQ(j.at("samples").get<long long>(), 200000);
   EXPECT_GT(j.at("samples_per_second").get<double>(), 0.0);
   EXPECT_GT(j.at("singular_points").get<int>(), 0);
+  // The singular set traced by continuation: the circle r = l1 + l2 (q2 = 0) and r = l1 − l2
+  // (q2 = π and q2 = −π, on the limits).
+  EXPECT_GE(j.at("singular_curves").get<int>(), 2);
+  EXPECT_GT(j.at("singular_curve_points").get<long long>(), j.at("singular_curves").get<long long>());
+  EXPECT_GE(j.at("continuation_steps").get<long long>(), j.at("singular_curve_points").get<long long>() - 2 * j.at("singular_curves").get<long long>());
+  EXPECT_GE(j.at("continuation_seconds").get<double>(), 0.0);
   EXPECT_EQ(j.at("frame"), "L2.tool");
 }
 
@@ -119,6 +125,15 @@ TEST(WorkspaceCommand, PictureHasTheAnnulusInTheXySection) {
       coloured += mx - mn > 80 ? 1 : 0;
     }
   EXPECT_GT(coloured, 400 * 300 / 10);
+  // The traced singular circles are drawn dark over the annulus: near-black pixels right of the
+  // legend (the right quarter of the panel, where only the annulus's right side is).
+  int dark = 0;
+  for (int y = 0; y < 300; ++y)
+    for (int x = 700; x < 800; ++x) {
+      const auto* p = img.at(x, y);
+      dark += std::max({p[0], p[1], p[2]}) < 50 ? 1 : 0;
+    }
+  EXPECT_GT(dark, 60) << "dark pixels of the traced singular curves in the xy section";
 }
 
 }  // namespace

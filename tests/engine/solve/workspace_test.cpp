@@ -1,7 +1,7 @@
 // Workspace by sampling, checked against closed forms: the planar two-link arm's annulus
 // (area, inner and outer boundary radii, manipulability l1 l2 |sin q2|, singular circles), the
 // PUMA 560's reach from its published DH parameters and its elbow and shoulder singular
-// surfaces; determinism across thread counts; bad input.
+// surfaces, refined and traced by continuation; determinism across thread counts; bad input.
 #include "engine/solve/workspace.hpp"
 
 #include "engine/model/scene_io.hpp"
@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <fstream>
 
 namespace rs {
@@ -124,12 +125,56 @@ TEST(TwoLinkWorkspace, SingularPointsAreTheStretchedAndFoldedArm) {
   EXPECT_GT(on_inner, 0);
 }
 
+// Continuation from the singular points traces the whole singular set: every traced point of
+// the two-link arm is on r = l1 + l2 (q2 = 0) or r = l1 − l2 (q2 = ±π, on the limits) to 1e-9,
+// and with full-turn limits on q1 the curves cover both circles all the way round.
+TEST(TwoLinkWorkspace, TracedSingularCurvesAreTheTwoCirclesAllTheWayRound) {
+  const WorkspaceResult r = twoLinkWorkspace();
+  ASSERT_GE(r.singular_curves.size(), 2u);
+  constexpr int kBins = 3600;
+  std::vector<char> outer(kBins, 0), inner(kBins, 0);
+  auto bin = [](const Vec3& p) {
+    return std::clamp(static_cast<int>((std::atan2(p.y(), p.x()) + M_PI) / (2.0 * M_PI) * kBins), 0, kBins - 1);
+  };
+  long long points = 0;
+  for (const SingularCurve& c : r.singular_curves) {
+    EXPECT_EQ(c.fixed, -1);
+    ASSERT_EQ(c.points.size(), c.q.size());
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+      const double rho = radius(c.points[i]);
+      const bool on_outer = std::abs(rho - (l1 + l2)) < 1e-9, on_inner = std::abs(rho - (l1 - l2)) < 1e-9;
+      EXPECT_TRUE(on_outer || on_inner) << "traced point at r = " << rho << ", q2 = " << c.q[i][1];
+      EXPECT_NEAR(std::abs(c.points[i].z()), 0.0, 1e-12);
+      ++points;
+      if (i == 0) continue;
+      // The arc between consecutive points (short: a step of the continuation) is covered.
+      std::vector<char>& cover = on_outer ? outer : inner;
+      const double a0 = std::atan2(c.points[i - 1].y(), c.points[i - 1].x()), a1 = std::atan2(c.points[i].y(), c.points[i].x());
+      double da = std::remainder(a1 - a0, 2.0 * M_PI);
+      EXPECT_LT(std::abs(da), 0.2);
+      const int n = 1 + static_cast<int>(std::abs(da) / (2.0 * M_PI) * kBins * 4);
+      for (int k = 0; k <= n; ++k) {
+        const double a = a0 + da * k / n;
+        cover[bin(Vec3(std::cos(a), std::sin(a), 0))] = 1;
+      }
+    }
+  }
+  EXPECT_EQ(points, r.curve_points);
+  const double outer_coverage = std::count(outer.begin(), outer.end(), 1) / double(kBins);
+  const double inner_coverage = std::count(inner.begin(), inner.end(), 1) / double(kBins);
+  EXPECT_GT(outer_coverage, 0.99);
+  EXPECT_GT(inner_coverage, 0.99);
+  EXPECT_GT(r.continuation_steps, 0);
+}
+
 // Per-chunk generators and merged accumulators: the result does not depend on the thread count.
 TEST(TwoLinkWorkspace, SameSeedSameResultOnOneOrThreeThreads) {
   const WorkspaceResult a = twoLinkWorkspace(50000, 1), b = twoLinkWorkspace(50000, 3);
   EXPECT_EQ(a.grid.hits, b.grid.hits);
   EXPECT_EQ(a.grid.manipulability, b.grid.manipulability);
   EXPECT_EQ(a.singular.size(), b.singular.size());
+  EXPECT_EQ(a.singular_curves.size(), b.singular_curves.size());
+  EXPECT_EQ(a.curve_points, b.curve_points);
   EXPECT_EQ(a.reach, b.reach);
 }
 
@@ -188,6 +233,45 @@ TEST(PumaWorkspace, SingularPointsAreOnTheElbowOrShoulderSurfaces) {
     elbow += is_elbow, shoulder += is_shoulder;
   }
   EXPECT_GT(elbow, 0);
+}
+
+// The same surfaces traced by continuation (curves of q1 fixed and of q2 fixed): every traced
+// wrist-centre position is on the elbow sphere (in-plane distance a2 ± sqrt(a3² + d4²) from the
+// shoulder) or the shoulder cylinder (distance d3 from the j1 axis) to 1e-6, within the joint
+// limits, and both surfaces are traced.
+TEST(PumaWorkspace, TracedSingularCurvesAreOnTheElbowOrShoulderSurfaces) {
+  constexpr double a2 = 0.4318, a3 = 0.0203, d3 = 0.15005, d4 = 0.4318, d1 = 0.67183;
+  const double s = std::hypot(a3, d4);
+  const Model model = puma();
+  WorkspaceOptions o;
+  o.frame = "L4";
+  o.samples = 100000;
+  const WorkspaceResult r = computeWorkspace(model, o);
+  ASSERT_GT(r.singular_curves.size(), 10u);
+  long long elbow = 0, shoulder = 0, points = 0;
+  std::set<int> families;
+  for (const SingularCurve& c : r.singular_curves) {
+    families.insert(c.fixed);
+    EXPECT_GE(c.points.size(), 2u);
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+      const Vec3 d = c.points[i] - Vec3(0, 0, d1);
+      const double in_plane = std::sqrt(std::max(0.0, d.squaredNorm() - d3 * d3));
+      const bool is_elbow = std::abs(in_plane - (a2 + s)) < 1e-6 || std::abs(in_plane - std::abs(a2 - s)) < 1e-6;
+      const bool is_shoulder = std::abs(std::hypot(d.x(), d.y()) - d3) < 1e-6;
+      EXPECT_TRUE(is_elbow || is_shoulder) << "traced point " << c.points[i].transpose();
+      elbow += is_elbow, shoulder += is_shoulder, ++points;
+      for (int j = 0; j < model.nq; ++j) {
+        EXPECT_GE(c.q[i][j], model.q_lower[j]);
+        EXPECT_LE(c.q[i][j], model.q_upper[j]);
+      }
+      if (c.fixed >= 0) {
+        EXPECT_EQ(c.q[i][c.fixed], c.q[0][c.fixed]);
+      }
+    }
+  }
+  EXPECT_GT(elbow, 100);
+  EXPECT_GT(shoulder, 100);
+  EXPECT_TRUE(families.count(0) && families.count(1));
 }
 
 std::string writeScene(const std::string& name, const std::string& text) {
