@@ -57,11 +57,20 @@ class Evaluator {
   enum class Closure { Ok, NoClose, Limits };
 
   /// Closes the loops of q (dependent coordinates from the assembly configuration).
+  /// Far from it, Newton may not converge in one go: then the sampled coordinates are moved
+  /// there from the assembly configuration in eight steps, closing the loops at each.
   Closure close(VecX& q) {
     if (!loops_) return Closure::Ok;
     for (int v : m_.dependent) q[v] = m_.q_init[v];
-    const LoopSolveResult r = solveLoops(m_, data_, q, 1e-10, 30);
-    if (!r.converged) return Closure::NoClose;
+    if (!solveLoops(m_, data_, q, 1e-10, 30).converged) {
+      VecX path = m_.q_init;
+      constexpr int kSteps = 8;
+      for (int step = 1; step <= kSteps; ++step) {
+        for (int u : m_.independent) path[u] = m_.q_init[u] + (q[u] - m_.q_init[u]) * step / kSteps;
+        if (!solveLoops(m_, data_, path, 1e-10, 30).converged) return Closure::NoClose;
+      }
+      q = path;
+    }
     for (int v : m_.dependent)
       if (q[v] < m_.q_lower[v] - 1e-9 || q[v] > m_.q_upper[v] + 1e-9) return Closure::Limits;
     return Closure::Ok;
@@ -428,9 +437,29 @@ void positionalSingularValues(const Mat3X& Jp, int m, double& w, double& sigma_m
   if (m == 0) w = 0.0;
 }
 
-WorkspaceResult computeWorkspace(const Model& m, const WorkspaceOptions& o) {
+/// The model to sample: itself, or, when motors drive it (a module at the low level), a copy
+/// whose independent coordinates are the driven main joints, as the designer's joint space,
+/// with the motors and the rest of the transmission following through the gear loops (and
+/// held to their own limits where they have any).
+Model samplingModel(const Model& m) {
+  const bool motors = std::any_of(m.independent.begin(), m.independent.end(),
+                                  [&](int i) { return m.q_actuation[i] == Actuation::Motor; });
+  if (!motors) return m;
+  Model driven = m;
+  driven.independent.clear();
+  driven.dependent.clear();
+  for (int i = 0; i < m.nq; ++i) {
+    const bool main = m.q_role[i] == Role::Main &&
+                      (m.q_actuation[i] == Actuation::Direct || m.q_actuation[i] == Actuation::Transmission);
+    (main ? driven.independent : driven.dependent).push_back(i);
+  }
+  return driven;
+}
+
+WorkspaceResult computeWorkspace(const Model& model, const WorkspaceOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   WorkspaceResult r;
+  const Model m = samplingModel(model);
 
   // ---- inputs
   if (o.samples <= 0) throw std::invalid_argument("workspace: samples must be positive, got " + std::to_string(o.samples));
@@ -441,6 +470,7 @@ WorkspaceResult computeWorkspace(const Model& m, const WorkspaceOptions& o) {
     // the link origin (a tool port), else the link origin.
     int best = 0, best_depth = -1;
     for (int k = 1; k < m.nlinks; ++k) {
+      if (m.link_role[k] != Role::Main) continue;  // not a gear, shaft or rotor
       int depth = 0;
       for (int j = k; j > 0; j = m.link_parent[j]) depth += m.link_q[j] >= 0 ? 1 : 0;
       if (depth >= best_depth) best = k, best_depth = depth;

@@ -134,7 +134,9 @@ struct WorkspaceResult {
   std::vector<std::string> warnings; ///< e.g. a revolute joint without limits sampled over ±π
 };
 
-/// Samples the workspace (see the header comment). Throws std::invalid_argument for an unknown
+/// Samples the workspace (see the header comment). When motors drive the model (a module at
+/// the low level), the driven main joints are sampled and the transmission follows through
+/// its gear loops, each coordinate held to its own limits (a motor's included). Throws std::invalid_argument for an unknown
 /// frame (with a suggestion), samples ≤ 0, a negative voxel size, a prismatic coordinate
 /// without finite limits, or a frame that does not move; std::runtime_error when no sample
 /// closes the loops.

@@ -355,3 +355,31 @@ TEST(WorkspaceLoops, FourBarSamplesCloseOrAreDropped) {
 
 }  // namespace
 }  // namespace rs
+
+namespace rs {
+namespace {
+
+// The gear train does not change where the tool goes: with the HR120's base and wrist at the
+// low level (motors driving through reducers and bevel trains) the main joints are sampled as
+// at the high level and the tool reaches the same points.
+TEST(Workspace, TheHr120ReachesTheSamePointsThroughItsGearTrainsAtTheLowLevel) {
+  const Scene scene = loadScene(std::string(RSTATION_SOURCE_DIR) + "/scenes/hr120.yaml");
+  auto every = [](Level l) { return LevelOverrides{{"", l}, {"base", l}, {"wrist", l}}; };
+  const Model high = compile(flatten(scene, every(Level::High)));
+  const Model low = compile(flatten(scene, every(Level::Low)));
+  WorkspaceOptions o;
+  o.frame = "wrist/flange.tool";
+  o.samples = 3000;
+  o.threads = 2;
+  o.voxel = 0.05;
+  o.max_singular_points = 0;
+  const WorkspaceResult a = computeWorkspace(high, o);
+  const WorkspaceResult b = computeWorkspace(low, o);
+  EXPECT_EQ(b.rejected_loops, 0);
+  EXPECT_NEAR(a.reach, b.reach, 1e-9);
+  EXPECT_EQ(a.occupied, b.occupied);
+  EXPECT_NEAR(a.volume, b.volume, 1e-12);
+}
+
+}  // namespace
+}  // namespace rs
