@@ -18,5 +18,20 @@ add_library(rstation_app STATIC
 target_include_directories(rstation_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rstation_app PUBLIC rstation_engine rstation_render PRIVATE nlohmann_json::nlohmann_json)
 
+# The editor (`rstation edit`): Dear ImGui with its GLFW backend (precompiled in libimgui.a,
+# used under GLFW/GLX) and the OpenGL3 backend compiled against glad in rstation_render, which
+# is linked before libimgui.a so that its copy is the one used.
+find_package(glfw3 3.3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_library(rstation_editor STATIC
+  editor/document.cpp
+  editor/editor.cpp
+  editor/script.cpp
+  edit_command.cpp
+)
+target_include_directories(rstation_editor PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE /usr/include/imgui/backends)
+target_link_libraries(rstation_editor PUBLIC rstation_app rstation_render PRIVATE PkgConfig::IMGUI glfw)
+
 add_executable(rstation main.cpp)
-target_link_libraries(rstation PRIVATE rstation_app CLI11::CLI11)
+target_link_libraries(rstation PRIVATE rstation_editor rstation_app CLI11::CLI11)

@@ -7,6 +7,7 @@
 #include "app/exchange_command.hpp"
 #include "app/workspace_command.hpp"
 #include "app/interference_command.hpp"
+#include "app/edit_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -123,7 +124,7 @@ int main(int argc, char** argv) {
   ws->add_option("-o,--output", ws_opts.output, "PNG: iso view and three sections, coloured by manipulability");
 
   rs::app::ImportCommandOptions import_opts;
-  auto* import_cmd = cli.add_subcommand("import", "URDF to a scene file (one module, the high level)");
+  auto* import_cmd = cli.add_subcommand("import", "URDF to a scene file (one module, the high level; low when mimic joints become belts)");
   import_cmd->add_option("urdf", import_opts.urdf, "URDF file")->required();
   import_cmd->add_option("-o,--output", import_opts.output, "scene file to write (YAML)")->required();
   import_cmd->add_option("--package-path", import_opts.package_paths,
@@ -147,6 +148,18 @@ int main(int argc, char** argv) {
   report->add_option("--profile", report_opts.profile, "YAML point-to-point profile");
   report->add_option("--traj", report_opts.traj, "CSV of time and joint positions");
   report->add_option("--samples", report_opts.samples, "samples of the motion for the plots (default 201)");
+
+  rs::app::EditOptions edit_opts;
+  auto* edit = cli.add_subcommand("edit", "the interactive workbench (a window; --headless: scripted, offscreen)");
+  edit->add_option("scene", edit_opts.scene, "scene file (YAML) to open");
+  edit->add_flag("--headless", edit_opts.headless, "no window: an offscreen (OSMesa) frame, input from --script");
+  edit->add_option("--script", edit_opts.script, "scripted input, run frame by frame (headless)");
+  edit->add_option("--screenshot", edit_opts.screenshot, "PNG of the last frame");
+  edit->add_option("--size", edit_opts.size, "WIDTHxHEIGHT of the window or frame (default 1280x720)");
+  edit->add_option("--frames", edit_opts.frames, "frames to run (then quit); benchmark with --report-fps");
+  edit->add_flag("--report-fps", edit_opts.report_fps, "print frame-time statistics of the frames run");
+  edit->add_flag("--orbit", edit_opts.orbit, "benchmark frames orbit the camera (headless): the viewport redrawn each frame");
+  edit->add_option("--samples", edit_opts.samples, "viewport multisampling samples (default 4; 0: none)");
 
   try {
     cli.parse(argc, argv);
@@ -172,5 +185,6 @@ int main(int argc, char** argv) {
   if (*export_cmd) return rs::app::runExport(export_opts, std::cout, std::cerr);
   if (*interference) return rs::app::runInterference(interference_opts, std::cout, std::cerr);
   if (*ws) return rs::app::runWorkspace(ws_opts, std::cout, std::cerr);
+  if (*edit) return rs::app::runEdit(edit_opts, std::cout, std::cerr);
   return rs::app::kBadInput;
 }

@@ -41,10 +41,12 @@ add_library(rstation_render STATIC
   math.cpp
   mesh_loader.cpp
   overlay.cpp
+  pick.cpp
   plot.cpp
   procedural.cpp
   renderer.cpp
   scene.cpp
+  texture_target.cpp
   ${RSTATION_GLAD_DIR}/src/gl.c
   ${RSTATION_GLAD_DIR}/include/glad/gl.h
   ${RSTATION_IMGUI_GL3_SOURCE}

@@ -31,6 +31,12 @@ foreach(src ${RSTATION_RENDER_TEST_SOURCES})
     PROPERTIES ENVIRONMENT "RSTATION_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()
 
+# The editor's scripted tests drive `rstation edit` in-process and through the binary.
+if(TARGET editor_test)
+  target_link_libraries(editor_test PRIVATE rstation_editor)
+  add_dependencies(editor_test rstation)
+endif()
+
 # The window test: a real GLFW window, run through xvfb-run where it is installed (the
 # setup script installs it); without it the test skips itself with the reason.
 add_executable(window_test ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.cpp)
@@ -47,6 +53,23 @@ else()
   add_test(NAME Window.UnderXvfb COMMAND window_test)
 endif()
 set_tests_properties(Window.UnderXvfb PROPERTIES
+  SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
+  ENVIRONMENT "RSTATION_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+
+# The editor in a real window (GLFW + the ImGui GLFW backend), its own process: GLX there,
+# never OSMesa in the same process (PLATFORM.md).
+add_executable(editor_window_test ${CMAKE_CURRENT_SOURCE_DIR}/window/editor_window_test.cpp)
+target_link_libraries(editor_window_test PRIVATE rstation_editor GTest::gtest_main)
+target_compile_definitions(editor_window_test PRIVATE
+  RSTATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RSTATION_BINARY_DIR="${PROJECT_BINARY_DIR}")
+if(XVFB_RUN)
+  add_test(NAME EditorWindow.UnderXvfb
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:editor_window_test>)
+else()
+  add_test(NAME EditorWindow.UnderXvfb COMMAND editor_window_test)
+endif()
+set_tests_properties(EditorWindow.UnderXvfb PROPERTIES
   SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
   ENVIRONMENT "RSTATION_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 

@@ -1,0 +1,1464 @@
+// The workbench UI (see editor.hpp).
+//
+// Index
+//   [SECTION] Helpers          names, formatting, validation of typed values
+//   [SECTION] Impl             state: document view, selection, camera, pose, analysis job
+//   [SECTION] Frame            platform input, layout, shortcuts, viewport rendering
+//   [SECTION] Menus            File, Edit, View, Analyse; dialogs and the unsaved-changes prompt
+//   [SECTION] Tree             modules, links, ports, joints, transmission elements, level combos
+//   [SECTION] Inspector        properties (validated as typed) and the joint sliders
+//   [SECTION] Viewport         the rendered scene, orbit / pan / zoom, picking
+//   [SECTION] Analysis         dynamics off the UI thread, the torque plot per level
+//   [SECTION] Editor           the public class
+#include "app/editor/editor.hpp"
+
+#include "app/render_scene.hpp"
+#include "app/scene_loading.hpp"
+#include "engine/model/motion_io.hpp"
+#include "engine/solve/dynamics.hpp"
+#include "engine/solve/kinematics.hpp"
+#include "engine/solve/loops.hpp"
+#include "render/camera.hpp"
+#include "render/mesh_loader.hpp"
+#include "render/pick.hpp"
+#include "render/plot.hpp"
+#include "render/renderer.hpp"
+#include "render/texture_target.hpp"
+
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <future>
+#include <optional>
+#include <sstream>
+
+namespace rs::app::editor {
+
+namespace {
+
+// ----------------------------------------------------------------------------------------
+// [SECTION] Helpers
+// ----------------------------------------------------------------------------------------
+
+constexpr const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+constexpr float kPi = 3.14159265358979f;
+
+/// Glyphs of the editor's font: Latin-1, Greek, general punctuation, arrows, the minus sign.
+const ImWchar* glyphRanges() {
+  static const ImWchar ranges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x205E, 0x2190, 0x21FF, 0x2212, 0x2212, 0};
+  return ranges;
+}
+
+/// A number as typed in a field: up to 6 significant digits, no trailing zeros.
+std::string formatNumber(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+/// Parses a whole number from typed text; nullopt when it is not one.
+std::optional<double> parseNumber(const std::string& text) {
+  std::istringstream s(text);
+  double v;
+  if (!(s >> v)) return std::nullopt;
+  s >> std::ws;
+  if (!s.eof()) return std::nullopt;
+  return v;
+}
+
+/// The key naming a module in widget names: its path, or the top module's name.
+std::string moduleKey(const Scene& scene, const std::string& path) { return path.empty() ? scene.top.name : path; }
+
+/// A module's elements' full-name prefix ("" for the top, "base/").
+std::string prefixOf(const std::string& path) { return path.empty() ? "" : path + "/"; }
+
+/// ImGui's texture handle for a GL texture name.
+ImTextureID textureId(unsigned name) { return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(name)); }
+
+/// What is selected: nothing, a module, or an element of a module.
+struct Selection {
+  enum class Kind { None, Module, Link, Port, Joint, Mesh, Spring } kind = Kind::None;
+  std::string module;  ///< module path ("" top)
+  std::string name;    ///< element name within the module (link for a port)
+  std::string port;    ///< port name (Kind::Port)
+  bool operator==(const Selection& o) const {
+    return kind == o.kind && module == o.module && name == o.name && port == o.port;
+  }
+};
+
+/// A text field being edited: what is typed, and why it is refused.
+struct FieldState {
+  std::string text;    ///< the field's text
+  std::string error;   ///< "" when the typed value is acceptable
+  bool active = false; ///< being edited
+};
+
+/// Each level as the combo shows it.
+constexpr Level kLevels[] = {Level::Kinematic, Level::High, Level::Intermediate, Level::Low};
+
+/// The levels a module has in force: its own, else its parent's, the top defaulting to high.
+Level levelInForce(const Scene& scene, const std::string& path) {
+  Level level = scene.top.level.value_or(Level::High);
+  const Module* m = &scene.top;
+  std::string_view rest = path;
+  while (!rest.empty()) {
+    const auto slash = rest.find('/');
+    const std::string_view name = rest.substr(0, slash);
+    rest = slash == std::string_view::npos ? std::string_view{} : rest.substr(slash + 1);
+    const Module* next = nullptr;
+    for (const Module& sub : m->modules)
+      if (sub.name == name) next = &sub;
+    if (!next) break;
+    m = next;
+    if (m->level) level = *m->level;
+  }
+  return level;
+}
+
+/// The result of a dynamics job: one run per level setting.
+struct DynamicsResult {
+  std::vector<std::string> labels;   ///< "as set (base high, wrist low)", "all high", ...
+  std::vector<Level> levels;         ///< the uniform level of each run (as set: the top's)
+  std::vector<bool> as_set;          ///< true for the scene's own levels
+  std::vector<DynamicsRun> runs;     ///< one per label
+  std::string motion;                ///< the motion's name
+  std::string error;                 ///< why it failed ("" when it did not)
+  double seconds = 0;                ///< wall time of the whole job
+};
+
+/// Runs inverse dynamics along the scene's first motion at its own levels and then with every
+/// module at each dynamic level (high, intermediate, low). Runs on a worker thread: it touches
+/// only its own copy of the scene.
+DynamicsResult runDynamicsJob(const Scene& scene, int samples) {
+  DynamicsResult r;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    if (scene.motions.empty()) throw std::runtime_error("the scene names no motion (add `motions:` to run dynamics)");
+    r.motion = scene.motions.front().name;
+    const Motion motion = loadSceneMotion(scene, "");
+    const FlatGraph own = flatten(scene);
+    std::string levels;
+    for (const FlatModule& m : own.modules)
+      if (!m.path.empty()) levels += (levels.empty() ? "" : ", ") + m.path + " " + toString(m.level);
+    r.labels.push_back("as set" + (levels.empty() ? std::string() : " (" + levels + ")"));
+    r.levels.push_back(own.modules.front().level);
+    r.as_set.push_back(true);
+    r.runs.push_back(inverseDynamicsAlong(compile(own), motion, samples));
+    for (Level level : {Level::High, Level::Intermediate, Level::Low}) {
+      const FlatGraph g = flatten(scene, uniformLevel(own, level));
+      r.labels.push_back(std::string("all ") + toString(level));
+      r.levels.push_back(level);
+      r.as_set.push_back(false);
+      r.runs.push_back(inverseDynamicsAlong(compile(g), motion, samples));
+    }
+  } catch (const SceneError& e) {
+    r.error = e.diagnostics().empty() ? e.what() : e.diagnostics().front().str();
+  } catch (const std::exception& e) {
+    r.error = e.what();
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+/// The torque plot: a panel per main joint, a curve per level setting.
+render::Plot torquePlot(const DynamicsResult& r) {
+  render::Plot plot;
+  plot.title = "Joint torques along '" + r.motion + "' per level";
+  if (r.runs.empty()) return plot;
+  for (std::size_t j = 0; j < r.runs.front().main_joints.size(); ++j) {
+    const std::string& joint = r.runs.front().main_joints[j];
+    render::Panel panel;
+    panel.title = joint;
+    panel.x = {"t", "s", {}, {}};
+    panel.y = {"τ", "N·m", {}, {}};
+    panel.legend = j == 0;
+    for (std::size_t k = 0; k < r.runs.size(); ++k) {
+      const DynamicsRun& run = r.runs[k];
+      const auto it = std::find(run.main_joints.begin(), run.main_joints.end(), joint);
+      if (it == run.main_joints.end()) continue;
+      const auto c = static_cast<std::size_t>(it - run.main_joints.begin());
+      render::Series s;
+      s.name = r.labels[k];
+      s.x = run.t;
+      for (const VecX& tau : run.tau) s.y.push_back(tau[static_cast<Eigen::Index>(c)]);
+      s.color = r.as_set[k] ? render::Color{0.1f, 0.1f, 0.1f, 1} : levelColor(r.levels[k]);
+      panel.series.push_back(std::move(s));
+    }
+    plot.panels.push_back(std::move(panel));
+  }
+  return plot;
+}
+
+/// The camera as the designer moves it: orbit about a target.
+struct Orbit {
+  render::Vec3f target{0, 0, 0.5f};  ///< point orbited [m]
+  float distance = 4;                ///< eye to target [m]
+  float yaw = -0.785f;               ///< azimuth of the eye about +z [rad]
+  float pitch = 0.6f;                ///< elevation of the eye [rad]
+
+  render::Camera camera() const {
+    const render::Vec3f d{std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch)};
+    return render::lookAtCamera(target + d * distance, target, render::Vec3f{0, 0, 1});
+  }
+  /// The orbit through a fitted camera's eye and target.
+  static Orbit from(const render::Camera& c) {
+    Orbit o;
+    o.target = c.target;
+    const render::Vec3f d = c.eye - c.target;
+    o.distance = std::max(1e-3f, render::length(d));
+    o.yaw = std::atan2(d.y, d.x);
+    o.pitch = std::clamp(std::asin(std::clamp(d.z / o.distance, -1.0f, 1.0f)), -1.56f, 1.56f);
+    return o;
+  }
+};
+
+}  // namespace
+
+// ----------------------------------------------------------------------------------------
+// [SECTION] Impl
+// ----------------------------------------------------------------------------------------
+
+struct Editor::Impl {
+  Document& doc;
+  render::Renderer& renderer;
+  EditorOptions options;
+  ImGuiContext* context = nullptr;
+  bool glfw = false;
+
+  // Widgets of the frame being built, then of the last frame.
+  std::map<std::string, WidgetInfo> building, widgets;
+  std::string reveal_name;
+
+  // What the views show.
+  std::uint64_t shown_revision = 0;
+  std::shared_ptr<const CompiledScene> shown;      ///< the compiled scene the view is built on
+  std::unique_ptr<RenderSceneBuilder> builder;     ///< shapes of `shown`
+  std::unique_ptr<Data> data;                      ///< poses of `shown`
+  VecX q;                                          ///< the pose (joint sliders)
+  render::Scene scene;                             ///< the posed scene drawn
+  bool scene_stale = true;
+  bool view_dirty = true;                          ///< the viewport texture is older than `scene`
+  render::MeshCache meshes;
+  ColorBy color_by = ColorBy::Level;
+  bool show_frames = false, show_labels = false, show_plots = true;
+
+  Selection selection;
+  std::map<std::string, FieldState> fields;
+
+  Orbit orbit;
+  bool fit_pending = true;
+  render::CameraPreset fit_preset = render::CameraPreset::Iso;
+  render::TextureTarget viewport;
+  int viewport_w = 0, viewport_h = 0;
+  float view_key[8] = {};   ///< camera eye, target and viewport size the texture was drawn for
+  int drawn_samples = -1;   ///< samples the texture was drawn with
+  int viewport_draws = 0;   ///< times the viewport was drawn (benchmarks)
+
+  std::future<DynamicsResult> job;
+  std::optional<DynamicsResult> result;
+  render::ImageTexture plot_texture;
+  bool plot_stale = false;
+  int plot_panels = 0;
+
+  std::string status = "ready";
+  bool status_error = false;
+  double frame_seconds = 0;
+  double since_autosave = 0;
+
+  // Dialogs and prompts.
+  enum class Dialog { None, Open, SaveAs, ExportPng };
+  Dialog dialog = Dialog::None;
+  bool dialog_opening = false;
+  std::string dialog_path;
+  enum class Pending { None, Open, Quit };
+  Pending pending = Pending::None;
+  bool prompt_opening = false, recover_opening = false;
+  bool quit_requested = false, quit_confirmed = false;
+
+  Impl(Document& d, render::Renderer& r, const EditorOptions& o) : doc(d), renderer(r), options(o) {}
+
+  void setStatus(std::string text, bool error = false) {
+    status = std::move(text);
+    status_error = error;
+  }
+
+  // ---- widget registry ----------------------------------------------------------------
+
+  /// Registers the last item under `name` with the text it shows.
+  void record(const std::string& name, std::string text = {}) {
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    WidgetInfo w{a.x, a.y, b.x, b.y, ImGui::IsItemVisible(), std::move(text)};
+    building[name] = std::move(w);
+    if (name == reveal_name) {
+      ImGui::SetScrollHereY(0.5f);
+      reveal_name.clear();
+    }
+  }
+  /// Registers a rectangle that is not the last item (menu headers).
+  void recordRect(const std::string& name, ImVec2 a, ImVec2 b, std::string text = {}) {
+    building[name] = WidgetInfo{a.x, a.y, b.x, b.y, true, std::move(text)};
+  }
+  /// BeginMenu, registering its header's rectangle under `name`.
+  bool beginMenu(const char* label, const std::string& name, bool enabled = true) {
+    const ImVec2 pos = ImGui::GetCursorScreenPos();
+    const ImVec2 size = ImGui::CalcTextSize(label);
+    recordRect(name, pos, ImVec2(pos.x + size.x, pos.y + std::max(size.y, ImGui::GetTextLineHeight())), label);
+    return ImGui::BeginMenu(label, enabled);
+  }
+  /// MenuItem, registered under `name`.
+  bool menuItem(const char* label, const std::string& name, const char* shortcut = nullptr, bool selected = false,
+                bool enabled = true) {
+    const bool clicked = ImGui::MenuItem(label, shortcut, selected, enabled);
+    record(name, label);
+    return clicked;
+  }
+  /// Button, registered under `name`.
+  bool button(const char* label, const std::string& name) {
+    const bool clicked = ImGui::Button(label);
+    record(name, label);
+    return clicked;
+  }
+
+  // ---- view state ---------------------------------------------------------------------
+
+  /// Rebuilds the view when the document's compiled scene changed: shapes, and a pose that
+  /// keeps the values of coordinates the old and new models share.
+  void syncWithDocument() {
+    if (doc.revision() == shown_revision && shown == doc.compiled()) return;
+    shown_revision = doc.revision();
+    const auto compiled = doc.compiled();
+    if (compiled != shown) {
+      std::map<std::string, double> previous;
+      if (shown)
+        for (int i = 0; i < shown->model.nq; ++i) previous[shown->model.q_name[i]] = q[i];
+      builder.reset();
+      data.reset();
+      shown = compiled;
+      if (shown) {
+        std::vector<Diagnostic> warnings;
+        RenderSceneOptions ro;
+        ro.color_by = color_by;
+        ro.show_frames = show_frames;
+        ro.show_labels = show_labels;
+        ro.stand_in = true;
+        try {
+          builder = std::make_unique<RenderSceneBuilder>(shown->graph, shown->model, ro, meshes, warnings);
+        } catch (const std::exception& e) {
+          setStatus(std::string("cannot draw the scene: ") + e.what(), true);
+        }
+        data = std::make_unique<Data>(shown->model);
+        q = shown->model.q_init;
+        bool kept = false;
+        for (int i = 0; i < shown->model.nq; ++i)
+          if (auto it = previous.find(shown->model.q_name[i]); it != previous.end()) {
+            q[i] = it->second;
+            kept = true;
+          }
+        if (kept && shown->model.nc > 0 && !solveLoops(shown->model, *data, q).converged) q = shown->model.q_init;
+      }
+    }
+    scene_stale = true;
+    fields.clear();
+  }
+
+  /// Rebuilds the shapes (after a colour or display option changed).
+  void rebuildShapes() {
+    shown.reset();
+    shown_revision = 0;
+    syncWithDocument();
+  }
+
+  /// Poses the scene for the current q and marks the selected link.
+  void poseScene() {
+    if (!scene_stale) return;
+    scene_stale = false;
+    view_dirty = true;
+    scene = render::Scene{};
+    if (!builder || !data) return;
+    forwardKinematics(shown->model, *data, q);
+    scene = builder->build(*data);
+    const std::string link = selectedLinkName();
+    if (!link.empty())
+      for (render::Body& b : scene.bodies) b.highlight = b.name == link;
+    if (fit_pending && !scene.bodies.empty()) {
+      const float aspect = viewport_h > 0 ? float(viewport_w) / float(viewport_h) : 1.5f;
+      orbit = Orbit::from(render::fitCamera(fit_preset, render::scenePoints(scene), aspect));
+      fit_pending = false;
+    }
+  }
+
+  std::string selectedLinkName() const {
+    if (selection.kind != Selection::Kind::Link && selection.kind != Selection::Kind::Port) return "";
+    return prefixOf(selection.module) + selection.name;
+  }
+
+  void select(const Selection& s) {
+    if (s == selection) return;
+    selection = s;
+    fields.clear();
+    scene_stale = true;
+  }
+
+  // ---- edits --------------------------------------------------------------------------
+
+  /// Applies an edit through the document and reports it in the status bar.
+  void applyEdit(const std::string& what, const std::function<void(Scene&)>& change) {
+    const std::string error = doc.edit(what, change);
+    if (!error.empty()) {
+      setStatus(what + ": " + error, true);
+      return;
+    }
+    if (!doc.compileErrors().empty())
+      setStatus(what + "; the scene does not compile: " + doc.compileErrors().front().str(), true);
+    else
+      setStatus(what);
+  }
+
+  void undo() {
+    const std::string what = doc.undoLabel();
+    if (doc.undo()) setStatus("undid: " + what);
+  }
+  void redo() {
+    const std::string what = doc.redoLabel();
+    if (doc.redo()) setStatus("redid: " + what);
+  }
+  void save() {
+    if (doc.path().empty()) return openDialog(Dialog::SaveAs);
+    const std::string error = doc.save();
+    if (error.empty())
+      setStatus("saved " + doc.path());
+    else
+      setStatus("save failed (nothing written): " + error, true);
+  }
+
+  void openDialog(Dialog d) {
+    dialog = d;
+    dialog_opening = true;
+    dialog_path = d == Dialog::ExportPng ? "view.png" : doc.path();
+  }
+
+  /// Opens `path` into the document; on failure the errors are listed and nothing is lost.
+  void openFile(const std::string& path) {
+    if (doc.open(path)) {
+      selection = {};
+      fields.clear();
+      fit_pending = true;
+      result.reset();
+      plot_panels = 0;
+      setStatus("opened " + path);
+      if (doc.hasRecoverableAutosave()) recover_opening = true;
+    } else {
+      setStatus("cannot open " + path + ": " + std::to_string(doc.loadErrors().size()) + " error(s), listed in Errors",
+                true);
+    }
+  }
+
+  void exportView(const std::string& path) {
+    poseScene();
+    try {
+      render::RenderOptions ro;
+      ro.width = std::max(64, viewport_w);
+      ro.height = std::max(64, viewport_h);
+      const render::Image img = renderer.render(scene, orbit.camera(), ro);
+      render::writePng(img, path);
+      setStatus("exported the view to " + path + " (" + std::to_string(ro.width) + "×" + std::to_string(ro.height) + ")");
+    } catch (const std::exception& e) {
+      setStatus(std::string("export failed: ") + e.what(), true);
+    }
+    ImGui::SetCurrentContext(context);
+  }
+
+  // ---- frame parts --------------------------------------------------------------------
+  void applyInput(int width, int height, double dt, const FrameInput& in);
+  void shortcuts();
+  void menuBar();
+  void dialogs();
+  void treePanel(float x, float y, float w, float h);
+  void treeModule(const Scene& s, const Module& m, const std::string& path);
+  void inspectorPanel(float x, float y, float w, float h);
+  void inspectLink(const Scene& s, const Link& link);
+  void inspectJoint(const Joint& joint);
+  void inspectModule(const Scene& s, const Module& m);
+  void posePanel();
+  bool numberField(const char* label, const std::string& name, double current, const std::string& unit,
+                   const std::function<std::string(double)>& validate, const std::function<void(double)>& apply);
+  void viewportPanel(float x, float y, float w, float h);
+  void plotPanel(float x, float y, float w, float h);
+  void errorsPanel(float x, float y, float w, float h);
+  void statusBar(float y, float w, float h);
+  void pollAnalysis();
+  void startDynamics();
+  void renderViewport();
+};
+
+// ----------------------------------------------------------------------------------------
+// [SECTION] Frame
+// ----------------------------------------------------------------------------------------
+
+void Editor::Impl::applyInput(int width, int height, double dt, const FrameInput& in) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+  io.DisplayFramebufferScale = ImVec2(1, 1);
+  io.DeltaTime = static_cast<float>(dt > 0 ? dt : 1.0 / 60.0);
+  io.MousePos = ImVec2(in.mouse_x, in.mouse_y);
+  for (int b = 0; b < 3; ++b) io.MouseDown[b] = in.mouse_down[b];
+  io.MouseWheel = in.wheel;
+  io.KeyCtrl = in.ctrl;
+  io.KeyShift = in.shift;
+  io.KeyAlt = in.alt;
+  io.KeySuper = false;
+  std::fill(std::begin(io.KeysDown), std::end(io.KeysDown), false);
+  for (int k : in.keys_down)
+    if (k >= 0 && k < 512) io.KeysDown[k] = true;
+  for (char32_t c : in.text) io.AddInputCharacter(static_cast<unsigned>(c));
+}
+
+void Editor::Impl::shortcuts() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput || !io.KeyCtrl) return;
+  if (ImGui::IsKeyPressed('Z', false)) io.KeyShift ? redo() : undo();
+  if (ImGui::IsKeyPressed('Y', false)) redo();
+  if (ImGui::IsKeyPressed('S', false)) io.KeyShift ? openDialog(Dialog::SaveAs) : save();
+  if (ImGui::IsKeyPressed('O', false)) {
+    if (doc.dirty()) {
+      pending = Pending::Open;
+      prompt_opening = true;
+    } else {
+      openDialog(Dialog::Open);
+    }
+  }
+}
+
+void Editor::Impl::renderViewport() {
+  if (viewport_w <= 0 || viewport_h <= 0) return;
+  poseScene();
+  const bool changed = view_dirty;
+  // Drawn on demand: only when the scene, the camera or the size changed. While the camera
+  // moves, frames are drawn without multisampling (4× cheaper on llvmpipe); the first still
+  // frame after is drawn again with it.
+  const render::Camera cam = orbit.camera();
+  const float key[8] = {cam.eye.x, cam.eye.y, cam.eye.z, cam.target.x, cam.target.y, cam.target.z,
+                        float(viewport_w), float(viewport_h)};
+  const bool moved = !std::equal(std::begin(key), std::end(key), std::begin(view_key));
+  std::copy(std::begin(key), std::end(key), std::begin(view_key));
+  const int samples = moved ? 0 : options.viewport_samples;
+  if (!changed && !moved && viewport.texture() && drawn_samples == samples) return;
+  drawn_samples = samples;
+  view_dirty = false;
+  viewport.resize(viewport_w, viewport_h, samples);
+  viewport.bind();
+  render::RenderOptions ro;
+  ro.width = viewport_w;
+  ro.height = viewport_h;
+  renderer.draw(scene, cam, ro);
+  viewport.resolve();
+  ++viewport_draws;
+  ImGui::SetCurrentContext(context);  // the renderer's label overlay has its own ImGui context
+}
+
+// ----------------------------------------------------------------------------------------
+// [SECTION] Menus
+// ----------------------------------------------------------------------------------------
+
+void Editor::Impl::menuBar() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (beginMenu("File", "Menu/File")) {
+    if (menuItem("Open…", "Menu/File/Open", "Ctrl+O")) {
+      if (doc.dirty()) {
+        pending = Pending::Open;
+        prompt_opening = true;
+      } else {
+        openDialog(Dialog::Open);
+      }
+    }
+    if (menuItem("Save", "Menu/File/Save", "Ctrl+S", false, doc.hasScene())) save();
+    if (menuItem("Save As…", "Menu/File/Save As", "Ctrl+Shift+S", false, doc.hasScene())) openDialog(Dialog::SaveAs);
+    ImGui::Separator();
+    if (menuItem("Export view as PNG…", "Menu/File/Export PNG", nullptr, false, doc.hasScene()))
+      openDialog(Dialog::ExportPng);
+    ImGui::Separator();
+    if (menuItem("Quit", "Menu/File/Quit", "Ctrl+Q")) quit_requested = true;
+    ImGui::EndMenu();
+  }
+  if (beginMenu("Edit", "Menu/Edit")) {
+    const std::string undo_label = doc.canUndo() ? "Undo " + doc.undoLabel() : std::string("Undo");
+    const std::string redo_label = doc.canRedo() ? "Redo " + doc.redoLabel() : std::string("Redo");
+    if (menuItem((undo_label + "###undo").c_str(), "Menu/Edit/Undo", "Ctrl+Z", false, doc.canUndo())) undo();
+    if (menuItem((redo_label + "###redo").c_str(), "Menu/Edit/Redo", "Ctrl+Y", false, doc.canRedo())) redo();
+    ImGui::EndMenu();
+  }
+  if (beginMenu("View", "Menu/View")) {
+    if (menuItem("Colour by level", "Menu/View/Colour by level", nullptr, color_by == ColorBy::Level)) {
+      color_by = ColorBy::Level;
+      rebuildShapes();
+    }
+    if (menuItem("Colour by module", "Menu/View/Colour by module", nullptr, color_by == ColorBy::Module)) {
+      color_by = ColorBy::Module;
+      rebuildShapes();
+    }
+    if (menuItem("Link frames", "Menu/View/Frames", nullptr, show_frames)) {
+      show_frames = !show_frames;
+      rebuildShapes();
+    }
+    if (menuItem("Link labels", "Menu/View/Labels", nullptr, show_labels)) {
+      show_labels = !show_labels;
+      rebuildShapes();
+    }
+    if (menuItem("Plots", "Menu/View/Plots", nullptr, show_plots)) show_plots = !show_plots;
+    ImGui::Separator();
+    const std::pair<const char*, render::CameraPreset> presets[] = {{"Iso", render::CameraPreset::Iso},
+                                                                    {"Front", render::CameraPreset::Front},
+                                                                    {"Side", render::CameraPreset::Side},
+                                                                    {"Top", render::CameraPreset::Top}};
+    for (const auto& [label, preset] : presets)
+      if (menuItem((std::string("Camera: ") + label).c_str(), std::string("Menu/View/") + label)) {
+        fit_preset = preset;
+        fit_pending = true;
+        scene_stale = true;
+      }
+    ImGui::EndMenu();
+  }
+  if (beginMenu("Analyse", "Menu/Analyse")) {
+    const bool can = doc.compiled() && !job.valid();
+    if (menuItem("Run dynamics (torques per level)", "Menu/Analyse/Dynamics", nullptr, false, can)) startDynamics();
+    ImGui::EndMenu();
+  }
+  // The document's name and state on the right of the bar.
+  const std::string title = (doc.path().empty() ? std::string("(no file)") : doc.path()) + (doc.dirty() ? " *" : "");
+  ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 16);
+  ImGui::TextUnformatted(title.c_str());
+  record("Title", title);
+  ImGui::EndMainMenuBar();
+}
+
+void Editor::Impl::dialogs() {
+  // The path dialog (open, save as, export).
+  if (dialog_opening) {
+    ImGui::OpenPopup("Path###dialog");
+    dialog_opening = false;
+  }
+  ImGui::SetNextWindowSize(ImVec2(520, 0));
+  if (ImGui::BeginPopupModal("Path###dialog", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
+    const char* what = dialog == Dialog::Open ? "Open scene file" : dialog == Dialog::SaveAs ? "Save scene as" : "Export view as PNG";
+    ImGui::TextUnformatted(what);
+    char buf[1024];
+    std::snprintf(buf, sizeof buf, "%s", dialog_path.c_str());
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    const bool entered = ImGui::InputText("##path", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue);
+    dialog_path = buf;
+    record("Dialog/path", dialog_path);
+    bool ok = button("OK", "Dialog/OK") || entered;
+    ImGui::SameLine();
+    if (button("Cancel", "Dialog/Cancel")) {
+      dialog = Dialog::None;
+      ImGui::CloseCurrentPopup();
+      ok = false;
+    }
+    if (ok && !dialog_path.empty()) {
+      const Dialog d = dialog;
+      dialog = Dialog::None;
+      ImGui::CloseCurrentPopup();
+      if (d == Dialog::Open) {
+        openFile(dialog_path);
+      } else if (d == Dialog::SaveAs) {
+        const std::string error = doc.saveAs(dialog_path);
+        if (error.empty())
+          setStatus("saved " + doc.path());
+        else
+          setStatus("save failed (nothing written): " + error, true);
+        if (error.empty() && pending == Pending::Quit) quit_confirmed = true;
+      } else {
+        exportView(dialog_path);
+      }
+    }
+    ImGui::EndPopup();
+  }
+
+  // The unsaved-changes prompt, before opening another file or quitting.
+  if (quit_requested) {
+    quit_requested = false;
+    if (doc.dirty()) {
+      pending = Pending::Quit;
+      prompt_opening = true;
+    } else {
+      quit_confirmed = true;
+    }
+  }
+  if (prompt_opening) {
+    ImGui::OpenPopup("Unsaved changes###prompt");
+    prompt_opening = false;
+  }
+  if (ImGui::BeginPopupModal("Unsaved changes###prompt", nullptr,
+                             ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+    ImGui::Text("%s has unsaved changes.", doc.path().empty() ? "The scene" : doc.path().c_str());
+    record("Prompt/message", "unsaved changes");
+    const Pending p = pending;
+    if (button("Save", "Prompt/Save")) {
+      ImGui::CloseCurrentPopup();
+      pending = Pending::None;
+      save();
+      if (!doc.dirty()) {
+        if (p == Pending::Quit) quit_confirmed = true;
+        if (p == Pending::Open) openDialog(Dialog::Open);
+      }
+    }
+    ImGui::SameLine();
+    if (button("Discard", "Prompt/Discard")) {
+      ImGui::CloseCurrentPopup();
+      pending = Pending::None;
+      doc.discardAutosave();
+      if (p == Pending::Quit) quit_confirmed = true;
+      if (p == Pending::Open) openDialog(Dialog::Open);
+    }
+    ImGui::SameLine();
+    if (button("Cancel", "Prompt/Cancel")) {
+      ImGui::CloseCurrentPopup();
+      pending = Pending::None;
+    }
+    ImGui::EndPopup();
+  }
+
+  // Recovery of an autosave newer than the file.
+  if (recover_opening) {
+    ImGui::OpenPopup("Recover###recover");
+    recover_opening = false;
+  }
+  if (ImGui::BeginPopupModal("Recover###recover", nullptr,
+                             ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+    ImGui::Text("An autosave of %s is newer than the file\n(the editor stopped with unsaved changes).",
+                doc.path().c_str());
+    record("Recover/message", "autosave found");
+    if (button("Recover", "Recover/Recover")) {
+      ImGui::CloseCurrentPopup();
+      const std::string error = doc.recoverAutosave();
+      if (error.empty())
+        setStatus("recovered the autosave: unsaved until you save");
+      else
+        setStatus(error, true);
+    }
+    ImGui::SameLine();
+    if (button("Discard", "Recover/Discard")) {
+      ImGui::CloseCurrentPopup();
+      doc.discardAutosave();
+      setStatus("discarded the autosave");
+    }
+    ImGui::EndPopup();
+  }
+}
+
+// ----------------------------------------------------------------------------------------
+// [SECTION] Tree
+// ----------------------------------------------------------------------------------------
+
+void Editor::Impl::treePanel(float x, float y, float w, float h) {
+  ImGui::SetNextWindowPos(ImVec2(x, y));
+  ImGui::SetNextWindowSize(ImVec2(w, h));
+  ImGui::Begin("Assembly", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  if (const Scene* s = doc.scene()) {
+    treeModule(*s, s->top, "");
+  } else {
+    ImGui::TextDisabled("no scene open");
+    record("Tree/empty", "no scene open");
+  }
+  ImGui::End();
+}
+
+void Editor::Impl::treeModule(const Scene& s, const Module& m, const std::string& path) {
+  const std::string key = moduleKey(s, path);
+  const std::string base = "Tree/" + key;
+  ImGui::PushID(key.c_str());
+  ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_DefaultOpen |
+                             ImGuiTreeNodeFlags_SpanAvailWidth | ImGuiTreeNodeFlags_AllowItemOverlap;
+  const Selection me{Selection::Kind::Module, path, "", ""};
+  if (selection == me) flags |= ImGuiTreeNodeFlags_Selected;
+  const std::string label = (path.empty() ? m.name + " (scene)" : m.name);
+  const bool open = ImGui::TreeNodeEx("##module", flags, "%s", label.c_str());
+  // A click on the level combo drawn over the row must not select the module as well.
+  const bool node_clicked = ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen();
+  record(base, label);
+
+  // The module's level, from a combo beside its name.
+  const Level in_force = levelInForce(s, path);
+  const std::string shown_level = m.level ? toString(*m.level) : std::string("(") + toString(in_force) + ")";
+  ImGui::SameLine(std::max(ImGui::GetCursorPosX() + 8, ImGui::GetWindowContentRegionMax().x - 100));
+  ImGui::SetNextItemWidth(96);
+  const bool combo_open = ImGui::BeginCombo("##level", shown_level.c_str());
+  record(base + "/level", shown_level);
+  if (node_clicked && !ImGui::IsItemHovered() && !combo_open) select(me);
+  if (combo_open) {
+    const std::string inherit = path.empty() ? "default (high)" : "inherit";
+    if (ImGui::Selectable(inherit.c_str(), !m.level) && m.level)
+      applyEdit("set " + key + " to inherit its level", [path](Scene& sc) {
+        if (Module* mm = findModule(sc, path)) mm->level.reset();
+      });
+    record(base + "/level/inherit", inherit);
+    for (Level l : kLevels) {
+      if (ImGui::Selectable(toString(l), m.level == l) && m.level != l)
+        applyEdit("set " + key + " to the " + toString(l) + " level", [path, l](Scene& sc) {
+          if (Module* mm = findModule(sc, path)) mm->level = l;
+        });
+      record(base + "/level/" + toString(l), toString(l));
+    }
+    ImGui::EndCombo();
+  }
+  if (!open) {
+    ImGui::PopID();
+    return;
+  }
+
+  // Links (transmission links dimmed), each with its ports.
+  for (const Link& link : m.links) {
+    const Selection sel{Selection::Kind::Link, path, link.name, ""};
+    ImGuiTreeNodeFlags lf = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_SpanAvailWidth;
+    if (link.ports.empty()) lf |= ImGuiTreeNodeFlags_Leaf;
+    if (selection == sel) lf |= ImGuiTreeNodeFlags_Selected;
+    const bool transmission = link.role == Role::Transmission;
+    if (transmission) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    const std::string text = link.name + (transmission ? "  (transmission)" : link.gear ? "  (gear)" : "");
+    const bool lopen = ImGui::TreeNodeEx(("link:" + link.name).c_str(), lf, "%s", text.c_str());
+    if (transmission) ImGui::PopStyleColor();
+    if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) select(sel);
+    record(base + "/" + link.name, text);
+    if (lopen) {
+      for (const Port& port : link.ports) {
+        const Selection ps{Selection::Kind::Port, path, link.name, port.name};
+        ImGuiTreeNodeFlags pf = ImGuiTreeNodeFlags_Leaf | ImGuiTreeNodeFlags_NoTreePushOnOpen |
+                                ImGuiTreeNodeFlags_SpanAvailWidth;
+        if (selection == ps) pf |= ImGuiTreeNodeFlags_Selected;
+        ImGui::TreeNodeEx(("port:" + port.name).c_str(), pf, "port %s", port.name.c_str());
+        if (ImGui::IsItemClicked()) select(ps);
+        record(base + "/" + link.name + "/ports/" + port.name, port.name);
+      }
+      ImGui::TreePop();
+    }
+  }
+
+  // Joints, gear meshes and springs in groups.
+  auto group = [&](const char* title, const std::string& id, std::size_t count, const std::function<void()>& body) {
+    if (count == 0) return;
+    const std::string t = std::string(title) + " (" + std::to_string(count) + ")";
+    const bool gopen = ImGui::TreeNodeEx(id.c_str(), ImGuiTreeNodeFlags_SpanAvailWidth, "%s", t.c_str());
+    record(base + "/" + id, t);
+    if (gopen) {
+      body();
+      ImGui::TreePop();
+    }
+  };
+  auto leaf = [&](Selection::Kind kind, const std::string& name, const std::string& widget, const std::string& text) {
+    const Selection sel{kind, path, name, ""};
+    ImGuiTreeNodeFlags f =
+        ImGuiTreeNodeFlags_Leaf | ImGuiTreeNodeFlags_NoTreePushOnOpen | ImGuiTreeNodeFlags_SpanAvailWidth;
+    if (selection == sel) f |= ImGuiTreeNodeFlags_Selected;
+    ImGui::TreeNodeEx(widget.c_str(), f, "%s", text.c_str());
+    if (ImGui::IsItemClicked()) select(sel);
+    record(base + "/" + widget, text);
+  };
+  group("joints", "joints", m.joints.size(), [&] {
+    for (const Joint& j : m.joints)
+      leaf(Selection::Kind::Joint, j.name, "joints/" + j.name,
+           j.name + "  " + toString(j.type) + (j.role == Role::Transmission ? " (transmission)" : ""));
+  });
+  group("gear meshes", "meshes", m.meshes.size(), [&] {
+    for (const Mesh& me2 : m.meshes)
+      leaf(Selection::Kind::Mesh, me2.name, "meshes/" + me2.name,
+           me2.name + "  " + toString(me2.type) + " " + me2.a + "–" + me2.b);
+  });
+  group("springs", "springs", m.springs.size(), [&] {
+    for (const Spring& sp : m.springs) leaf(Selection::Kind::Spring, sp.name, "springs/" + sp.name, sp.name);
+  });
+  for (const Module& sub : m.modules) treeModule(s, sub, prefixOf(path) + sub.name);
+  ImGui::TreePop();
+  ImGui::PopID();
+}
+
+// ----------------------------------------------------------------------------------------
+// [SECTION] Inspector
+// ----------------------------------------------------------------------------------------
+
+bool Editor::Impl::numberField(const char* label, const std::string& name, double current, const std::string& unit,
+                               const std::function<std::string(double)>& validate,
+                               const std::function<void(double)>& apply) {
+  FieldState& f = fields[name];
+  if (!f.active && f.error.empty()) f.text = formatNumber(current);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s", f.text.c_str());
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+  ImGui::InputText(label, buf, sizeof buf, ImGuiInputTextFlags_AutoSelectAll | ImGuiInputTextFlags_CharsScientific);
+  f.active = ImGui::IsItemActive();
+  const bool done = ImGui::IsItemDeactivated();
+  f.text = buf;
+  record(name, f.text);
+  if (!unit.empty()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", unit.c_str());
+  }
+  // Validate as typed.
+  if (f.active || done) {
+    const std::optional<double> v = parseNumber(f.text);
+    f.error = !v ? "'" + f.text + "' is not a number" : validate(*v);
+  }
+  bool applied = false;
+  if (done) {
+    const std::optional<double> v = parseNumber(f.text);
+    if (!f.error.empty()) {
+      setStatus(std::string(label) + " refused: " + f.error + " (not applied)", true);
+    } else if (v && *v != current) {
+      apply(*v);
+      applied = true;
+    }
+    if (f.error.empty()) f.text = formatNumber(applied ? *v : current);
+  }
+  if (!f.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.80f, 0.10f, 0.08f, 1));
+    ImGui::TextWrapped("%s", f.error.c_str());
+    ImGui::PopStyleColor();
+    record(name + "/error", f.error);
+    if (!f.active && !done && ImGui::IsMouseClicked(0)) f.error.clear();  // refused value dropped
+  }
+  return applied;
+}
+
+void Editor::Impl::inspectorPanel(float x, float y, float w, float h) {
+  ImGui::SetNextWindowPos(ImVec2(x, y));
+  ImGui::SetNextWindowSize(ImVec2(w, h));
+  ImGui::Begin("Inspector", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  const Scene* s = doc.scene();
+  if (!s) {
+    ImGui::TextDisabled("no scene open");
+  } else if (selection.kind == Selection::Kind::None) {
+    ImGui::TextDisabled("select an element in the tree or the viewport");
+    record("Inspector/title", "");
+  } else if (const Module* m = findModule(*s, selection.module)) {
+    switch (selection.kind) {
+      case Selection::Kind::Module: inspectModule(*s, *m); break;
+      case Selection::Kind::Link:
+      case Selection::Kind::Port:
+        for (const Link& l : m->links)
+          if (l.name == selection.name) inspectLink(*s, l);
+        break;
+      case Selection::Kind::Joint:
+        for (const Joint& j : m->joints)
+          if (j.name == selection.name) inspectJoint(j);
+        break;
+      case Selection::Kind::Mesh:
+        for (const Mesh& me : m->meshes)
+          if (me.name == selection.name) {
+            ImGui::Text("gear mesh %s%s", prefixOf(selection.module).c_str(), me.name.c_str());
+            record("Inspector/title", prefixOf(selection.module) + me.name);
+            ImGui::Text("type: %s", toString(me.type));
+            ImGui::Text("between %s and %s", me.a.c_str(), me.b.c_str());
+          }
+        break;
+      case Selection::Kind::Spring:
+        for (const Spring& sp : m->springs)
+          if (sp.name == selection.name) {
+            ImGui::Text("spring %s%s", prefixOf(selection.module).c_str(), sp.name.c_str());
+            record("Inspector/title", prefixOf(selection.module) + sp.name);
+            ImGui::Text("stiffness %g, damping %g", sp.stiffness, sp.damping);
+          }
+        break;
+      case Selection::Kind::None: break;
+    }
+  }
+  ImGui::Spacing();
+  if (ImGui::CollapsingHeader("Pose (joint sliders)", ImGuiTreeNodeFlags_DefaultOpen)) posePanel();
+  ImGui::End();
+}
+
+void Editor::Impl::inspectModule(const Scene& s, const Module& m) {
+  const std::string key = moduleKey(s, selection.module);
+  ImGui::Text("module %s", key.c_str());
+  record("Inspector/title", key);
+  if (!m.file.empty()) ImGui::Text("file: %s", m.file.c_str());
+  ImGui::Text("level: %s", m.level ? toString(*m.level) : (std::string("inherited, ") + toString(levelInForce(s, selection.module))).c_str());
+  ImGui::Text("%zu links, %zu joints, %zu gear meshes, %zu sub-modules", m.links.size(), m.joints.size(),
+              m.meshes.size(), m.modules.size());
+  for (const Gateway& g : m.gateways) ImGui::BulletText("gateway %s → %s", g.name.c_str(), g.port.c_str());
+}
+
+void Editor::Impl::inspectLink(const Scene& s, const Link& link) {
+  (void)s;
+  const std::string full = prefixOf(selection.module) + link.name;
+  ImGui::Text("link %s", full.c_str());
+  record("Inspector/title", full);
+  ImGui::Text("role: %s%s%s", toString(link.role), link.host.empty() ? "" : ", host ", link.host.c_str());
+  if (link.gear) ImGui::Text("gear body: %d teeth, pitch radius %.4g m", link.gear->teeth, link.gear->radius());
+  if (link.motor) ImGui::Text("motor rotor: %.4g kg·m²", link.motor->rotor_inertia);
+  const std::string module = selection.module, name = link.name;
+  auto editLink = [this, module, name](const std::string& what, std::function<void(Link&)> change) {
+    applyEdit(what, [module, name, change](Scene& sc) {
+      Module* m = findModule(sc, module);
+      if (!m) throw std::runtime_error("module '" + module + "' is gone");
+      for (Link& l : m->links)
+        if (l.name == name) return change(l);
+      throw std::runtime_error("link '" + name + "' is gone");
+    });
+  };
+  ImGui::Separator();
+  if (!link.has_inertia) {
+    ImGui::TextDisabled("massless (kinematic-only) link");
+    if (button("Give it mass", "Inspector/add_mass"))
+      editLink("give " + full + " a mass", [](Link& l) {
+        l.has_inertia = true;
+        l.inertia.mass = 1.0;
+        l.inertia.I_com = Mat3::Identity() * 1e-3;
+      });
+  } else {
+    const RigidInertia in = link.inertia;
+    numberField("mass", "Inspector/mass", in.mass, "kg",
+                [](double v) {
+                  if (!std::isfinite(v) || v <= 0)
+                    return std::string("mass must be positive (got ") + formatNumber(v) + " kg)";
+                  return std::string();
+                },
+                [&](double v) {
+                  editLink("set the mass of " + full + " to " + formatNumber(v) + " kg",
+                           [v](Link& l) { l.inertia.mass = v; });
+                });
+    const char* com_names[] = {"com x", "com y", "com z"};
+    const char* com_ids[] = {"Inspector/com_x", "Inspector/com_y", "Inspector/com_z"};
+    for (int i = 0; i < 3; ++i)
+      numberField(com_names[i], com_ids[i], in.com[i], "m",
+                  [](double v) { return std::isfinite(v) ? std::string() : std::string("must be finite"); },
+                  [&, i](double v) {
+                    editLink("set " + std::string(com_names[i]) + " of " + full + " to " + formatNumber(v) + " m",
+                             [v, i](Link& l) { l.inertia.com[i] = v; });
+                  });
+    const char* inertia_names[] = {"Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz"};
+    const int rows[] = {0, 1, 2, 0, 0, 1}, cols[] = {0, 1, 2, 1, 2, 2};
+    for (int k = 0; k < 6; ++k) {
+      const int r = rows[k], c = cols[k];
+      numberField(inertia_names[k], std::string("Inspector/") + inertia_names[k], in.I_com(r, c), "kg·m²",
+                  [in, r, c](double v) {
+                    RigidInertia t = in;
+                    t.I_com(r, c) = t.I_com(c, r) = v;
+                    return inertiaProblem(t);
+                  },
+                  [&, r, c, k](double v) {
+                    editLink("set " + std::string(inertia_names[k]) + " of " + full + " to " + formatNumber(v),
+                             [v, r, c](Link& l) { l.inertia.I_com(r, c) = l.inertia.I_com(c, r) = v; });
+                  });
+    }
+  }
+  ImGui::Separator();
+  ImGui::Text("ports (%zu)", link.ports.size());
+  for (const Port& p : link.ports) {
+    const Vec3 t = p.pose.p;
+    const bool sel = selection.kind == Selection::Kind::Port && selection.port == p.name;
+    ImGui::BulletText("%s%s  [%.4g, %.4g, %.4g] m", sel ? "→ " : "", p.name.c_str(), t.x(), t.y(), t.z());
+  }
+}
+
+void Editor::Impl::inspectJoint(const Joint& joint) {
+  const std::string full = prefixOf(selection.module) + joint.name;
+  ImGui::Text("joint %s", full.c_str());
+  record("Inspector/title", full);
+  ImGui::Text("%s, %s, %s → %s", toString(joint.type), toString(joint.role), joint.parent.c_str(), joint.child.c_str());
+  ImGui::Text("axis [%.4g, %.4g, %.4g]", joint.axis.x(), joint.axis.y(), joint.axis.z());
+  const std::string module = selection.module, name = joint.name;
+  auto editJoint = [this, module, name](const std::string& what, std::function<void(Joint&)> change) {
+    applyEdit(what, [module, name, change](Scene& sc) {
+      Module* m = findModule(sc, module);
+      if (!m) throw std::runtime_error("module '" + module + "' is gone");
+      for (Joint& j : m->joints)
+        if (j.name == name) return change(j);
+      throw std::runtime_error("joint '" + name + "' is gone");
+    });
+  };
+  const bool angular = joint.type == JointType::Revolute || joint.type == JointType::Screw;
+  const double scale = angular ? 180.0 / kPi : 1.0;
+  const std::string unit = angular ? "deg" : "m";
+  const JointLimits lim = joint.limits;
+  numberField("lower limit", "Inspector/lower", lim.lower * scale, unit,
+              [lim, scale](double v) {
+                return v / scale < lim.upper ? std::string() : "lower limit must be below the upper limit";
+              },
+              [&](double v) {
+                editJoint("set the lower limit of " + full, [v, scale](Joint& j) { j.limits.lower = v / scale; });
+              });
+  numberField("upper limit", "Inspector/upper", lim.upper * scale, unit,
+              [lim, scale](double v) {
+                return v / scale > lim.lower ? std::string() : "upper limit must be above the lower limit";
+              },
+              [&](double v) {
+                editJoint("set the upper limit of " + full, [v, scale](Joint& j) { j.limits.upper = v / scale; });
+              });
+  numberField("effort limit", "Inspector/effort", lim.effort, angular ? "N·m" : "N",
+              [](double v) { return v > 0 ? std::string() : "effort limit must be positive"; },
+              [&](double v) { editJoint("set the effort limit of " + full, [v](Joint& j) { j.limits.effort = v; }); });
+}
+
+void Editor::Impl::posePanel() {
+  if (!shown) {
+    ImGui::TextDisabled("no compiled model");
+    return;
+  }
+  const Model& model = shown->model;
+  bool changed = false;
+  for (int u : model.independent) {
+    const bool angular = model.q_type[u] != JointType::Prismatic;
+    const float scale = angular ? 180.0f / kPi : 1.0f;
+    float lo = std::isfinite(model.q_lower[u]) ? float(model.q_lower[u]) : (angular ? -kPi : -1.0f);
+    float hi = std::isfinite(model.q_upper[u]) ? float(model.q_upper[u]) : (angular ? kPi : 1.0f);
+    float v = float(q[u]) * scale;
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.6f);
+    const std::string name = "Pose/" + model.q_name[u];
+    if (ImGui::SliderFloat(model.q_name[u].c_str(), &v, lo * scale, hi * scale, angular ? "%.1f°" : "%.3f m")) {
+      q[u] = v / scale;
+      changed = true;
+    }
+    record(name, formatNumber(v));
+  }
+  if (ImGui::Button("Assembly pose")) {
+    q = model.q_init;
+    changed = true;
+  }
+  record("Pose/reset", "Assembly pose");
+  if (changed) {
+    if (model.nc > 0) {
+      const LoopSolveResult r = solveLoops(model, *data, q);
+      if (!r.converged) setStatus("the loops do not close at this pose (residual " + formatNumber(r.residual) + ")", true);
+    }
+    scene_stale = true;
+  }
+}
+
+// ----------------------------------------------------------------------------------------
+// [SECTION] Viewport
+// ----------------------------------------------------------------------------------------
+
+void Editor::Impl::viewportPanel(float x, float y, float w, float h) {
+  ImGui::SetNextWindowPos(ImVec2(x, y));
+  ImGui::SetNextWindowSize(ImVec2(w, h));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::Begin("Viewport", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  ImGui::PopStyleVar();
+  const ImVec2 pos = ImGui::GetCursorScreenPos();
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  viewport_w = std::max(1, int(avail.x));
+  viewport_h = std::max(1, int(avail.y));
+  if (viewport.texture() && viewport.width() == viewport_w && viewport.height() == viewport_h)
+    ImGui::GetWindowDrawList()->AddImage(textureId(viewport.texture()), pos,
+                                         ImVec2(pos.x + float(viewport_w), pos.y + float(viewport_h)), ImVec2(0, 1),
+                                         ImVec2(1, 0));
+  ImGui::InvisibleButton("##viewport", ImVec2(float(viewport_w), float(viewport_h)),
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                             ImGuiButtonFlags_MouseButtonMiddle);
+  record("Viewport", selectedLinkName());
+  const ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::IsItemActive()) {
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {  // orbit
+      orbit.yaw -= io.MouseDelta.x * 0.008f;
+      orbit.pitch = std::clamp(orbit.pitch + io.MouseDelta.y * 0.008f, -1.56f, 1.56f);
+    }
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) {  // pan
+      const render::Camera c = orbit.camera();
+      const render::Vec3f fwd = render::normalize(c.target - c.eye);
+      const render::Vec3f right = render::normalize(render::cross(fwd, render::Vec3f{0, 0, 1}));
+      const render::Vec3f up = render::cross(right, fwd);
+      const float per_px = 2.0f * orbit.distance * std::tan(0.5f * c.fovy_deg * kPi / 180.0f) / float(viewport_h);
+      orbit.target = orbit.target - right * (io.MouseDelta.x * per_px) + up * (io.MouseDelta.y * per_px);
+    }
+  }
+  if (ImGui::IsItemHovered() && io.MouseWheel != 0) orbit.distance *= std::pow(0.88f, io.MouseWheel);
+  // A click that did not drag picks the link under the pointer.
+  if (ImGui::IsItemHovered() && ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 16) {
+    poseScene();
+    const int body = render::pickBody(scene, orbit.camera(), viewport_w, viewport_h, io.MousePos.x - pos.x,
+                                      io.MousePos.y - pos.y);
+    if (body < 0) {
+      select({});
+    } else if (shown) {
+      const std::string& full = scene.bodies[std::size_t(body)].name;
+      const int link = shown->graph.findLink(full);
+      if (link >= 0) {
+        const std::string& module = shown->graph.modules[std::size_t(shown->graph.links[std::size_t(link)].module)].path;
+        const std::string local = module.empty() ? full : full.substr(module.size() + 1);
+        select({Selection::Kind::Link, module, local, ""});
+        setStatus("picked " + full);
+      }
+    }
+  }
+  if (!doc.hasScene() || !doc.compiled()) {
+    ImGui::SetCursorScreenPos(ImVec2(pos.x + 12, pos.y + 12));
+    ImGui::TextDisabled("%s", doc.hasScene() ? "the scene does not compile: see Errors" : "no scene: File › Open");
+  }
+  ImGui::End();
+}
+
+void Editor::Impl::errorsPanel(float x, float y, float w, float h) {
+  const std::vector<Diagnostic>& errors = !doc.loadErrors().empty() ? doc.loadErrors() : doc.compileErrors();
+  if (errors.empty()) return;
+  ImGui::SetNextWindowPos(ImVec2(x, y));
+  ImGui::SetNextWindowSize(ImVec2(w, h));
+  ImGui::SetNextWindowBgAlpha(0.94f);
+  const std::string title = (!doc.loadErrors().empty() ? "Errors: the file did not open" : "Errors: the scene does not compile") +
+                            std::string("###Errors");
+  ImGui::Begin(title.c_str(), nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  record("Errors", std::to_string(errors.size()));
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.75f, 0.08f, 0.06f, 1));
+    ImGui::TextWrapped("%s", errors[i].str().c_str());
+    ImGui::PopStyleColor();
+    record("Errors/" + std::to_string(i), errors[i].str());
+  }
+  ImGui::End();
+}
+
+void Editor::Impl::plotPanel(float x, float y, float w, float h) {
+  ImGui::SetNextWindowPos(ImVec2(x, y));
+  ImGui::SetNextWindowSize(ImVec2(w, h));
+  ImGui::Begin("Plots", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                     ImGuiWindowFlags_HorizontalScrollbar);
+  if (job.valid()) {
+    ImGui::TextDisabled("running dynamics…");
+  } else if (result && !result->error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.75f, 0.08f, 0.06f, 1));
+    ImGui::TextWrapped("dynamics failed: %s", result->error.c_str());
+    ImGui::PopStyleColor();
+  } else if (plot_texture.id()) {
+    const float avail = ImGui::GetContentRegionAvail().x;
+    const float scale = avail / float(plot_texture.width());
+    ImGui::Image(textureId(plot_texture.id()), ImVec2(avail, float(plot_texture.height()) * scale));
+    record("Plots", std::to_string(plot_panels) + " panels");
+  } else {
+    ImGui::TextDisabled("Analyse › Run dynamics draws the joint torques here, one curve per level");
+  }
+  ImGui::End();
+}
+
+void Editor::Impl::statusBar(float y, float w, float h) {
+  ImGui::SetNextWindowPos(ImVec2(0, y));
+  ImGui::SetNextWindowSize(ImVec2(w, h));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 3));
+  ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                        ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  ImGui::PopStyleVar();
+  if (status_error) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.80f, 0.10f, 0.08f, 1));
+  ImGui::TextUnformatted(status.c_str());
+  if (status_error) ImGui::PopStyleColor();
+  record("Status", status);
+  std::string right;
+  if (const auto c = doc.compiled())
+    right = std::to_string(c->model.nlinks - 1) + " links, " + std::to_string(c->model.nq) + " coordinates, " +
+            std::to_string(c->model.ngear) + " gear loops";
+  if (job.valid()) right = "dynamics running… · " + right;
+  if (options.show_frame_time) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "  ·  %.1f ms", frame_seconds * 1e3);
+    right += buf;
+  }
+  ImGui::SameLine(std::max(ImGui::GetCursorPosX() + 20, w - ImGui::CalcTextSize(right.c_str()).x - 12));
+  ImGui::TextDisabled("%s", right.c_str());
+  record("Status/model", right);
+  ImGui::End();
+}
+
+// ----------------------------------------------------------------------------------------
+// [SECTION] Analysis
+// ----------------------------------------------------------------------------------------
+
+void Editor::Impl::startDynamics() {
+  const Scene* s = doc.scene();
+  if (!s || job.valid()) return;
+  Scene copy = *s;
+  job = std::async(std::launch::async, [copy = std::move(copy)] { return runDynamicsJob(copy, 101); });
+  setStatus("running dynamics along the scene's motion at every level…");
+}
+
+void Editor::Impl::pollAnalysis() {
+  if (job.valid() && job.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    result = job.get();
+    if (!result->error.empty()) {
+      setStatus("dynamics failed: " + result->error, true);
+    } else {
+      plot_stale = true;
+      setStatus("dynamics: " + std::to_string(result->runs.size()) + " level settings × " +
+                std::to_string(result->runs.front().t.size()) + " samples in " + formatNumber(result->seconds * 1e3) +
+                " ms");
+      show_plots = true;
+    }
+  }
+  if (plot_stale && result && result->error.empty()) {
+    plot_stale = false;
+    const render::Plot plot = torquePlot(*result);
+    plot_panels = int(plot.panels.size());
+    render::PlotOptions po;
+    po.width = 900;
+    po.height = std::max(300, 170 * plot_panels + 60);
+    po.font_size = 14;
+    try {
+      plot_texture.upload(renderer.renderPlot(plot, po));
+    } catch (const std::exception& e) {
+      setStatus(std::string("cannot draw the plot: ") + e.what(), true);
+    }
+    ImGui::SetCurrentContext(context);
+  }
+}
+
+// ----------------------------------------------------------------------------------------
+// [SECTION] Editor
+// ----------------------------------------------------------------------------------------
+
+Editor::Editor(Document& document, render::Renderer& renderer, const EditorOptions& options)
+    : impl_(std::make_unique<Impl>(document, renderer, options)) {
+  Impl& m = *impl_;
+  m.context = ImGui::CreateContext();
+  ImGui::SetCurrentContext(m.context);
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is fixed; nothing written next to the scene
+  io.LogFilename = nullptr;
+  ImGui::StyleColorsLight();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.WindowRounding = 0;
+  style.FrameRounding = 2;
+  std::error_code ec;
+  if (std::filesystem::exists(kFont, ec)) {
+    ImFontConfig config;
+    config.OversampleH = 2;
+    io.Fonts->AddFontFromFileTTF(kFont, 15.0f, &config, glyphRanges());
+  } else {
+    io.Fonts->AddFontDefault();
+  }
+  if (options.glfw_window) {
+    m.glfw = true;
+    if (!ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(options.glfw_window), true)) {
+      ImGui::DestroyContext(m.context);
+      throw std::runtime_error("cannot start the ImGui GLFW backend");
+    }
+  } else {
+    // Headless: keys arrive as GLFW codes (key::), mapped as the GLFW backend maps them.
+    io.KeyMap[ImGuiKey_Tab] = key::Tab;
+    io.KeyMap[ImGuiKey_LeftArrow] = key::Left;
+    io.KeyMap[ImGuiKey_RightArrow] = key::Right;
+    io.KeyMap[ImGuiKey_UpArrow] = key::Up;
+    io.KeyMap[ImGuiKey_DownArrow] = key::Down;
+    io.KeyMap[ImGuiKey_PageUp] = key::PageUp;
+    io.KeyMap[ImGuiKey_PageDown] = key::PageDown;
+    io.KeyMap[ImGuiKey_Home] = key::Home;
+    io.KeyMap[ImGuiKey_End] = key::End;
+    io.KeyMap[ImGuiKey_Insert] = key::Insert;
+    io.KeyMap[ImGuiKey_Delete] = key::Delete;
+    io.KeyMap[ImGuiKey_Backspace] = key::Backspace;
+    io.KeyMap[ImGuiKey_Space] = key::Space;
+    io.KeyMap[ImGuiKey_Enter] = key::Enter;
+    io.KeyMap[ImGuiKey_Escape] = key::Escape;
+    io.KeyMap[ImGuiKey_KeyPadEnter] = key::KeypadEnter;
+    io.KeyMap[ImGuiKey_A] = 'A';
+    io.KeyMap[ImGuiKey_C] = 'C';
+    io.KeyMap[ImGuiKey_V] = 'V';
+    io.KeyMap[ImGuiKey_X] = 'X';
+    io.KeyMap[ImGuiKey_Y] = 'Y';
+    io.KeyMap[ImGuiKey_Z] = 'Z';
+    io.ConfigInputTextCursorBlink = false;  // scripted frames stay repeatable
+  }
+  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+    if (m.glfw) ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext(m.context);
+    throw std::runtime_error("cannot start the ImGui OpenGL3 backend");
+  }
+  if (!document.hasScene() && !document.loadErrors().empty())
+    m.setStatus("cannot open " + document.path() + ": " + std::to_string(document.loadErrors().size()) +
+                    " error(s), listed in Errors",
+                true);
+  else if (document.hasScene()) {
+    m.setStatus("opened " + document.path());
+    if (document.hasRecoverableAutosave()) m.recover_opening = true;
+  }
+}
+
+Editor::~Editor() {
+  Impl& m = *impl_;
+  if (m.job.valid()) m.job.wait();
+  ImGui::SetCurrentContext(m.context);
+  ImGui_ImplOpenGL3_Shutdown();
+  if (m.glfw) ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext(m.context);
+}
+
+void Editor::frame(int width, int height, double dt, const FrameInput* input) {
+  Impl& m = *impl_;
+  const auto start = std::chrono::steady_clock::now();
+  ImGui::SetCurrentContext(m.context);
+  m.pollAnalysis();
+  m.syncWithDocument();
+  if (m.options.autosave_seconds > 0 && m.doc.dirty()) {
+    m.since_autosave += dt;
+    if (m.since_autosave >= m.options.autosave_seconds) {
+      m.since_autosave = 0;
+      const std::string error = m.doc.autosave();
+      if (!error.empty()) m.setStatus("autosave failed: " + error, true);
+    }
+  }
+  if (m.glfw)
+    ImGui_ImplGlfw_NewFrame();
+  else
+    m.applyInput(width, height, dt, input ? *input : FrameInput{});
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+  m.building.clear();
+
+  // Layout: menu bar, tree on the left, inspector on the right, viewport (and plots) between,
+  // status bar at the bottom.
+  const float W = ImGui::GetIO().DisplaySize.x, H = ImGui::GetIO().DisplaySize.y;
+  m.menuBar();
+  const float top = ImGui::GetFrameHeight();
+  const float status_h = ImGui::GetFrameHeight() + 4;
+  const float body_h = std::max(50.0f, H - top - status_h);
+  const float tree_w = std::clamp(W * 0.24f, 250.0f, 360.0f), inspector_w = std::clamp(W * 0.25f, 220.0f, 380.0f);
+  const float centre_x = tree_w, centre_w = std::max(50.0f, W - tree_w - inspector_w);
+  const bool plots = m.show_plots && (m.job.valid() || m.result);
+  const float viewport_h = plots ? std::floor(body_h * 0.55f) : body_h;
+  m.treePanel(0, top, tree_w, body_h);
+  m.inspectorPanel(W - inspector_w, top, inspector_w, body_h);
+  m.viewportPanel(centre_x, top, centre_w, viewport_h);
+  if (plots) m.plotPanel(centre_x, top + viewport_h, centre_w, body_h - viewport_h);
+  m.errorsPanel(centre_x + 16, top + 16, centre_w - 32, std::min(viewport_h - 32, 260.0f));
+  m.statusBar(H - status_h, W, status_h);
+  m.dialogs();
+  m.shortcuts();
+  ImGui::Render();
+  m.widgets.swap(m.building);
+  m.renderViewport();
+  ImGui::SetCurrentContext(m.context);
+  m.frame_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void Editor::draw() {
+  ImGui::SetCurrentContext(impl_->context);
+  render::clearFramebuffer(render::Color{0.94f, 0.94f, 0.95f, 1});
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+const std::map<std::string, WidgetInfo>& Editor::widgets() const { return impl_->widgets; }
+
+const WidgetInfo* Editor::widget(const std::string& name) const {
+  const auto it = impl_->widgets.find(name);
+  return it == impl_->widgets.end() ? nullptr : &it->second;
+}
+
+void Editor::reveal(const std::string& name) { impl_->reveal_name = name; }
+
+bool Editor::busy() const { return impl_->job.valid() || impl_->plot_stale; }
+
+std::string Editor::status() const { return impl_->status; }
+
+std::string Editor::selectedLink() const { return impl_->selectedLinkName(); }
+
+int Editor::plotPanels() const { return impl_->plot_panels; }
+
+void Editor::requestQuit() { impl_->quit_requested = true; }
+
+bool Editor::quitConfirmed() const { return impl_->quit_confirmed; }
+
+}  // namespace rs::app::editor
