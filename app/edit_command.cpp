@@ -58,6 +58,19 @@ void printLoadErrors(const editor::Document& doc, std::ostream& err) {
   for (const Diagnostic& d : doc.loadErrors()) err << "rstation: error: " << d.str() << "\n";
 }
 
+/// Sets the levels `--set` names, one undoable edit each. Throws UsageError for a module the
+/// scene does not have.
+void applyLevelSets(editor::Document& doc, const std::vector<std::string>& sets) {
+  if (sets.empty() || !doc.hasScene()) return;
+  for (const auto& [path, level] : parseLevelSets(sets)) {
+    if (!editor::findModule(*doc.scene(), path)) throw UsageError("--set: the scene has no module '" + path + "'");
+    const Level l = level;
+    const std::string where = path;
+    doc.edit("set " + (where.empty() ? std::string("the scene") : where) + " to the " + toString(l) + " level",
+             [where, l](Scene& sc) { editor::findModule(sc, where)->level = l; });
+  }
+}
+
 int runHeadless(const EditOptions& o, int w, int h, std::ostream& out, std::ostream& err) {
   std::vector<editor::ScriptCommand> script;
   if (!o.script.empty()) script = editor::loadScript(o.script);
@@ -65,6 +78,7 @@ int runHeadless(const EditOptions& o, int w, int h, std::ostream& out, std::ostr
   render::Renderer renderer;
   editor::Document doc;
   if (!o.scene.empty() && !doc.open(o.scene)) printLoadErrors(doc, err);
+  applyLevelSets(doc, o.sets);
   editor::EditorOptions eo;
   eo.show_frame_time = false;  // frames are compared with goldens: no changing text
   eo.autosave_seconds = 0;
@@ -133,6 +147,7 @@ int runWindow(const EditOptions& o, int w, int h, std::ostream& out, std::ostrea
   render::Renderer renderer;
   editor::Document doc;
   if (!o.scene.empty() && !doc.open(o.scene)) printLoadErrors(doc, err);
+  applyLevelSets(doc, o.sets);
   editor::EditorOptions eo;
   eo.glfw_window = window.nativeHandle();
   eo.viewport_samples = o.samples;

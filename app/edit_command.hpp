@@ -5,6 +5,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 namespace rs::app {
 
@@ -19,6 +20,7 @@ struct EditOptions {
   bool report_fps = false;    ///< print frame-time statistics of the frames run
   bool orbit = false;         ///< benchmark frames orbit the camera (the viewport is drawn every frame)
   int samples = 4;            ///< MSAA samples of the viewport (0: none, faster on llvmpipe)
+  std::vector<std::string> sets;  ///< "MODULE=LEVEL": levels set after opening (undoable edits)
 };
 
 /// Runs the editor. Returns 0, 1 when a script step failed, 2 for bad usage or no display.

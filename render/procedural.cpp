@@ -144,8 +144,12 @@ Mesh gearMesh(int teeth, float module, float face_width, bool internal) {
   };
   // Radii sampled along a flank, from the root to the tip; the tip is cut where the two
   // flanks would meet (a pointed tooth on very small gears).
+  // Samples per flank, root and tip arc: fewer on gears with many (small) teeth, where more
+  // would not show at any sensible zoom and only cost triangles (a 180-tooth ring of the HR120
+  // is drawn with a third of the triangles of 8 flank samples).
+  const int flank_samples = teeth <= 24 ? 8 : teeth <= 60 ? 4 : 2;
+  const int root_samples = teeth <= 24 ? 4 : 2, tip_samples = teeth <= 24 ? 3 : 2;
   std::vector<float> radii;
-  const int flank_samples = 8;
   if (!internal && rf < rb) radii.push_back(rf);
   const float r0 = internal ? rf : std::max(rf, rb);
   for (int i = 0; i <= flank_samples; ++i) {
@@ -162,7 +166,6 @@ Mesh gearMesh(int teeth, float module, float face_width, bool internal) {
   };
   std::vector<Polar> outline;
   const float pitch_angle = 2 * kPi / z;
-  const int root_samples = 4, tip_samples = 3;
   for (int k = 0; k < teeth; ++k) {
     const float c = pitch_angle * static_cast<float>(k);
     // Root arc from the previous tooth's left flank foot to this tooth's right flank foot.

@@ -259,6 +259,7 @@ struct Editor::Impl {
   int viewport_w = 0, viewport_h = 0;
   float view_key[8] = {};   ///< camera eye, target and viewport size the texture was drawn for
   int drawn_samples = -1;   ///< samples the texture was drawn with
+  int drawn_divisor = 1;    ///< the texture holds the viewport at 1/divisor of its width and height
   int viewport_draws = 0;   ///< times the viewport was drawn (benchmarks)
 
   std::future<DynamicsResult> job;
@@ -541,22 +542,25 @@ void Editor::Impl::renderViewport() {
   poseScene();
   const bool changed = view_dirty;
   // Drawn on demand: only when the scene, the camera or the size changed. While the camera
-  // moves, frames are drawn without multisampling (4× cheaper on llvmpipe); the first still
-  // frame after is drawn again with it.
+  // moves, frames are drawn without multisampling and at half the width and height (llvmpipe
+  // is bound by the pixels it fills), and shown stretched; the first still frame after is
+  // drawn again in full.
   const render::Camera cam = orbit.camera();
   const float key[8] = {cam.eye.x, cam.eye.y, cam.eye.z, cam.target.x, cam.target.y, cam.target.z,
                         float(viewport_w), float(viewport_h)};
   const bool moved = !std::equal(std::begin(key), std::end(key), std::begin(view_key));
   std::copy(std::begin(key), std::end(key), std::begin(view_key));
   const int samples = moved ? 0 : options.viewport_samples;
-  if (!changed && !moved && viewport.texture() && drawn_samples == samples) return;
+  const int divisor = moved ? 2 : 1;
+  if (!changed && !moved && viewport.texture() && drawn_samples == samples && drawn_divisor == divisor) return;
   drawn_samples = samples;
+  drawn_divisor = divisor;
   view_dirty = false;
-  viewport.resize(viewport_w, viewport_h, samples);
-  viewport.bind();
   render::RenderOptions ro;
-  ro.width = viewport_w;
-  ro.height = viewport_h;
+  ro.width = std::max(1, viewport_w / divisor);
+  ro.height = std::max(1, viewport_h / divisor);
+  viewport.resize(ro.width, ro.height, samples);
+  viewport.bind();
   renderer.draw(scene, cam, ro);
   viewport.resolve();
   ++viewport_draws;
@@ -1147,7 +1151,7 @@ void Editor::Impl::viewportPanel(float x, float y, float w, float h) {
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   viewport_w = std::max(1, int(avail.x));
   viewport_h = std::max(1, int(avail.y));
-  if (viewport.texture() && viewport.width() == viewport_w && viewport.height() == viewport_h)
+  if (viewport.texture())  // stretched over the panel (drawn at half size while the camera moves)
     ImGui::GetWindowDrawList()->AddImage(textureId(viewport.texture()), pos,
                                          ImVec2(pos.x + float(viewport_w), pos.y + float(viewport_h)), ImVec2(0, 1),
                                          ImVec2(1, 0));
