@@ -12,9 +12,10 @@
 
 namespace {
 
-/// Bars of 1, 0.8 and 0.8 m on parallel z axes, full-turn joints.
-std::string armScene() {
-  const std::string path = (std::filesystem::temp_directory_path() / "rs_fold_arm.yaml").string();
+/// Bars of 1, 0.8 and 0.8 m on parallel z axes, full-turn joints, written to a file of its own
+/// per test (CTest may run the tests of this file at the same time).
+std::string armScene(const std::string& name) {
+  const std::string path = (std::filesystem::temp_directory_path() / (name + ".yaml")).string();
   std::ofstream(path) << R"(
 module: fold
 ground: ground
@@ -34,7 +35,7 @@ joints:
 
 TEST(InterferenceCommand, FindsTheFoldedArmCollidingAndNamesTheJoinedPairsItSkips) {
   rs::app::InterferenceOptions o;
-  o.scene = armScene();
+  o.scene = armScene("rs_fold_arm_interference");
   o.q = "0 170 170";
   o.deg = true;
   o.json = true;
@@ -56,7 +57,7 @@ TEST(InterferenceCommand, FindsTheFoldedArmCollidingAndNamesTheJoinedPairsItSkip
 
 TEST(InterferenceCommand, TheWorkspaceWithoutSelfCollisionDropsTheFoldedSamples) {
   rs::app::WorkspaceCommandOptions o;
-  o.scene = armScene();
+  o.scene = armScene("rs_fold_arm_workspace");
   o.samples = 20000;
   o.json = true;
   o.exclude_self_collision = true;
