@@ -25,8 +25,11 @@ find_package(glfw3 3.3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(rstation_editor STATIC
+  editor/analysis_panel.cpp
   editor/document.cpp
   editor/editor.cpp
+  editor/ik_drag.cpp
+  editor/structure_actions.cpp
   editor/script.cpp
   edit_command.cpp
 )

@@ -20,8 +20,9 @@ namespace {
 
 using nlohmann::json;
 
-/// The samples as CSV: t, then q_, qd_, qdd_, tau_ per main joint, then tau_motor_ per motor.
-std::string csvText(const DynamicsRun& run, const Model& model) {
+}  // namespace
+
+std::string dynamicsCsv(const DynamicsRun& run, const Model& model) {
   std::ostringstream s;
   s.precision(12);
   s << "t";
@@ -47,8 +48,6 @@ std::string csvText(const DynamicsRun& run, const Model& model) {
   return s.str();
 }
 
-}  // namespace
-
 int runDynamics(const DynamicsOptions& o, std::ostream& out, std::ostream& err) {
   return runReportingErrors(err, [&] {
     const int sources = !o.motion.empty() + !o.traj.empty() + !o.profile.empty();
@@ -69,7 +68,7 @@ int runDynamics(const DynamicsOptions& o, std::ostream& out, std::ostream& err) 
                           : o.traj.empty()  ? loadMotionProfile(o.profile)
                                             : loadMotionCsv(o.traj);
     const DynamicsRun run = inverseDynamicsAlong(model, motion, o.samples);
-    if (!o.csv.empty()) writeFileAtomically(o.csv, csvText(run, model));
+    if (!o.csv.empty()) writeFileAtomically(o.csv, dynamicsCsv(run, model));
 
     // Peak and RMS per main joint and per actuator.
     auto stats = [&](const std::vector<VecX>& series, size_t j, double& peak, double& rms) {

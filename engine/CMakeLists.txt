@@ -4,6 +4,7 @@ add_library(rstation_engine STATIC
   model/graph.cpp
   model/library_modules.cpp
   model/scene_io.cpp
+  model/scene_edit.cpp
   model/yaml_util.cpp
   format/formatter.cpp
   format/gears.cpp

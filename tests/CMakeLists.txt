@@ -36,6 +36,12 @@ if(TARGET editor_test)
   target_link_libraries(editor_test PRIVATE rstation_editor)
   add_dependencies(editor_test rstation)
 endif()
+if(TARGET editor_structure_test)
+  target_link_libraries(editor_structure_test PRIVATE rstation_editor)
+endif()
+if(TARGET editor_analysis_test)
+  target_link_libraries(editor_analysis_test PRIVATE rstation_editor)
+endif()
 
 # The window test: a real GLFW window, run through xvfb-run where it is installed (the
 # setup script installs it); without it the test skips itself with the reason.

@@ -4,7 +4,7 @@
 //   [SECTION] Helpers          names, formatting, validation of typed values
 //   [SECTION] Impl             state: document view, selection, camera, pose, analysis job
 //   [SECTION] Frame            platform input, layout, shortcuts, viewport rendering
-//   [SECTION] Menus            File, Edit, View, Analyse; dialogs and the unsaved-changes prompt
+//   [SECTION] Menus            File, Edit, View, Analyse, Export; dialogs and the unsaved-changes prompt
 //   [SECTION] Tree             modules, links, ports, joints, transmission elements, level combos
 //   [SECTION] Inspector        properties (validated as typed) and the joint sliders
 //   [SECTION] Viewport         the rendered scene, orbit / pan / zoom, picking
@@ -12,6 +12,9 @@
 //   [SECTION] Editor           the public class
 #include "app/editor/editor.hpp"
 
+#include "app/editor/analysis_panel.hpp"
+#include "app/editor/ik_drag.hpp"
+#include "app/editor/structure_actions.hpp"
 #include "app/render_scene.hpp"
 #include "app/scene_loading.hpp"
 #include "engine/model/motion_io.hpp"
@@ -22,6 +25,7 @@
 #include "render/mesh_loader.hpp"
 #include "render/pick.hpp"
 #include "render/plot.hpp"
+#include "render/procedural.hpp"
 #include "render/renderer.hpp"
 #include "render/texture_target.hpp"
 
@@ -128,6 +132,7 @@ struct DynamicsResult {
   std::vector<Level> levels;         ///< the uniform level of each run (as set: the top's)
   std::vector<bool> as_set;          ///< true for the scene's own levels
   std::vector<DynamicsRun> runs;     ///< one per label
+  std::vector<std::shared_ptr<const Model>> models;  ///< the model of each run (for the CSV export)
   std::string motion;                ///< the motion's name
   std::string error;                 ///< why it failed ("" when it did not)
   double seconds = 0;                ///< wall time of the whole job
@@ -150,13 +155,15 @@ DynamicsResult runDynamicsJob(const Scene& scene, int samples) {
     r.labels.push_back("as set" + (levels.empty() ? std::string() : " (" + levels + ")"));
     r.levels.push_back(own.modules.front().level);
     r.as_set.push_back(true);
-    r.runs.push_back(inverseDynamicsAlong(compile(own), motion, samples));
+    r.models.push_back(std::make_shared<const Model>(compile(own)));
+    r.runs.push_back(inverseDynamicsAlong(*r.models.back(), motion, samples));
     for (Level level : {Level::High, Level::Intermediate, Level::Low}) {
       const FlatGraph g = flatten(scene, uniformLevel(own, level));
       r.labels.push_back(std::string("all ") + toString(level));
       r.levels.push_back(level);
       r.as_set.push_back(false);
-      r.runs.push_back(inverseDynamicsAlong(compile(g), motion, samples));
+      r.models.push_back(std::make_shared<const Model>(compile(g)));
+      r.runs.push_back(inverseDynamicsAlong(*r.models.back(), motion, samples));
     }
   } catch (const SceneError& e) {
     r.error = e.diagnostics().empty() ? e.what() : e.diagnostics().front().str();
@@ -251,6 +258,9 @@ struct Editor::Impl {
 
   Selection selection;
   std::map<std::string, FieldState> fields;
+  /// Context menus, structural dialogs, ctrl+click multi-selection, closed file modules.
+  StructureActions structure{doc, [this](const std::string& n, std::string t) { record(n, std::move(t)); },
+                             [this](std::string t, bool error) { setStatus(std::move(t), error); }};
 
   Orbit orbit;
   bool fit_pending = true;
@@ -268,13 +278,18 @@ struct Editor::Impl {
   bool plot_stale = false;
   int plot_panels = 0;
 
+  // Analyse and Export tools (analysis_panel.hpp) and the IK target (ik_drag.hpp): view state.
+  std::unique_ptr<AnalysisPanel> analysis;
+  IkDrag ik;
+  std::shared_ptr<const render::Mesh> ik_handle;  ///< the target's sphere
+
   std::string status = "ready";
   bool status_error = false;
   double frame_seconds = 0;
   double since_autosave = 0;
 
   // Dialogs and prompts.
-  enum class Dialog { None, Open, SaveAs, ExportPng };
+  enum class Dialog { None, Open, SaveAs, ExportPng, ExportPlots, ExportCsv, ExportReport };
   Dialog dialog = Dialog::None;
   bool dialog_opening = false;
   std::string dialog_path;
@@ -341,6 +356,8 @@ struct Editor::Impl {
         for (int i = 0; i < shown->model.nq; ++i) previous[shown->model.q_name[i]] = q[i];
       builder.reset();
       data.reset();
+      const std::string ik_frame = ik.active() && shown ? shown->model.frame_name[std::size_t(ik.frame())] : "";
+      ik.stop();
       shown = compiled;
       if (shown) {
         std::vector<Diagnostic> warnings;
@@ -363,6 +380,8 @@ struct Editor::Impl {
             kept = true;
           }
         if (kept && shown->model.nc > 0 && !solveLoops(shown->model, *data, q).converged) q = shown->model.q_init;
+        if (const int f = ik_frame.empty() ? -1 : shown->model.findFrame(ik_frame); f >= 0)
+          ik.start(shown->model, *data, q, f);  // the target stays on its frame across edits
       }
     }
     scene_stale = true;
@@ -388,11 +407,82 @@ struct Editor::Impl {
     const std::string link = selectedLinkName();
     if (!link.empty())
       for (render::Body& b : scene.bodies) b.highlight = b.name == link;
+    if (analysis) {  // links colliding at this pose (Analyse › Interference) in red
+      const std::set<std::string> red = analysis->highlighted(q);
+      for (render::Body& b : scene.bodies)
+        if (red.count(b.name)) b.highlight = true;
+    }
+    addIkHandle();
     if (fit_pending && !scene.bodies.empty()) {
       const float aspect = viewport_h > 0 ? float(viewport_w) / float(viewport_h) : 1.5f;
       orbit = Orbit::from(render::fitCamera(fit_preset, render::scenePoints(scene), aspect));
       fit_pending = false;
     }
+  }
+
+  /// The IK target as a small sphere and a triad (not part of the robot: never picked as a link).
+  void addIkHandle() {
+    if (!ik.active() || !builder) return;
+    const float r = float(std::max(0.01, 1.2 * builder->linkRadius()));
+    if (!ik_handle) ik_handle = std::make_shared<const render::Mesh>(render::sphereMesh(1.0f, 16, 8));
+    render::Body b;
+    b.name = "IK target";
+    b.mesh = ik_handle;
+    b.transform = toMat4f(ik.target()) * render::Mat4f::scaling(render::Vec3f{r, r, r});
+    b.color = ik.last().converged ? render::Color{0.95f, 0.62f, 0.05f, 1} : render::Color{0.85f, 0.2f, 0.75f, 1};
+    b.unlit = true;
+    scene.bodies.push_back(std::move(b));
+    scene.triads.push_back(render::Triad{toMat4f(ik.target()), 4 * r});
+  }
+
+  /// Shows the IK target at the selected link's tool frame, or the model's default tool frame.
+  void startIk() {
+    if (!shown || !data) return;
+    const Model& model = shown->model;
+    const std::string link = selectedLinkName();
+    int frame = link.empty() ? -1
+                             : selectedToolFrame(model, link, selection.kind == Selection::Kind::Port ? selection.port : "");
+    if (frame < 0) frame = defaultToolFrame(model);
+    if (frame < 0) return setStatus("IK target: the model has no moving link", true);
+    ik.start(model, *data, q, frame);
+    scene_stale = true;
+    setStatus("IK target on " + model.frame_name[std::size_t(frame)] +
+              ": Shift+drag in the viewport moves it in the camera's plane" +
+              (ik.last().position_only ? " (position only: fewer than 6 joints)" : ""));
+  }
+
+  /// Moves the joints towards the IK target: one bounded solve per frame while it is pending.
+  void stepIk() {
+    if (!ik.active() || !ik.pending() || !shown || !data) return;
+    const IkDragStatus st = ik.solve(shown->model, *data, q);
+    scene_stale = true;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "IK %s: residual %.2e m%s (%d steps, %.2f ms)",
+                  st.converged ? "converged" : "not converged (target out of reach?)", st.error_position,
+                  st.position_only ? ", position only" : (", " + formatNumber(st.error_rotation) + " rad").c_str(),
+                  st.iterations, st.seconds * 1e3);
+    setStatus(buf, !st.converged);
+  }
+
+  /// Fits the camera about the selected link, keeping the view direction.
+  void frameSelection() {
+    poseScene();
+    const std::string link = selectedLinkName();
+    render::Scene one;
+    for (const render::Body& b : scene.bodies)
+      if (b.name == link) one.bodies.push_back(b);
+    const std::vector<render::Vec3f> pts = render::scenePoints(one);
+    if (link.empty() || pts.empty()) return setStatus("Frame selection: select a link first", true);
+    render::Vec3f lo = pts.front(), hi = pts.front();
+    for (const render::Vec3f& p : pts) {
+      lo = render::Vec3f{std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = render::Vec3f{std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+    const float radius = std::max(1e-3f, 0.5f * render::length(hi - lo));
+    orbit.target = (lo + hi) * 0.5f;
+    orbit.distance = 1.15f * radius / std::sin(0.5f * orbit.camera().fovy_deg * kPi / 180.0f);
+    fit_pending = false;
+    setStatus("framed " + link);
   }
 
   std::string selectedLinkName() const {
@@ -442,7 +532,49 @@ struct Editor::Impl {
   void openDialog(Dialog d) {
     dialog = d;
     dialog_opening = true;
-    dialog_path = d == Dialog::ExportPng ? "view.png" : doc.path();
+    dialog_path = d == Dialog::ExportPng     ? "view.png"
+                  : d == Dialog::ExportPlots  ? "torques.png"
+                  : d == Dialog::ExportCsv    ? "dynamics.csv"
+                  : d == Dialog::ExportReport ? "report"
+                                              : doc.path();
+  }
+
+  /// Export › Plots: the torque plot of the last dynamics run as a PNG (atomically).
+  void exportPlots(const std::string& path) {
+    if (!result || !result->error.empty()) return setStatus("export: run Analyse › Run dynamics first", true);
+    try {
+      const render::Plot plot = torquePlot(*result);
+      render::PlotOptions po;
+      po.width = 1200;
+      po.height = std::max(400, 220 * int(plot.panels.size()) + 80);
+      po.font_size = 16;
+      writePngAtomically(renderer.renderPlot(plot, po), path);
+      setStatus("exported the torque plot to " + path);
+    } catch (const std::exception& e) {
+      setStatus(std::string("export failed: ") + e.what(), true);
+    }
+    ImGui::SetCurrentContext(context);
+  }
+
+  /// Export › CSV: every run of the last dynamics job, `rstation dynamics --csv` columns.
+  void exportCsv(const std::string& path) {
+    if (!result || !result->error.empty()) return setStatus("export: run Analyse › Run dynamics first", true);
+    std::vector<const DynamicsRun*> runs;
+    std::vector<const Model*> models;
+    for (std::size_t k = 0; k < result->runs.size() && k < result->models.size(); ++k) {
+      runs.push_back(&result->runs[k]);
+      models.push_back(result->models[k].get());
+    }
+    std::vector<std::string> suffixes;
+    for (std::size_t k = 0; k < result->labels.size(); ++k)
+      suffixes.push_back(result->as_set[k] ? "as_set" : result->labels[k]);
+    try {
+      const std::vector<std::string> files = writeDynamicsCsvs(path, runs, models, suffixes);
+      setStatus("exported " + std::to_string(files.size()) + " CSV file(s): " + path +
+                (files.size() > 1 ? " (the scene's levels) and one per uniform level beside it" : ""));
+    } catch (const std::exception& e) {
+      setStatus(std::string("export failed (nothing replaced): ") + e.what(), true);
+    }
   }
 
   /// Opens `path` into the document; on failure the errors are listed and nothing is lost.
@@ -617,6 +749,8 @@ void Editor::Impl::menuBar() {
     }
     if (menuItem("Plots", "Menu/View/Plots", nullptr, show_plots)) show_plots = !show_plots;
     ImGui::Separator();
+    if (menuItem("Frame selection", "Menu/View/Frame selection", nullptr, false, !selectedLinkName().empty()))
+      frameSelection();
     const std::pair<const char*, render::CameraPreset> presets[] = {{"Iso", render::CameraPreset::Iso},
                                                                     {"Front", render::CameraPreset::Front},
                                                                     {"Side", render::CameraPreset::Side},
@@ -632,6 +766,19 @@ void Editor::Impl::menuBar() {
   if (beginMenu("Analyse", "Menu/Analyse")) {
     const bool can = doc.compiled() && !job.valid();
     if (menuItem("Run dynamics (torques per level)", "Menu/Analyse/Dynamics", nullptr, false, can)) startDynamics();
+    if (menuItem("IK target (Shift+drag in the viewport)", "Menu/Analyse/IK target", nullptr, ik.active(),
+                 shown != nullptr))
+      ik.active() ? (ik.stop(), scene_stale = true, setStatus("IK target hidden")) : startIk();
+    analysis->menuItems(shown, q);
+    ImGui::EndMenu();
+  }
+  if (beginMenu("Export", "Menu/Export")) {
+    const bool ran = result && result->error.empty();
+    if (menuItem("Torque plot as PNG…", "Menu/Export/Plots", nullptr, false, ran)) openDialog(Dialog::ExportPlots);
+    if (menuItem("Dynamics samples as CSV…", "Menu/Export/CSV", nullptr, false, ran)) openDialog(Dialog::ExportCsv);
+    if (menuItem("Report (HTML and Markdown)…", "Menu/Export/Report", nullptr, false, !doc.path().empty()))
+      openDialog(Dialog::ExportReport);
+    if (menuItem("View as PNG…", "Menu/Export/View", nullptr, false, doc.hasScene())) openDialog(Dialog::ExportPng);
     ImGui::EndMenu();
   }
   // The document's name and state on the right of the bar.
@@ -650,7 +797,12 @@ void Editor::Impl::dialogs() {
   }
   ImGui::SetNextWindowSize(ImVec2(520, 0));
   if (ImGui::BeginPopupModal("Path###dialog", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
-    const char* what = dialog == Dialog::Open ? "Open scene file" : dialog == Dialog::SaveAs ? "Save scene as" : "Export view as PNG";
+    const char* what = dialog == Dialog::Open           ? "Open scene file"
+                       : dialog == Dialog::SaveAs       ? "Save scene as"
+                       : dialog == Dialog::ExportPlots  ? "Export the torque plot as PNG"
+                       : dialog == Dialog::ExportCsv    ? "Export the dynamics samples as CSV"
+                       : dialog == Dialog::ExportReport ? "Write the report into the directory"
+                                                        : "Export view as PNG";
     ImGui::TextUnformatted(what);
     char buf[1024];
     std::snprintf(buf, sizeof buf, "%s", dialog_path.c_str());
@@ -679,6 +831,12 @@ void Editor::Impl::dialogs() {
         else
           setStatus("save failed (nothing written): " + error, true);
         if (error.empty() && pending == Pending::Quit) quit_confirmed = true;
+      } else if (d == Dialog::ExportPlots) {
+        exportPlots(dialog_path);
+      } else if (d == Dialog::ExportCsv) {
+        exportCsv(dialog_path);
+      } else if (d == Dialog::ExportReport) {
+        analysis->startReport(dialog_path);
       } else {
         exportView(dialog_path);
       }
@@ -788,6 +946,7 @@ void Editor::Impl::treeModule(const Scene& s, const Module& m, const std::string
   // A click on the level combo drawn over the row must not select the module as well.
   const bool node_clicked = ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen();
   record(base, label);
+  structure.node(moduleElement(path), base);
 
   // The module's level, from a combo beside its name.
   const Level in_force = levelInForce(s, path);
@@ -831,6 +990,7 @@ void Editor::Impl::treeModule(const Scene& s, const Module& m, const std::string
     if (transmission) ImGui::PopStyleColor();
     if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) select(sel);
     record(base + "/" + link.name, text);
+    structure.node({ElementKind::Link, path, link.name, ""}, base + "/" + link.name);
     if (lopen) {
       for (const Port& port : link.ports) {
         const Selection ps{Selection::Kind::Port, path, link.name, port.name};
@@ -840,6 +1000,7 @@ void Editor::Impl::treeModule(const Scene& s, const Module& m, const std::string
         ImGui::TreeNodeEx(("port:" + port.name).c_str(), pf, "port %s", port.name.c_str());
         if (ImGui::IsItemClicked()) select(ps);
         record(base + "/" + link.name + "/ports/" + port.name, port.name);
+        structure.node({ElementKind::Port, path, link.name, port.name}, base + "/" + link.name + "/ports/" + port.name);
       }
       ImGui::TreePop();
     }
@@ -864,6 +1025,8 @@ void Editor::Impl::treeModule(const Scene& s, const Module& m, const std::string
     ImGui::TreeNodeEx(widget.c_str(), f, "%s", text.c_str());
     if (ImGui::IsItemClicked()) select(sel);
     record(base + "/" + widget, text);
+    structure.node({kind == Selection::Kind::Joint ? ElementKind::Joint : kind == Selection::Kind::Mesh ? ElementKind::Mesh : ElementKind::Spring,
+                    path, name, ""}, base + "/" + widget);
   };
   group("joints", "joints", m.joints.size(), [&] {
     for (const Joint& j : m.joints)
@@ -941,6 +1104,10 @@ void Editor::Impl::inspectorPanel(float x, float y, float w, float h) {
     ImGui::TextDisabled("select an element in the tree or the viewport");
     record("Inspector/title", "");
   } else if (const Module* m = findModule(*s, selection.module)) {
+    // Inside a module included from a file: read-only until opened (tree › right-click).
+    const std::string closed = selection.kind == Selection::Kind::Module ? "" : structure.closedModule(selection.module);
+    if (!closed.empty()) ImGui::TextDisabled("in module %s, from a file: read-only (right-click › Open)", closed.c_str());
+    ImGui::BeginDisabled(!closed.empty());
     switch (selection.kind) {
       case Selection::Kind::Module: inspectModule(*s, *m); break;
       case Selection::Kind::Link:
@@ -971,6 +1138,7 @@ void Editor::Impl::inspectorPanel(float x, float y, float w, float h) {
         break;
       case Selection::Kind::None: break;
     }
+    ImGui::EndDisabled();
   }
   ImGui::Spacing();
   if (ImGui::CollapsingHeader("Pose (joint sliders)", ImGuiTreeNodeFlags_DefaultOpen)) posePanel();
@@ -1161,7 +1329,19 @@ void Editor::Impl::viewportPanel(float x, float y, float w, float h) {
   record("Viewport", selectedLinkName());
   const ImGuiIO& io = ImGui::GetIO();
   if (ImGui::IsItemActive()) {
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {  // orbit
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left) && io.KeyShift && ik.active()) {  // move the IK target
+      const render::Camera c = orbit.camera();
+      const render::Vec3f fwd = render::normalize(c.target - c.eye);
+      const render::Vec3f right = render::normalize(render::cross(fwd, render::Vec3f{0, 0, 1}));
+      const render::Vec3f up = render::cross(right, fwd);
+      const Vec3& p = ik.target().p;
+      const render::Vec3f to{float(p.x()) - c.eye.x, float(p.y()) - c.eye.y, float(p.z()) - c.eye.z};
+      const float depth = std::max(1e-3f, to.x * fwd.x + to.y * fwd.y + to.z * fwd.z);
+      const float per_px = 2.0f * depth * std::tan(0.5f * c.fovy_deg * kPi / 180.0f) / float(viewport_h);
+      const render::Vec3f d = right * (io.MouseDelta.x * per_px) - up * (io.MouseDelta.y * per_px);
+      ik.moveTarget(Vec3(d.x, d.y, d.z));
+      scene_stale = true;
+    } else if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {  // orbit
       orbit.yaw -= io.MouseDelta.x * 0.008f;
       orbit.pitch = std::clamp(orbit.pitch + io.MouseDelta.y * 0.008f, -1.56f, 1.56f);
     }
@@ -1317,6 +1497,10 @@ void Editor::Impl::pollAnalysis() {
 Editor::Editor(Document& document, render::Renderer& renderer, const EditorOptions& options)
     : impl_(std::make_unique<Impl>(document, renderer, options)) {
   Impl& m = *impl_;
+  m.analysis = std::make_unique<AnalysisPanel>(AnalysisHost{
+      document, renderer, [&m](const std::string& name, std::string text) { m.record(name, std::move(text)); },
+      [&m](std::string text, bool error) { m.setStatus(std::move(text), error); },
+      [&m] { ImGui::SetCurrentContext(m.context); }});
   m.context = ImGui::CreateContext();
   ImGui::SetCurrentContext(m.context);
   ImGuiIO& io = ImGui::GetIO();
@@ -1385,6 +1569,7 @@ Editor::~Editor() {
   Impl& m = *impl_;
   if (m.job.valid()) m.job.wait();
   ImGui::SetCurrentContext(m.context);
+  m.analysis.reset();  // waits for its jobs; frees its texture while the GL context is current
   ImGui_ImplOpenGL3_Shutdown();
   if (m.glfw) ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext(m.context);
@@ -1396,6 +1581,7 @@ void Editor::frame(int width, int height, double dt, const FrameInput* input) {
   ImGui::SetCurrentContext(m.context);
   m.pollAnalysis();
   m.syncWithDocument();
+  if (m.analysis->update(dt, m.shown, m.q)) m.scene_stale = true;
   if (m.options.autosave_seconds > 0 && m.doc.dirty()) {
     m.since_autosave += dt;
     if (m.since_autosave >= m.options.autosave_seconds) {
@@ -1422,14 +1608,21 @@ void Editor::frame(int width, int height, double dt, const FrameInput* input) {
   const float tree_w = std::clamp(W * 0.24f, 250.0f, 360.0f), inspector_w = std::clamp(W * 0.25f, 220.0f, 380.0f);
   const float centre_x = tree_w, centre_w = std::max(50.0f, W - tree_w - inspector_w);
   const bool plots = m.show_plots && (m.job.valid() || m.result);
-  const float viewport_h = plots ? std::floor(body_h * 0.55f) : body_h;
+  const bool tools = m.analysis->visible();
+  const float viewport_h = plots || tools ? std::floor(body_h * 0.55f) : body_h;
+  const float plots_w = tools ? std::floor(centre_w * 0.5f) : centre_w;
   m.treePanel(0, top, tree_w, body_h);
   m.inspectorPanel(W - inspector_w, top, inspector_w, body_h);
   m.viewportPanel(centre_x, top, centre_w, viewport_h);
-  if (plots) m.plotPanel(centre_x, top + viewport_h, centre_w, body_h - viewport_h);
+  m.stepIk();
+  if (plots) m.plotPanel(centre_x, top + viewport_h, plots_w, body_h - viewport_h);
+  if (tools && m.analysis->panel(plots ? centre_x + plots_w : centre_x, top + viewport_h, plots ? centre_w - plots_w : centre_w,
+                                 body_h - viewport_h, m.shown, m.q))
+    m.scene_stale = true;
   m.errorsPanel(centre_x + 16, top + 16, centre_w - 32, std::min(viewport_h - 32, 260.0f));
   m.statusBar(H - status_h, W, status_h);
   m.dialogs();
+  m.structure.dialogs();
   m.shortcuts();
   ImGui::Render();
   m.widgets.swap(m.building);
@@ -1453,7 +1646,13 @@ const WidgetInfo* Editor::widget(const std::string& name) const {
 
 void Editor::reveal(const std::string& name) { impl_->reveal_name = name; }
 
-bool Editor::busy() const { return impl_->job.valid() || impl_->plot_stale; }
+bool Editor::busy() const { return impl_->job.valid() || impl_->plot_stale || impl_->analysis->busy(); }
+
+const VecX& Editor::pose() const { return impl_->q; }
+
+const AnalysisPanel& Editor::analysis() const { return *impl_->analysis; }
+
+const IkDrag& Editor::ikTarget() const { return impl_->ik; }
 
 std::string Editor::status() const { return impl_->status; }
 

@@ -1,5 +1,5 @@
 // The interactive workbench (`rstation edit`): one Dear ImGui frame at a time over a Document —
-// a menu bar (File, Edit, View, Analyse), the assembly tree with a level combo per module, the
+// a menu bar (File, Edit, View, Analyse, Export), the assembly tree with a level combo per module, the
 // inspector that validates as the designer types, joint sliders, the viewport (the renderer
 // drawing the scene into a texture shown under the panels; orbit, pan, zoom, presets, picking),
 // the torque plots per level and a status bar. The same code runs in a GLFW window (input from
@@ -22,6 +22,9 @@ class Renderer;
 }
 
 namespace rs::app::editor {
+
+class AnalysisPanel;
+class IkDrag;
 
 /// Key codes used by FrameInput: GLFW's numbering, so scripted and real keys share one map.
 namespace key {
@@ -100,6 +103,12 @@ class Editor {
   std::string selectedLink() const;
   /// Number of panels of the torque plot (0 before dynamics ran).
   int plotPanels() const;
+  /// The pose shown (every coordinate of the compiled model): view state, not part of the document.
+  const VecX& pose() const;
+  /// The Analyse tools: playback, interference, workspace, report (analysis_panel.hpp).
+  const AnalysisPanel& analysis() const;
+  /// The IK target (ik_drag.hpp).
+  const IkDrag& ikTarget() const;
 
   /// Asks to quit: at once when there is nothing unsaved, else after the unsaved-changes prompt.
   void requestQuit();

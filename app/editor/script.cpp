@@ -22,7 +22,7 @@ constexpr int kWaitFrames = 10000;
 /// Number of words each verb takes: {fewest, most}.
 const std::map<std::string, std::pair<std::size_t, std::size_t>>& verbs() {
   static const std::map<std::string, std::pair<std::size_t, std::size_t>> v = {
-      {"click", {1, 5}},  {"double-click", {1, 1}}, {"drag", {3, 4}},   {"scroll", {2, 2}},
+      {"click", {1, 5}},  {"double-click", {1, 1}}, {"drag", {3, 5}},   {"scroll", {2, 2}},
       {"key", {1, 1}},    {"type", {1, 1}},         {"set", {2, 2}},    {"slide", {2, 2}},
       {"combo", {2, 2}},  {"menu", {1, 1}},         {"frames", {1, 1}}, {"wait", {0, 0}},
       {"expect", {2, 3}}, {"screenshot", {1, 1}},   {"quit", {0, 0}}};
@@ -257,14 +257,25 @@ bool ScriptRunner::execute(Editor& editor, const ScriptCommand& c, const ScriptH
     if (!w) return false;
     const auto dx = number(a[1]), dy = number(a[2]);
     if (!dx || !dy) {
-      fail(c, "drag NAME DX DY [right|middle]");
+      fail(c, "drag NAME DX DY [right|middle] [shift]");
       return true;
     }
-    const int button = a.size() > 3 ? (a[3] == "right" ? 1 : a[3] == "middle" ? 2 : 0) : 0;
+    int button = 0;
+    bool shift = false;
+    for (std::size_t i = 3; i < a.size(); ++i) {
+      if (a[i] == "right") button = 1;
+      else if (a[i] == "middle") button = 2;
+      else if (a[i] == "shift") shift = true;
+      else {
+        fail(c, "drag NAME DX DY [right|middle] [shift]: unknown word '" + a[i] + "'");
+        return true;
+      }
+    }
     const float x = 0.5f * (w->x0 + w->x1), y = 0.5f * (w->y0 + w->y1);
     steps_.push_back({[=](FrameInput& held, FrameInput&) {
                         held.mouse_x = x;
                         held.mouse_y = y;
+                        held.shift = shift;
                       },
                       nullptr, 0});
     steps_.push_back({[=](FrameInput& held, FrameInput&) { held.mouse_down[button] = true; }, nullptr, 0});
@@ -275,7 +286,11 @@ bool ScriptRunner::execute(Editor& editor, const ScriptCommand& c, const ScriptH
                           held.mouse_y = y + float(*dy) * float(k) / kMoves;
                         },
                         nullptr, 0});
-    steps_.push_back({[=](FrameInput& held, FrameInput&) { held.mouse_down[button] = false; }, nullptr, 0});
+    steps_.push_back({[=](FrameInput& held, FrameInput&) {
+                        held.mouse_down[button] = false;
+                        held.shift = false;
+                      },
+                      nullptr, 0});
     return true;
   }
   if (c.verb == "scroll") {

@@ -7,6 +7,7 @@
 //   click "Pose/base/S" ctrl             ... with ctrl held (right, middle: other buttons)
 //   double-click NAME                    two clicks
 //   drag "Viewport" 120 -40 [right]      press at the centre, move by (dx, dy) px, release
+//   drag "Viewport" 60 0 shift           ... with shift held (moves the IK target)
 //   scroll "Viewport" 2                  turn the wheel over a widget
 //   key ctrl+z                           press and release a key with modifiers
 //   type "152.5"                         type characters

@@ -118,6 +118,37 @@ class Loader {
     return scene;
   }
 
+  Module loadModule(const std::string& path, const std::string& name) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) {
+      SourceMark m;
+      m.file = path;
+      throw SceneError({{m, "", "cannot open module file '" + path + "': no such file"}});
+    }
+    Module module;
+    const std::optional<YAML::Node> root = parse(path);
+    if (root) {
+      module.name = name.empty() ? peekModuleName(*root) : name;
+      if (module.name.empty()) module.name = fs::path(path).stem().string();
+      stack_.push_back({fs::canonical(path, ec).string(), path});
+      Reader r(path, errors_);
+      readModuleFile(r, *root, module, module.name, nullptr);
+      stack_.pop_back();
+      module.source_path = path;
+    }
+    if (!errors_.empty()) throw SceneError(errors_);
+    // Checked as it would be included: inside a scene of one ground link.
+    Scene wrapper;
+    wrapper.top.name = "wrapper";
+    wrapper.ground = "wrapper_ground";
+    Link ground;
+    ground.name = wrapper.ground;
+    wrapper.top.links.push_back(ground);
+    wrapper.top.modules.push_back(module);
+    flatten(wrapper);
+    return module;
+  }
+
  private:
   // Reads and parses one file; a syntax error is recorded at yaml-cpp's mark.
   std::optional<YAML::Node> parse(const std::string& shown) {
@@ -1256,6 +1287,11 @@ void writeAll(const std::vector<PendingFile>& files) {
 Scene loadScene(const std::string& path, const LoadOptions& options) {
   Loader loader(options);
   return loader.load(path);
+}
+
+Module loadModuleFile(const std::string& path, const std::string& name, const LoadOptions& options) {
+  Loader loader(options);
+  return loader.loadModule(path, name);
 }
 
 void saveScene(const Scene& scene, const std::string& path) {

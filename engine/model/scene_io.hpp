@@ -18,6 +18,11 @@ struct LoadOptions {
 /// element; never returns half a scene.
 Scene loadScene(const std::string& path, const LoadOptions& options = {});
 
+/// Reads a module file (and the files it includes) on its own, to be included in a scene
+/// under `name` ("" : the name it declares, else its file's stem). Throws SceneError listing
+/// every problem, as loadScene; the module is checked to flatten by itself.
+Module loadModuleFile(const std::string& path, const std::string& name = "", const LoadOptions& options = {});
+
 /// Writes the top module to `path` and each module included from a file to that file,
 /// relative to its including file's directory, so that loading the result gives the same
 /// flattened graph. Every file is written to a temporary file in its directory and renamed

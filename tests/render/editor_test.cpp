@@ -153,6 +153,8 @@ TEST(Editor, OpenSelectLinkChangeMassUndoRedo) {
   Session s(scenePath("hr120.yaml"));
   const double before = s.link("base", "lower_arm").inertia.mass;
   ASSERT_EQ(s.run(R"(
+click "Tree/base" right
+click "Tree/base/context/Open"
 click "Tree/base/lower_arm"
 expect "Inspector/title" equals "base/lower_arm"
 )"), "");
@@ -173,6 +175,8 @@ TEST(Editor, ANegativeMassIsRefusedWithTheReasonShown) {
   Session s(scenePath("hr120.yaml"));
   const double before = s.link("base", "lower_arm").inertia.mass;
   ASSERT_EQ(s.run(R"(
+click "Tree/base" right
+click "Tree/base/context/Open"
 click "Tree/base/lower_arm"
 set "Inspector/mass" -5
 expect "Inspector/mass/error" contains "mass must be positive"
@@ -244,7 +248,7 @@ expect "Tree/empty" exists
 TEST(Editor, UnsavedChangesArePromptedBeforeQuitting) {
   RSTATION_REQUIRE_GL();
   Session s(scenePath("hr120.yaml"));
-  ASSERT_EQ(s.run("click \"Tree/base/lower_arm\"\nset \"Inspector/mass\" 151\nquit\nexpect \"Prompt/message\" exists\n"), "");
+  ASSERT_EQ(s.run("click \"Tree/base\" right\nclick \"Tree/base/context/Open\"\nclick \"Tree/base/lower_arm\"\nset \"Inspector/mass\" 151\nquit\nexpect \"Prompt/message\" exists\n"), "");
   EXPECT_FALSE(s.editor->quitConfirmed());
   ASSERT_EQ(s.run("click \"Prompt/Cancel\"\nframes 1\n"), "");
   EXPECT_FALSE(s.editor->quitConfirmed());
@@ -272,7 +276,7 @@ TEST(EditCommand, HeadlessScriptWritesTheFrame) {
   RSTATION_REQUIRE_GL();
   const std::string script = outDir() + "/cli_script.txt";
   {
-    std::ofstream(script) << "click \"Tree/base/lower_arm\"\nset \"Inspector/mass\" 152.5\n"
+    std::ofstream(script) << "click \"Tree/base\" right\nclick \"Tree/base/context/Open\"\nclick \"Tree/base/lower_arm\"\nset \"Inspector/mass\" 152.5\n"
                              "expect \"Status\" contains \"152.5\"\nkey ctrl+z\n";
   }
   const std::string png = outDir() + "/cli_frame.png";

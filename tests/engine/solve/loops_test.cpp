@@ -153,8 +153,11 @@ TEST(Loops, NewtonClosureConvergesQuadratically) {
   }
   ASSERT_LT(residuals.back(), 1e-12);
   // Once the error is small, each step squares it: e_{k+1} ≤ C e_k² with a modest C.
-  for (size_t k = 1; k + 1 < residuals.size(); ++k)
-    if (residuals[k] < 1e-2 && residuals[k + 1] > 1e-14) EXPECT_LT(residuals[k + 1], 50.0 * residuals[k] * residuals[k]);
+  for (size_t k = 1; k + 1 < residuals.size(); ++k) {
+    if (residuals[k] < 1e-2 && residuals[k + 1] > 1e-14) {
+      EXPECT_LT(residuals[k + 1], 50.0 * residuals[k] * residuals[k]);
+    }
+  }
 }
 
 }  // namespace
