@@ -78,6 +78,45 @@ fcl::Transform3d toFcl(const SE3& T) {
 
 std::string pairKey(const Model& m, int a, int b) { return m.link_name[a] + " – " + m.link_name[b]; }
 
+/// Closest points of segments [p0, p1] and [q0, q1] (Ericson, Real-Time Collision Detection
+/// 5.1.9): minimises |p(s) − q(t)| over s, t ∈ [0, 1].
+std::pair<Vec3, Vec3> closestPointsOfSegments(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
+  const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  double s = 0.0, t = 0.0;
+  if (a <= 1e-18 && e <= 1e-18) return {p0, q0};
+  if (a <= 1e-18) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= 1e-18) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > 1e-18 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) t = 0.0, s = std::clamp(-c / a, 0.0, 1.0);
+      else if (t > 1.0) t = 1.0, s = std::clamp((b - c) / a, 0.0, 1.0);
+    }
+  }
+  return {p0 + s * d1, q0 + t * d2};
+}
+
+/// A sphere or capsule as its core segment (ground frame) and radius; false for other shapes.
+bool sweptSphere(const CollisionShape& shape, const SE3& pose, Vec3& a, Vec3& b, double& radius) {
+  if (shape.kind == CollisionShape::Kind::Sphere) {
+    a = b = pose.p;
+    radius = shape.size.x();
+    return true;
+  }
+  if (shape.kind != CollisionShape::Kind::Capsule) return false;
+  const Vec3 half = pose.R.col(2) * (0.5 * shape.size.y());
+  a = pose.p - half;
+  b = pose.p + half;
+  radius = shape.size.x();
+  return true;
+}
+
 }  // namespace
 
 struct InterferenceChecker::Impl {
@@ -86,6 +125,7 @@ struct InterferenceChecker::Impl {
   std::vector<std::unique_ptr<MarginObject>> objects;  ///< one per shape
   std::vector<int> object_link;                        ///< link of each object
   std::vector<SE3> object_offset;                      ///< T_link_shape of each object
+  std::vector<CollisionShape> object_shape;            ///< the shape of each object
   std::vector<std::vector<int>> link_objects;          ///< objects of each link
   std::vector<ExcludedPair> excluded;
   std::vector<std::array<int, 2>> checked;
@@ -93,6 +133,12 @@ struct InterferenceChecker::Impl {
   std::vector<std::vector<int>> outboard;              ///< links in the subtree of each link (itself included)
 
   explicit Impl(const Model& m) : model(m) {}
+
+  /// The ground pose of object o as last placed.
+  SE3 pose(int o) const {
+    const fcl::Transform3d& X = objects[o]->getTransform();
+    return SE3(X.linear(), X.translation());
+  }
 
   /// Places every object at the link poses in `data`.
   void place(const Data& data) const {
@@ -115,11 +161,23 @@ struct InterferenceChecker::Impl {
         fcl::collide(objects[oa].get(), objects[ob].get(), creq, cres);
         if (cres.isCollision()) {
           const fcl::Contactd& c = cres.getContact(0);
-          if (!best.colliding || c.penetration_depth > best.depth) {
+          double depth = c.penetration_depth;
+          Vec3 point = c.pos;
+          // Spheres and capsules: FCL's EPA misjudges the depth of capsules whose axes cross
+          // (0.16–0.65 m for two 5 cm capsules); for swept spheres it is exactly
+          // r_a + r_b − |closest points of the core segments|, the contact between them.
+          Vec3 a0, a1, b0, b1;
+          double ra = 0.0, rb = 0.0;
+          if (sweptSphere(object_shape[oa], pose(oa), a0, a1, ra) && sweptSphere(object_shape[ob], pose(ob), b0, b1, rb)) {
+            const auto [pa, pb] = closestPointsOfSegments(a0, a1, b0, b1);
+            depth = ra + rb - (pa - pb).norm();
+            point = 0.5 * (pa + pb);
+          }
+          if (!best.colliding || depth > best.depth) {
             best.colliding = true;
             best.distance = 0.0;
-            best.depth = c.penetration_depth;
-            best.point_a = best.point_b = c.pos;
+            best.depth = depth;
+            best.point_a = best.point_b = point;
           }
           continue;
         }
@@ -215,6 +273,7 @@ InterferenceChecker::InterferenceChecker(const Model& model, const FlatGraph& gr
       m.objects.push_back(std::make_unique<MarginObject>(g));
       m.object_link.push_back(k);
       m.object_offset.push_back(s.pose);
+      m.object_shape.push_back(s);
     }
   }
 

@@ -100,6 +100,34 @@ TEST(Interference, TwoUnitCubesHaveTheClearanceAndPenetrationOfTheirFaces) {
   EXPECT_LE(r[0].point_a.x(), 0.5 + 1e-9);
 }
 
+// Two rods of radius 5 cm (capsules) whose axes cross: the least push apart is along their
+// common perpendicular, 2r = 0.1 m, at any crossing angle; rods side by side 3 cm apart
+// overlap by 2r − 0.03 = 0.07 m.
+TEST(Interference, CrossingRodsPenetrateByTheSumOfTheirRadiiMinusTheirAxisDistance) {
+  const Compiled c = compileText("rs_rods", kCubes);
+  const Model& m = c.model;
+  // A's rod: from A's origin 1 m along y. B's rod: 1 m long, centred at (0, 0.5, z) of B's
+  // frame, at `angle` to A's in a plane parallel to xy; B slid back to the origin (q = −3).
+  auto depthAt = [&](double angle, double z) {
+    std::vector<std::vector<CollisionShape>> shapes(m.nlinks);
+    shapes[linkOf(m, "A")].push_back(capsuleTo(Vec3(0, 1.0, 0), 0.05));
+    CollisionShape rod = capsuleTo(Vec3(std::sin(angle), std::cos(angle), 0), 0.05);
+    rod.pose.p = Vec3(0, 0.5, z);
+    shapes[linkOf(m, "B")].push_back(rod);
+    const InterferenceChecker checker(m, c.graph, shapes, {});
+    Data data(m);
+    VecX q(1);
+    q << -3.0;
+    forwardKinematics(m, data, q);
+    const std::vector<PairClearance> r = checker.atPose(data);
+    EXPECT_EQ(r.size(), 1u);
+    EXPECT_TRUE(!r.empty() && r[0].colliding);
+    return r.empty() ? 0.0 : r[0].depth;
+  };
+  for (double angle : {0.17, 0.5, 1.0, 1.5707963267948966}) EXPECT_NEAR(depthAt(angle, 0.0), 0.1, 1e-9) << angle;
+  EXPECT_NEAR(depthAt(0.0, 0.03), 0.07, 1e-9);
+}
+
 // A planar arm of three bars (1, 0.8, 0.8 m) on parallel z axes, capsules of radius 5 cm.
 const char* kArm = R"(
 module: arm3
