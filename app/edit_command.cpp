@@ -142,7 +142,8 @@ int runWindow(const EditOptions& o, int w, int h, std::ostream& out, std::ostrea
     err << "rstation: error: no display to open a window on (use --headless, or run under xvfb-run)\n";
     return kBadInput;
   }
-  if (!o.script.empty()) throw UsageError("--script runs headless only: add --headless");
+  std::vector<editor::ScriptCommand> script;
+  if (!o.script.empty()) script = editor::loadScript(o.script);
   render::WindowContext window(w, h, "RStation" + (o.scene.empty() ? std::string() : " — " + o.scene), 4, true);
   render::Renderer renderer;
   editor::Document doc;
@@ -153,6 +154,44 @@ int runWindow(const EditOptions& o, int w, int h, std::ostream& out, std::ostrea
   eo.viewport_samples = o.samples;
   editor::Editor ed(doc, renderer, eo);
   auto* glfw_window = static_cast<GLFWwindow*>(window.nativeHandle());
+  int status = kDone;
+  if (!script.empty()) {
+    // The script drives the window frame by frame instead of GLFW's input (as a person would,
+    // through the same widgets); the window shows every frame.
+    editor::ScriptHost host;
+    host.screenshot = [&](const std::string& path) {
+      int sw = w, sh = h;
+      window.framebufferSize(sw, sh);
+      render::writePng(renderer.readWindow(sw, sh), path);
+    };
+    editor::ScriptRunner runner(std::move(script));
+    editor::FrameInput input;
+    for (int warm = 0; warm < 2; ++warm) {
+      ed.frame(w, h, 1.0 / 60.0, &input);
+      render::bindWindowFramebuffer(w, h);
+      ed.draw();
+      window.swapBuffers();
+    }
+    while (runner.next(ed, input, host)) {
+      window.pollEvents();
+      int sw = w, sh = h;
+      window.framebufferSize(sw, sh);
+      ed.frame(sw, sh, 1.0 / 60.0, &input);
+      render::bindWindowFramebuffer(sw, sh);
+      ed.draw();
+      window.swapBuffers();
+    }
+    if (!runner.failure().empty()) {
+      err << "rstation: error: script step failed: " << runner.failure() << "\n";
+      status = kAnalysisFailed;
+    } else {
+      out << "script: " << o.script << ": done, " << runner.expectationsMet() << " expectation(s) met\n";
+    }
+    if (o.frames <= 0) {
+      out << "status: " << ed.status() << "\n";
+      return status;
+    }
+  }
   std::vector<double> times;
   auto last = Clock::now();
   int fbw = w, fbh = h;
@@ -178,7 +217,7 @@ int runWindow(const EditOptions& o, int w, int h, std::ostream& out, std::ostrea
     if (ed.quitConfirmed()) break;
   }
   if (o.report_fps) reportFps(out, times, fbw, fbh, "window, " + window.description());
-  return kDone;
+  return status;
 }
 
 }  // namespace

@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
   auto* edit = cli.add_subcommand("edit", "the interactive workbench (a window; --headless: scripted, offscreen)");
   edit->add_option("scene", edit_opts.scene, "scene file (YAML) to open");
   edit->add_flag("--headless", edit_opts.headless, "no window: an offscreen (OSMesa) frame, input from --script");
-  edit->add_option("--script", edit_opts.script, "scripted input, run frame by frame (headless)");
+  edit->add_option("--script", edit_opts.script, "scripted input, run frame by frame (headless or in the window)");
   edit->add_option("--screenshot", edit_opts.screenshot, "PNG of the last frame");
   edit->add_option("--size", edit_opts.size, "WIDTHxHEIGHT of the window or frame (default 1280x720)");
   edit->add_option("--frames", edit_opts.frames, "frames to run (then quit); benchmark with --report-fps");

@@ -5,6 +5,7 @@ add_library(rstation_engine STATIC
   model/library_modules.cpp
   model/scene_io.cpp
   model/scene_edit.cpp
+  model/mesh_inertia.cpp
   model/yaml_util.cpp
   format/formatter.cpp
   format/gears.cpp

@@ -17,6 +17,7 @@
 #include "app/editor/structure_actions.hpp"
 #include "app/render_scene.hpp"
 #include "app/scene_loading.hpp"
+#include "engine/model/mesh_inertia.hpp"
 #include "engine/model/motion_io.hpp"
 #include "engine/solve/dynamics.hpp"
 #include "engine/solve/kinematics.hpp"
@@ -499,9 +500,36 @@ struct Editor::Impl {
 
   // ---- edits --------------------------------------------------------------------------
 
+  /// Why the last applyEdit was refused ("" when it was applied): fields show it beside them.
+  std::string last_refusal;
+  /// "Inertia from mesh": the result for a link (full name) at a document revision, or why not.
+  struct MeshInertiaResult {
+    std::string link;
+    std::uint64_t revision = 0;
+    std::optional<RigidInertia> inertia;
+    double volume = 0, density = 0;
+    std::string error;
+  } mesh_inertia;
+
+  /// Applies an inspector edit only when the edited scene still flattens and compiles (when
+  /// the scene compiled before): otherwise nothing changes and the reason is given.
+  void applyChecked(const std::string& what, const std::function<void(Scene&)>& change) {
+    const bool compiled = doc.compileErrors().empty();
+    applyEdit(what, [change, compiled](Scene& sc) {
+      change(sc);
+      if (!compiled) return;
+      try {
+        (void)compile(flatten(sc));
+      } catch (const SceneError& e) {
+        throw std::invalid_argument(e.diagnostics().empty() ? std::string(e.what()) : e.diagnostics().front().message);
+      }
+    });
+  }
+
   /// Applies an edit through the document and reports it in the status bar.
   void applyEdit(const std::string& what, const std::function<void(Scene&)>& change) {
     const std::string error = doc.edit(what, change);
+    last_refusal = error;
     if (!error.empty()) {
       setStatus(what + ": " + error, true);
       return;
@@ -622,6 +650,18 @@ struct Editor::Impl {
   void posePanel();
   bool numberField(const char* label, const std::string& name, double current, const std::string& unit,
                    const std::function<std::string(double)>& validate, const std::function<void(double)>& apply);
+  bool textEdit(const char* label, const std::string& name, const std::string& current, const std::string& unit,
+                const std::function<std::string(const std::string&)>& validate,
+                const std::function<void(const std::string&)>& apply);
+  bool vectorField(const char* label, const std::string& name, const Vec3& current, const std::string& unit,
+                   const std::function<std::string(const Vec3&)>& validate, const std::function<void(const Vec3&)>& apply);
+  bool comboField(const char* label, const std::string& name, const std::vector<std::string>& options, int current,
+                  const std::function<void(int)>& apply);
+  bool checkField(const char* label, const std::string& name, bool current, const std::function<void(bool)>& apply);
+  void inspectPort(const Link& link, const Port& port);
+  void inspectMesh(const Mesh& mesh);
+  void inspectSpring(const Spring& spring);
+  void meshInertiaTool(const Link& link, const std::function<void(const std::string&, std::function<void(Link&)>)>& editLink);
   void viewportPanel(float x, float y, float w, float h);
   void plotPanel(float x, float y, float w, float h);
   void errorsPanel(float x, float y, float w, float h);
@@ -1078,8 +1118,10 @@ bool Editor::Impl::numberField(const char* label, const std::string& name, doubl
     if (!f.error.empty()) {
       setStatus(std::string(label) + " refused: " + f.error + " (not applied)", true);
     } else if (v && *v != current) {
+      last_refusal.clear();
       apply(*v);
-      applied = true;
+      if (!last_refusal.empty()) f.error = last_refusal;  // the edited scene would not compile
+      else applied = true;
     }
     if (f.error.empty()) f.text = formatNumber(applied ? *v : current);
   }
@@ -1121,20 +1163,11 @@ void Editor::Impl::inspectorPanel(float x, float y, float w, float h) {
         break;
       case Selection::Kind::Mesh:
         for (const Mesh& me : m->meshes)
-          if (me.name == selection.name) {
-            ImGui::Text("gear mesh %s%s", prefixOf(selection.module).c_str(), me.name.c_str());
-            record("Inspector/title", prefixOf(selection.module) + me.name);
-            ImGui::Text("type: %s", toString(me.type));
-            ImGui::Text("between %s and %s", me.a.c_str(), me.b.c_str());
-          }
+          if (me.name == selection.name) inspectMesh(me);
         break;
       case Selection::Kind::Spring:
         for (const Spring& sp : m->springs)
-          if (sp.name == selection.name) {
-            ImGui::Text("spring %s%s", prefixOf(selection.module).c_str(), sp.name.c_str());
-            record("Inspector/title", prefixOf(selection.module) + sp.name);
-            ImGui::Text("stiffness %g, damping %g", sp.stiffness, sp.damping);
-          }
+          if (sp.name == selection.name) inspectSpring(sp);
         break;
       case Selection::Kind::None: break;
     }
@@ -1156,17 +1189,142 @@ void Editor::Impl::inspectModule(const Scene& s, const Module& m) {
   for (const Gateway& g : m.gateways) ImGui::BulletText("gateway %s → %s", g.name.c_str(), g.port.c_str());
 }
 
+namespace {
+/// "x, y, z" as typed in a vector field.
+std::string formatVector(const Vec3& v) {
+  return formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " + formatNumber(v.z());
+}
+/// Three numbers separated by commas or spaces; nullopt otherwise.
+std::optional<Vec3> parseVector(std::string text) {
+  std::replace(text.begin(), text.end(), ',', ' ');
+  std::istringstream s(text);
+  Vec3 v;
+  if (!(s >> v.x() >> v.y() >> v.z())) return std::nullopt;
+  s >> std::ws;
+  if (!s.eof()) return std::nullopt;
+  return v;
+}
+/// "" when finite, else the reason.
+std::string finiteProblem(double v) { return std::isfinite(v) ? std::string() : std::string("must be finite"); }
+/// "" when finite and not negative, else the reason.
+std::string nonNegativeProblem(double v) {
+  return std::isfinite(v) && v >= 0 ? std::string() : "must not be negative (got " + formatNumber(v) + ")";
+}
+/// The scene's own path for a file written in module `path` (MeshRef::resolved).
+std::string resolveInModule(const Scene& s, const std::string& module, const std::string& doc_path,
+                            const std::string& file) {
+  namespace fs = std::filesystem;
+  const Module* m = findModule(s, module);
+  const fs::path dir = m && !m->source_path.empty() ? fs::path(m->source_path).parent_path() : fs::path(doc_path).parent_path();
+  return fs::path(file).is_absolute() ? file : (dir / file).lexically_normal().string();
+}
+}  // namespace
+
+bool Editor::Impl::textEdit(const char* label, const std::string& name, const std::string& current,
+                            const std::string& unit, const std::function<std::string(const std::string&)>& validate,
+                            const std::function<void(const std::string&)>& apply) {
+  FieldState& f = fields[name];
+  if (!f.active && f.error.empty()) f.text = current;
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%s", f.text.c_str());
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+  ImGui::InputText(label, buf, sizeof buf, ImGuiInputTextFlags_AutoSelectAll);
+  f.active = ImGui::IsItemActive();
+  const bool done = ImGui::IsItemDeactivated();
+  f.text = buf;
+  record(name, f.text);
+  if (!unit.empty()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", unit.c_str());
+  }
+  if (f.active || done) f.error = validate(f.text);  // validate as typed
+  bool applied = false;
+  if (done) {
+    if (!f.error.empty()) {
+      setStatus(std::string(label) + " refused: " + f.error + " (not applied)", true);
+    } else if (f.text != current) {
+      last_refusal.clear();
+      apply(f.text);
+      if (!last_refusal.empty()) f.error = last_refusal;  // the scene would not compile
+      else applied = true;
+    }
+  }
+  if (!f.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.80f, 0.10f, 0.08f, 1));
+    ImGui::TextWrapped("%s", f.error.c_str());
+    ImGui::PopStyleColor();
+    record(name + "/error", f.error);
+    if (!f.active && !done && ImGui::IsMouseClicked(0)) f.error.clear();  // refused value dropped
+  }
+  return applied;
+}
+
+bool Editor::Impl::vectorField(const char* label, const std::string& name, const Vec3& current, const std::string& unit,
+                               const std::function<std::string(const Vec3&)>& validate,
+                               const std::function<void(const Vec3&)>& apply) {
+  const std::string now = formatVector(current);
+  return textEdit(label, name, now, unit,
+                  [&](const std::string& t) {
+                    const std::optional<Vec3> v = parseVector(t);
+                    if (!v) return "'" + t + "' is not three numbers (x, y, z)";
+                    if (!v->allFinite()) return std::string("must be finite");
+                    return validate(*v);
+                  },
+                  [&](const std::string& t) {
+                    const Vec3 v = *parseVector(t);
+                    if (formatVector(v) != now) apply(v);
+                  });
+}
+
+bool Editor::Impl::comboField(const char* label, const std::string& name, const std::vector<std::string>& options,
+                              int current, const std::function<void(int)>& apply) {
+  bool applied = false;
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+  const std::string shown_text = current >= 0 && current < int(options.size()) ? options[std::size_t(current)] : "";
+  if (ImGui::BeginCombo(label, shown_text.c_str())) {
+    record(name, shown_text);
+    for (int i = 0; i < int(options.size()); ++i) {
+      if (ImGui::Selectable(options[std::size_t(i)].c_str(), i == current) && i != current) {
+        last_refusal.clear();
+        apply(i);
+        applied = last_refusal.empty();
+        if (!applied) fields[name].error = last_refusal;
+        else fields[name].error.clear();
+      }
+      record(name + "/" + options[std::size_t(i)], options[std::size_t(i)]);
+    }
+    ImGui::EndCombo();
+  } else {
+    record(name, shown_text);
+  }
+  const std::string& error = fields[name].error;
+  if (!error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.80f, 0.10f, 0.08f, 1));
+    ImGui::TextWrapped("%s", error.c_str());
+    ImGui::PopStyleColor();
+    record(name + "/error", error);
+  }
+  return applied;
+}
+
+bool Editor::Impl::checkField(const char* label, const std::string& name, bool current,
+                              const std::function<void(bool)>& apply) {
+  bool v = current;
+  const bool clicked = ImGui::Checkbox(label, &v);
+  record(name, current ? "on" : "off");
+  if (clicked && v != current) {
+    last_refusal.clear();
+    apply(v);
+    return last_refusal.empty();
+  }
+  return false;
+}
+
 void Editor::Impl::inspectLink(const Scene& s, const Link& link) {
-  (void)s;
   const std::string full = prefixOf(selection.module) + link.name;
-  ImGui::Text("link %s", full.c_str());
-  record("Inspector/title", full);
-  ImGui::Text("role: %s%s%s", toString(link.role), link.host.empty() ? "" : ", host ", link.host.c_str());
-  if (link.gear) ImGui::Text("gear body: %d teeth, pitch radius %.4g m", link.gear->teeth, link.gear->radius());
-  if (link.motor) ImGui::Text("motor rotor: %.4g kg·m²", link.motor->rotor_inertia);
   const std::string module = selection.module, name = link.name;
   auto editLink = [this, module, name](const std::string& what, std::function<void(Link&)> change) {
-    applyEdit(what, [module, name, change](Scene& sc) {
+    applyChecked(what, [module, name, change](Scene& sc) {
       Module* m = findModule(sc, module);
       if (!m) throw std::runtime_error("module '" + module + "' is gone");
       for (Link& l : m->links)
@@ -1174,6 +1332,23 @@ void Editor::Impl::inspectLink(const Scene& s, const Link& link) {
       throw std::runtime_error("link '" + name + "' is gone");
     });
   };
+  if (selection.kind == Selection::Kind::Port)
+    for (const Port& p : link.ports)
+      if (p.name == selection.port) {
+        inspectPort(link, p);
+        ImGui::Separator();
+      }
+  ImGui::Text("link %s", full.c_str());
+  if (selection.kind == Selection::Kind::Link) record("Inspector/title", full);
+  comboField("role", "Inspector/role", {"main", "transmission"}, link.role == Role::Main ? 0 : 1, [&](int i) {
+    editLink("set the role of " + full + " to " + (i == 0 ? "main" : "transmission"), [i](Link& l) {
+      l.role = i == 0 ? Role::Main : Role::Transmission;
+      if (l.role == Role::Main) l.host.clear();
+    });
+  });
+  if (link.role == Role::Transmission)
+    textEdit("host", "Inspector/host", link.host, "", [](const std::string&) { return std::string(); },
+             [&](const std::string& v) { editLink("set the host of " + full + " to '" + v + "'", [v](Link& l) { l.host = v; }); });
   ImGui::Separator();
   if (!link.has_inertia) {
     ImGui::TextDisabled("massless (kinematic-only) link");
@@ -1185,6 +1360,7 @@ void Editor::Impl::inspectLink(const Scene& s, const Link& link) {
       });
   } else {
     const RigidInertia in = link.inertia;
+    const bool warn_only = link.inertia_check_warn;
     numberField("mass", "Inspector/mass", in.mass, "kg",
                 [](double v) {
                   if (!std::isfinite(v) || v <= 0)
@@ -1198,46 +1374,201 @@ void Editor::Impl::inspectLink(const Scene& s, const Link& link) {
     const char* com_names[] = {"com x", "com y", "com z"};
     const char* com_ids[] = {"Inspector/com_x", "Inspector/com_y", "Inspector/com_z"};
     for (int i = 0; i < 3; ++i)
-      numberField(com_names[i], com_ids[i], in.com[i], "m",
-                  [](double v) { return std::isfinite(v) ? std::string() : std::string("must be finite"); },
-                  [&, i](double v) {
-                    editLink("set " + std::string(com_names[i]) + " of " + full + " to " + formatNumber(v) + " m",
-                             [v, i](Link& l) { l.inertia.com[i] = v; });
-                  });
+      numberField(com_names[i], com_ids[i], in.com[i], "m", finiteProblem, [&, i](double v) {
+        editLink("set " + std::string(com_names[i]) + " of " + full + " to " + formatNumber(v) + " m",
+                 [v, i](Link& l) { l.inertia.com[i] = v; });
+      });
     const char* inertia_names[] = {"Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz"};
     const int rows[] = {0, 1, 2, 0, 0, 1}, cols[] = {0, 1, 2, 1, 2, 2};
     for (int k = 0; k < 6; ++k) {
       const int r = rows[k], c = cols[k];
       numberField(inertia_names[k], std::string("Inspector/") + inertia_names[k], in.I_com(r, c), "kg·m²",
-                  [in, r, c](double v) {
+                  [in, r, c, warn_only](double v) {
+                    if (!std::isfinite(v)) return std::string("must be finite");
                     RigidInertia t = in;
                     t.I_com(r, c) = t.I_com(c, r) = v;
-                    return inertiaProblem(t);
+                    return warn_only ? std::string() : inertiaProblem(t);
                   },
                   [&, r, c, k](double v) {
                     editLink("set " + std::string(inertia_names[k]) + " of " + full + " to " + formatNumber(v),
                              [v, r, c](Link& l) { l.inertia.I_com(r, c) = l.inertia.I_com(c, r) = v; });
                   });
     }
+    checkField("unphysical inertia only warns (inertia_check: warn)", "Inspector/inertia_check", warn_only, [&](bool v) {
+      editLink(std::string(v ? "let " : "stop letting ") + full + "'s inertia only warn",
+               [v](Link& l) { l.inertia_check_warn = v; });
+    });
+  }
+  // Mesh: file, scale, offset; inertia from it.
+  ImGui::Separator();
+  if (link.mesh) {
+    const MeshRef mesh = *link.mesh;
+    const std::string doc_path = doc.path();
+    textEdit("mesh file", "Inspector/mesh_file", mesh.file, "",
+             [&](const std::string& v) {
+               std::error_code ec;
+               const std::string r = resolveInModule(s, module, doc_path, v);
+               return !v.empty() && std::filesystem::is_regular_file(r, ec) ? std::string()
+                                                                             : "no file '" + v + "' (looked for " + r + ")";
+             },
+             [&](const std::string& v) {
+               const std::string r = resolveInModule(s, module, doc_path, v);
+               editLink("set the mesh of " + full + " to '" + v + "'", [v, r](Link& l) {
+                 l.mesh->file = v;
+                 l.mesh->resolved = r;
+               });
+             });
+    vectorField("mesh scale", "Inspector/mesh_scale", mesh.scale, "",
+                [](const Vec3& v) { return v.cwiseAbs().minCoeff() > 0 ? std::string() : std::string("a scale must not be zero"); },
+                [&](const Vec3& v) { editLink("set the mesh scale of " + full, [v](Link& l) { l.mesh->scale = v; }); });
+    vectorField("mesh xyz", "Inspector/mesh_xyz", mesh.offset.p, "m", [](const Vec3&) { return std::string(); },
+                [&](const Vec3& v) { editLink("move the mesh of " + full, [v](Link& l) { l.mesh->offset.p = v; }); });
+    vectorField("mesh rpy", "Inspector/mesh_rpy", rpyFromRotation(mesh.offset.R) * (180.0 / kPi), "deg",
+                [](const Vec3&) { return std::string(); },
+                [&](const Vec3& v) {
+                  editLink("turn the mesh of " + full, [v](Link& l) { l.mesh->offset.R = rotationFromRpy(v * (kPi / 180.0)); });
+                });
+    meshInertiaTool(link, editLink);
+  } else {
+    ImGui::TextDisabled("no mesh (drawn as a procedural shape)");
+  }
+  // Gear and motor specs.
+  if (link.gear) {
+    ImGui::Separator();
+    const GearSpec g = *link.gear;
+    ImGui::Text("gear body: pitch radius %.4g m%s", g.radius(), g.rack ? " (rack)" : "");
+    numberField("teeth", "Inspector/gear_teeth", g.teeth, "",
+                [](double v) { return v >= 0 && v == std::floor(v) ? std::string() : std::string("teeth must be a whole number ≥ 0"); },
+                [&](double v) { editLink("set the teeth of " + full, [v](Link& l) { l.gear->teeth = int(v); }); });
+    numberField("gear module", "Inspector/gear_module", g.module, "m", nonNegativeProblem,
+                [&](double v) { editLink("set the gear module of " + full, [v](Link& l) { l.gear->module = v; }); });
+    numberField("pitch radius", "Inspector/gear_pitch_radius", g.pitch_radius, "m", nonNegativeProblem,
+                [&](double v) { editLink("set the pitch radius of " + full, [v](Link& l) { l.gear->pitch_radius = v; }); });
+    vectorField("gear axis", "Inspector/gear_axis", g.axis.value_or(Vec3::Zero()), "",
+                [](const Vec3&) { return std::string(); },
+                [&](const Vec3& v) {
+                  editLink("set the gear axis of " + full, [v](Link& l) {
+                    if (v.norm() > 0) l.gear->axis = v.normalized();
+                    else l.gear->axis.reset();  // zero: the axis of its joint
+                  });
+                });
+    ImGui::TextDisabled("gear axis 0, 0, 0: the axis of the joint that carries it");
+    if (button("Remove gear", "Inspector/remove_gear"))
+      editLink("remove the gear of " + full, [](Link& l) { l.gear.reset(); });
+  }
+  if (link.motor) {
+    ImGui::Separator();
+    numberField("rotor inertia", "Inspector/rotor_inertia", link.motor->rotor_inertia, "kg·m²", nonNegativeProblem,
+                [&](double v) { editLink("set the rotor inertia of " + full, [v](Link& l) { l.motor->rotor_inertia = v; }); });
+    if (button("Remove motor", "Inspector/remove_motor"))
+      editLink("remove the motor of " + full, [](Link& l) { l.motor.reset(); });
   }
   ImGui::Separator();
   ImGui::Text("ports (%zu)", link.ports.size());
   for (const Port& p : link.ports) {
     const Vec3 t = p.pose.p;
     const bool sel = selection.kind == Selection::Kind::Port && selection.port == p.name;
-    ImGui::BulletText("%s%s  [%.4g, %.4g, %.4g] m", sel ? "→ " : "", p.name.c_str(), t.x(), t.y(), t.z());
+    char text[256];
+    std::snprintf(text, sizeof text, "%s  [%.4g, %.4g, %.4g] m", p.name.c_str(), t.x(), t.y(), t.z());
+    if (ImGui::Selectable(text, sel)) {
+      select(Selection{Selection::Kind::Port, module, name, p.name});
+      record("Inspector/ports/" + p.name, text);
+      break;  // the selection changed: the link's fields are drawn again next frame
+    }
+    record("Inspector/ports/" + p.name, text);
   }
+}
+
+void Editor::Impl::meshInertiaTool(const Link& link,
+                                   const std::function<void(const std::string&, std::function<void(Link&)>)>& editLink) {
+  const std::string full = prefixOf(selection.module) + link.name;
+  constexpr double kDefaultDensity = 1000.0;  // kg/m³ for a massless link
+  if (button("Inertia from mesh", "Inspector/mesh_inertia")) {
+    mesh_inertia = {};
+    mesh_inertia.link = full;
+    mesh_inertia.revision = doc.revision();
+    try {
+      const std::shared_ptr<const render::Mesh> m = meshes.get(link.mesh->resolved, render::NormalMode::Flat);
+      std::vector<Vec3> vertices;
+      vertices.reserve(m->positions.size());
+      for (const render::Vec3f& p : m->positions)  // mesh → link frame: offset · scale
+        vertices.push_back(link.mesh->offset.act(link.mesh->scale.cwiseProduct(Vec3(p.x, p.y, p.z))));
+      std::vector<std::array<std::uint32_t, 3>> triangles(m->triangles());
+      for (std::size_t t = 0; t < triangles.size(); ++t)
+        triangles[t] = {m->indices[3 * t], m->indices[3 * t + 1], m->indices[3 * t + 2]};
+      const MeshVolumeProperties props = meshVolumeProperties(vertices, triangles);
+      mesh_inertia.volume = props.volume;
+      mesh_inertia.inertia = link.has_inertia ? props.withMass(link.inertia.mass) : props.withDensity(kDefaultDensity);
+      mesh_inertia.density = mesh_inertia.inertia->mass / props.volume;
+      setStatus("inertia of " + full + " from its mesh: " + formatNumber(mesh_inertia.inertia->mass) + " kg, density " +
+                formatNumber(mesh_inertia.density) + " kg/m³ (not applied yet)");
+    } catch (const std::exception& e) {
+      mesh_inertia.error = std::string("no inertia from the mesh: ") + e.what();
+      setStatus(mesh_inertia.error, true);
+    }
+  }
+  if (mesh_inertia.link != full || mesh_inertia.revision != doc.revision()) return;
+  if (!mesh_inertia.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.80f, 0.10f, 0.08f, 1));
+    ImGui::TextWrapped("%s", mesh_inertia.error.c_str());
+    ImGui::PopStyleColor();
+    record("Inspector/mesh_inertia/error", mesh_inertia.error);
+    return;
+  }
+  const RigidInertia& r = *mesh_inertia.inertia;
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "volume %.4g m³, density %.4g kg/m³%s\nmass %.4g kg, com [%.4g, %.4g, %.4g] m\n"
+                "Ixx %.4g Iyy %.4g Izz %.4g Ixy %.4g Ixz %.4g Iyz %.4g kg·m²",
+                mesh_inertia.volume, mesh_inertia.density, link.has_inertia ? " (for the link's mass)" : " (default)",
+                r.mass, r.com.x(), r.com.y(), r.com.z(), r.I_com(0, 0), r.I_com(1, 1), r.I_com(2, 2), r.I_com(0, 1),
+                r.I_com(0, 2), r.I_com(1, 2));
+  ImGui::TextWrapped("%s", text);
+  record("Inspector/mesh_inertia/result", text);
+  if (button("Apply mesh inertia", "Inspector/mesh_inertia/apply")) {
+    const RigidInertia value = r;
+    editLink("set the inertia of " + full + " from its mesh", [value](Link& l) {
+      l.has_inertia = true;
+      l.inertia = value;
+    });
+  }
+}
+
+void Editor::Impl::inspectPort(const Link& link, const Port& port) {
+  const std::string full = prefixOf(selection.module) + link.name + "." + port.name;
+  ImGui::Text("port %s", full.c_str());
+  record("Inspector/title", full);
+  ImGui::TextDisabled("rename: right-click the port in the tree");
+  const std::string module = selection.module, lname = link.name, pname = port.name;
+  auto editPort = [this, module, lname, pname](const std::string& what, std::function<void(Port&)> change) {
+    applyChecked(what, [module, lname, pname, change](Scene& sc) {
+      Module* m = findModule(sc, module);
+      if (m)
+        for (Link& l : m->links)
+          if (l.name == lname)
+            for (Port& p : l.ports)
+              if (p.name == pname) return change(p);
+      throw std::runtime_error("port '" + lname + "." + pname + "' is gone");
+    });
+  };
+  vectorField("xyz", "Inspector/port_xyz", port.pose.p, "m", [](const Vec3&) { return std::string(); },
+              [&](const Vec3& v) { editPort("move port " + full + " to [" + formatVector(v) + "] m", [v](Port& p) { p.pose.p = v; }); });
+  vectorField("rpy", "Inspector/port_rpy", rpyFromRotation(port.pose.R) * (180.0 / kPi), "deg",
+              [](const Vec3&) { return std::string(); },
+              [&](const Vec3& v) {
+                editPort("turn port " + full + " to rpy [" + formatVector(v) + "] deg",
+                         [v](Port& p) { p.pose.R = rotationFromRpy(v * (kPi / 180.0)); });
+              });
 }
 
 void Editor::Impl::inspectJoint(const Joint& joint) {
   const std::string full = prefixOf(selection.module) + joint.name;
   ImGui::Text("joint %s", full.c_str());
   record("Inspector/title", full);
-  ImGui::Text("%s, %s, %s → %s", toString(joint.type), toString(joint.role), joint.parent.c_str(), joint.child.c_str());
-  ImGui::Text("axis [%.4g, %.4g, %.4g]", joint.axis.x(), joint.axis.y(), joint.axis.z());
+  ImGui::Text("%s → %s", joint.parent.c_str(), joint.child.c_str());
   const std::string module = selection.module, name = joint.name;
   auto editJoint = [this, module, name](const std::string& what, std::function<void(Joint&)> change) {
-    applyEdit(what, [module, name, change](Scene& sc) {
+    applyChecked(what, [module, name, change](Scene& sc) {
       Module* m = findModule(sc, module);
       if (!m) throw std::runtime_error("module '" + module + "' is gone");
       for (Joint& j : m->joints)
@@ -1245,9 +1576,40 @@ void Editor::Impl::inspectJoint(const Joint& joint) {
       throw std::runtime_error("joint '" + name + "' is gone");
     });
   };
+  const std::vector<std::string> types = {"revolute", "prismatic", "screw", "fixed", "spherical", "universal"};
+  comboField("type", "Inspector/type", types, int(joint.type), [&](int i) {
+    editJoint("make " + full + " " + types[std::size_t(i)], [i](Joint& j) { j.type = JointType(i); });
+  });
+  vectorField("axis", "Inspector/axis", joint.axis, "",
+              [](const Vec3& v) { return v.norm() > 1e-12 ? std::string() : std::string("the axis must not be zero"); },
+              [&](const Vec3& v) {
+                const Vec3 u = v.normalized();
+                editJoint("set the axis of " + full + " to [" + formatVector(u) + "]", [u](Joint& j) { j.axis = u; });
+              });
+  if (joint.type == JointType::Screw)
+    numberField("pitch", "Inspector/pitch", joint.pitch, "m/rad", finiteProblem,
+                [&](double v) { editJoint("set the pitch of " + full, [v](Joint& j) { j.pitch = v; }); });
+  comboField("role", "Inspector/joint_role", {"main", "transmission"}, joint.role == Role::Main ? 0 : 1, [&](int i) {
+    editJoint("set the role of " + full + " to " + (i == 0 ? "main" : "transmission"), [i](Joint& j) {
+      j.role = i == 0 ? Role::Main : Role::Transmission;
+      if (j.role == Role::Main) j.host.clear();
+    });
+  });
+  if (joint.role == Role::Transmission)
+    textEdit("host", "Inspector/joint_host", joint.host, "", [](const std::string&) { return std::string(); },
+             [&](const std::string& v) { editJoint("set the host of " + full + " to '" + v + "'", [v](Joint& j) { j.host = v; }); });
+  const std::vector<std::string> actuations = {"default", "direct", "transmission", "motor", "passive"};
+  comboField("actuation", "Inspector/actuation", actuations, joint.actuation ? int(*joint.actuation) + 1 : 0, [&](int i) {
+    editJoint("set the actuation of " + full + " to " + actuations[std::size_t(i)], [i](Joint& j) {
+      if (i == 0) j.actuation.reset();
+      else j.actuation = Actuation(i - 1);
+    });
+  });
   const bool angular = joint.type == JointType::Revolute || joint.type == JointType::Screw;
   const double scale = angular ? 180.0 / kPi : 1.0;
   const std::string unit = angular ? "deg" : "m";
+  numberField("initial", "Inspector/initial", joint.initial * scale, unit, finiteProblem,
+              [&](double v) { editJoint("set the initial value of " + full, [v, scale](Joint& j) { j.initial = v / scale; }); });
   const JointLimits lim = joint.limits;
   numberField("lower limit", "Inspector/lower", lim.lower * scale, unit,
               [lim, scale](double v) {
@@ -1263,9 +1625,91 @@ void Editor::Impl::inspectJoint(const Joint& joint) {
               [&](double v) {
                 editJoint("set the upper limit of " + full, [v, scale](Joint& j) { j.limits.upper = v / scale; });
               });
+  numberField("velocity limit", "Inspector/velocity", lim.velocity, angular ? "rad/s" : "m/s",
+              [](double v) { return v > 0 ? std::string() : "velocity limit must be positive"; },
+              [&](double v) { editJoint("set the velocity limit of " + full, [v](Joint& j) { j.limits.velocity = v; }); });
   numberField("effort limit", "Inspector/effort", lim.effort, angular ? "N·m" : "N",
               [](double v) { return v > 0 ? std::string() : "effort limit must be positive"; },
               [&](double v) { editJoint("set the effort limit of " + full, [v](Joint& j) { j.limits.effort = v; }); });
+}
+
+void Editor::Impl::inspectMesh(const Mesh& mesh) {
+  const std::string full = prefixOf(selection.module) + mesh.name;
+  ImGui::Text("gear mesh %s", full.c_str());
+  record("Inspector/title", full);
+  const std::string module = selection.module, name = mesh.name;
+  auto editMesh = [this, module, name](const std::string& what, std::function<void(Mesh&)> change) {
+    applyChecked(what, [module, name, change](Scene& sc) {
+      Module* m = findModule(sc, module);
+      if (m)
+        for (Mesh& me : m->meshes)
+          if (me.name == name) return change(me);
+      throw std::runtime_error("gear mesh '" + name + "' is gone");
+    });
+  };
+  const std::vector<std::string> types = {"spur", "internal", "bevel", "rack", "belt", "chain"};
+  comboField("type", "Inspector/mesh_type", types, int(mesh.type), [&](int i) {
+    editMesh("make " + full + " a " + types[std::size_t(i)] + " mesh", [i](Mesh& me) { me.type = MeshType(i); });
+  });
+  auto nonEmpty = [](const std::string& v) { return v.empty() ? std::string("name a gear body") : std::string(); };
+  textEdit("gear a", "Inspector/a", mesh.a, "", nonEmpty,
+           [&](const std::string& v) { editMesh("mesh " + full + " from '" + v + "'", [v](Mesh& me) { me.a = v; }); });
+  textEdit("gear b", "Inspector/b", mesh.b, "", nonEmpty,
+           [&](const std::string& v) { editMesh("mesh " + full + " to '" + v + "'", [v](Mesh& me) { me.b = v; }); });
+  if (mesh.type == MeshType::Belt || mesh.type == MeshType::Chain) {
+    checkField("crossed", "Inspector/crossed", mesh.crossed,
+               [&](bool v) { editMesh(std::string(v ? "cross " : "uncross ") + full, [v](Mesh& me) { me.crossed = v; }); });
+    numberField("center distance", "Inspector/center_distance", mesh.center_distance, "m", nonNegativeProblem,
+                [&](double v) { editMesh("set the centre distance of " + full, [v](Mesh& me) { me.center_distance = v; }); });
+  }
+}
+
+void Editor::Impl::inspectSpring(const Spring& spring) {
+  const std::string full = prefixOf(selection.module) + spring.name;
+  ImGui::Text("spring %s", full.c_str());
+  record("Inspector/title", full);
+  const std::string module = selection.module, name = spring.name;
+  auto editSpring = [this, module, name](const std::string& what, std::function<void(Spring&)> change) {
+    applyChecked(what, [module, name, change](Scene& sc) {
+      Module* m = findModule(sc, module);
+      if (m)
+        for (Spring& sp : m->springs)
+          if (sp.name == name) return change(sp);
+      throw std::runtime_error("spring '" + name + "' is gone");
+    });
+  };
+  const std::vector<std::string> types = {"linear", "gas", "torsional"};
+  comboField("type", "Inspector/spring_type", types, int(spring.type), [&](int i) {
+    editSpring("make " + full + " " + types[std::size_t(i)], [i](Spring& sp) { sp.type = SpringType(i); });
+  });
+  const bool torsional = spring.type == SpringType::Torsional;
+  auto any = [](const std::string&) { return std::string(); };
+  if (torsional) {
+    textEdit("joint", "Inspector/spring_joint", spring.joint, "", any,
+             [&](const std::string& v) { editSpring("put " + full + " on joint '" + v + "'", [v](Spring& sp) { sp.joint = v; }); });
+  } else {
+    textEdit("end a", "Inspector/spring_a", spring.a, "", any,
+             [&](const std::string& v) { editSpring("attach " + full + " to '" + v + "'", [v](Spring& sp) { sp.a = v; }); });
+    textEdit("end b", "Inspector/spring_b", spring.b, "", any,
+             [&](const std::string& v) { editSpring("attach " + full + " to '" + v + "'", [v](Spring& sp) { sp.b = v; }); });
+  }
+  if (spring.type != SpringType::Gas)
+    numberField("stiffness", "Inspector/stiffness", spring.stiffness, torsional ? "N·m/rad" : "N/m", nonNegativeProblem,
+                [&](double v) { editSpring("set the stiffness of " + full, [v](Spring& sp) { sp.stiffness = v; }); });
+  numberField("damping", "Inspector/damping", spring.damping, torsional ? "N·m·s/rad" : "N·s/m", nonNegativeProblem,
+              [&](double v) { editSpring("set the damping of " + full, [v](Spring& sp) { sp.damping = v; }); });
+  if (spring.type != SpringType::Gas) {
+    const double scale = torsional ? 180.0 / kPi : 1.0;
+    numberField(torsional ? "rest angle" : "rest length", "Inspector/rest", spring.rest * scale, torsional ? "deg" : "m",
+                finiteProblem,
+                [&](double v) { editSpring("set the rest of " + full, [v, scale](Spring& sp) { sp.rest = v / scale; }); });
+    numberField("preload", "Inspector/preload", spring.preload, torsional ? "N·m" : "N", finiteProblem,
+                [&](double v) { editSpring("set the preload of " + full, [v](Spring& sp) { sp.preload = v; }); });
+  } else {
+    ImGui::TextDisabled("force–stroke table (read-only here):");
+    for (std::size_t i = 0; i < spring.table_length.size() && i < spring.table_force.size(); ++i)
+      ImGui::BulletText("%.4g m: %.4g N", spring.table_length[i], spring.table_force[i]);
+  }
 }
 
 void Editor::Impl::posePanel() {
@@ -1590,7 +2034,7 @@ void Editor::frame(int width, int height, double dt, const FrameInput* input) {
       if (!error.empty()) m.setStatus("autosave failed: " + error, true);
     }
   }
-  if (m.glfw)
+  if (m.glfw && !input)  // a window takes its input from GLFW, unless a script drives it
     ImGui_ImplGlfw_NewFrame();
   else
     m.applyInput(width, height, dt, input ? *input : FrameInput{});

@@ -5,6 +5,8 @@
 // [SECTION] dialogs
 #include "app/editor/structure_actions.hpp"
 
+#include "engine/format/model.hpp"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -22,7 +24,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-enum Kind { kNone, kGroup, kRename, kDelete, kSaveModule, kInsertModule, kAddLink, kAddPort, kAddJoint };
+enum Kind { kNone, kGroup, kRename, kDelete, kSaveModule, kInsertModule, kAddLink, kAddPort, kAddJoint,
+           kAddGear, kAddMotor, kAddMesh, kAddSpring };
 
 /// Widget-name word of each dialog.
 const char* dialogWord(int kind) {
@@ -35,6 +38,10 @@ const char* dialogWord(int kind) {
     case kAddLink: return "AddLink";
     case kAddPort: return "AddPort";
     case kAddJoint: return "AddJoint";
+    case kAddGear: return "AddGear";
+    case kAddMotor: return "AddMotor";
+    case kAddMesh: return "AddMesh";
+    case kAddSpring: return "AddSpring";
     default: return "";
   }
 }
@@ -96,11 +103,47 @@ struct StructureActions::DialogState {
   double size[3] = {0.1, 0.1, 0.3};   // box extents, or radius and length
   double xyz[3] = {0, 0, 0};          // add port: position; add joint: axis
   std::vector<ElementRef> dependents; // delete
+  // Transmission elements
+  int teeth = 20;                     // add gear
+  double gear_module = 0.002;         // add gear: module [m]
+  double rotor_inertia = 1e-4;        // add motor [kg·m²]
+  std::string motor_joint;            // add motor: the joint turning the link ("" none)
+  bool set_motor_actuation = true;    // add motor: make that joint's actuation motor
+  int mesh_type = 0;                  // add gear mesh: index into kMeshTypes
+  int spring_type = 0;                // add spring: 0 linear, 1 torsional
+  double stiffness = 1000, damping = 0, rest = 0, preload = 0;
 };
 
 namespace {
 constexpr JointType kJointTypes[] = {JointType::Revolute, JointType::Prismatic, JointType::Fixed, JointType::Screw,
                                      JointType::Spherical, JointType::Universal};
+constexpr MeshType kMeshTypes[] = {MeshType::Spur, MeshType::Internal, MeshType::Bevel, MeshType::Rack, MeshType::Belt,
+                                   MeshType::Chain};
+
+/// Throws std::invalid_argument with flatten's (or compile's) first reason when the scene does
+/// not compile; used after an edit of a scene that compiled before.
+void requireCompiles(const Scene& s) {
+  try {
+    (void)compile(flatten(s));
+  } catch (const SceneError& e) {
+    throw std::invalid_argument(e.diagnostics().empty() ? std::string(e.what()) : e.diagnostics().front().message);
+  }
+}
+
+/// The link's element in module m, or null.
+Link* linkIn(Scene& s, const std::string& module, const std::string& name) {
+  if (Module* m = findModule(s, module))
+    for (Link& l : m->links)
+      if (l.name == name) return &l;
+  throw std::invalid_argument("link '" + name + "' is gone");
+}
+
+/// The joint of module m whose child is the link (its body or one of its ports), "" when none.
+std::string jointTurning(const Module& m, const std::string& link) {
+  for (const Joint& j : m.joints)
+    if (j.child == link || j.child.rfind(link + ".", 0) == 0) return j.name;
+  return "";
+}
 }
 
 StructureActions::StructureActions(Document& doc, Record record, Status status)
@@ -281,10 +324,15 @@ void StructureActions::contextMenu(const ElementRef& e, const std::string& widge
     if (item("Insert module from file…", "Insert", !inner_closed)) open(kInsertModule, e);
     if (item("Add link…", "AddLink", !inner_closed)) open(kAddLink, e);
     if (item("Add joint…", "AddJoint", !inner_closed)) open(kAddJoint, e);
+    if (item("Add gear mesh…", "AddMesh", !inner_closed)) open(kAddMesh, e);
+    if (item("Add spring/damper…", "AddSpring", !inner_closed)) open(kAddSpring, e);
   }
   if (e.kind == ElementKind::Link) {
     if (item("Add port…", "AddPort")) open(kAddPort, e);
     if (item("Add joint from this link…", "AddJoint")) open(kAddJoint, e);
+    if (item("Add gear to link…", "AddGear")) open(kAddGear, e);
+    if (item("Add motor to link…", "AddMotor")) open(kAddMotor, e);
+    if (item("Add spring/damper from this link…", "AddSpring")) open(kAddSpring, e);
   }
   ImGui::EndPopup();
 }
@@ -315,6 +363,17 @@ void StructureActions::open(int kind, const ElementRef& e) {
       d.xyz[2] = 1;  // axis z
       if (e.kind == ElementKind::Link) d.parent_port = e.name;
       break;
+    case kAddGear:
+      d.xyz[0] = d.xyz[1] = d.xyz[2] = 0;  // axis 0: the axis of the joint that carries it
+      break;
+    case kAddMotor:
+      if (const Module* m = s ? findModule(*s, e.module) : nullptr) d.motor_joint = jointTurning(*m, e.name);
+      break;
+    case kAddMesh: d.name = "mesh"; break;
+    case kAddSpring:
+      d.name = "spring";
+      if (e.kind == ElementKind::Link) d.parent_port = e.name;
+      break;
     default: break;
   }
 }
@@ -329,7 +388,8 @@ void StructureActions::dialogs() {
   const std::string word = dialogWord(d.kind);
   const std::string base = "Dialog/" + word + "/";
   const char* titles[] = {"", "Group into module", "Rename", "Delete", "Save module to file", "Insert module from file",
-                          "Add link", "Add port", "Add joint"};
+                          "Add link", "Add port", "Add joint", "Add gear to link", "Add motor to link",
+                          "Add gear mesh", "Add spring/damper"};
   const std::string title = std::string(titles[d.kind]) + "###structure";
   if (d.opening) {
     ImGui::OpenPopup(title.c_str());
@@ -448,6 +508,67 @@ void StructureActions::dialogs() {
       number("axis x", d.xyz[0], "axis_x");
       number("axis y", d.xyz[1], "axis_y");
       number("axis z", d.xyz[2], "axis_z");
+      break;
+    }
+    case kAddGear: {
+      ImGui::TextWrapped("Make link '%s' a gear body (pitch radius = module · teeth / 2).", joinPath(e.module, e.name).c_str());
+      ImGui::SetNextItemWidth(120);
+      ImGui::InputInt("teeth", &d.teeth, 0, 0);
+      record_(base + "teeth", std::to_string(d.teeth));
+      number("module [m]", d.gear_module, "module");
+      number("axis x", d.xyz[0], "axis_x");
+      number("axis y", d.xyz[1], "axis_y");
+      number("axis z", d.xyz[2], "axis_z");
+      ImGui::TextDisabled("axis 0, 0, 0: the axis of the revolute joint that carries it");
+      break;
+    }
+    case kAddMotor: {
+      ImGui::TextWrapped("Make link '%s' a motor rotor.", joinPath(e.module, e.name).c_str());
+      number("rotor inertia [kg·m²]", d.rotor_inertia, "rotor_inertia");
+      const Module* m = findModule(*doc_.scene(), e.module);
+      const Joint* j = nullptr;
+      if (m)
+        for (const Joint& x : m->joints)
+          if (x.name == d.motor_joint) j = &x;
+      if (!j) {
+        ImGui::TextWrapped("No joint turns this link: a rotor must be turned by a revolute joint with actuation motor.");
+      } else if (j->type != JointType::Revolute) {
+        ImGui::TextWrapped("Joint '%s' turning it is %s: a rotor needs a revolute joint.", j->name.c_str(), toString(j->type));
+      } else if (j->actuation != Actuation::Motor) {
+        ImGui::Checkbox(("set joint '" + j->name + "' to actuation motor").c_str(), &d.set_motor_actuation);
+        record_(base + "set_actuation", d.set_motor_actuation ? "on" : "off");
+      } else {
+        ImGui::TextDisabled("turned by joint '%s' (actuation motor)", j->name.c_str());
+      }
+      record_(base + "joint", d.motor_joint);
+      break;
+    }
+    case kAddMesh: {
+      field("mesh name", d.name, "name");
+      const char* types[] = {"spur", "internal", "bevel", "rack", "belt", "chain"};
+      ImGui::SetNextItemWidth(160);
+      ImGui::Combo("type", &d.mesh_type, types, 6);
+      record_(base + "type", types[d.mesh_type]);
+      field("gear a (link or module.gateway)", d.parent_port, "a");
+      field("gear b", d.child, "b");
+      break;
+    }
+    case kAddSpring: {
+      field("spring name", d.name, "name");
+      const char* types[] = {"linear (between two ports)", "torsional (on a joint)"};
+      ImGui::SetNextItemWidth(220);
+      ImGui::Combo("type", &d.spring_type, types, 2);
+      record_(base + "type", d.spring_type == 0 ? "linear" : "torsional");
+      if (d.spring_type == 0) {
+        field("end a (link or link.port)", d.parent_port, "a");
+        field("end b", d.child, "b");
+      } else {
+        field("joint", d.file, "joint");
+      }
+      number(d.spring_type == 0 ? "stiffness [N/m]" : "stiffness [N·m/rad]", d.stiffness, "stiffness");
+      number(d.spring_type == 0 ? "damping [N·s/m]" : "damping [N·m·s/rad]", d.damping, "damping");
+      number(d.spring_type == 0 ? "rest length [m]" : "rest angle [rad]", d.rest, "rest");
+      number(d.spring_type == 0 ? "preload [N]" : "preload [N·m]", d.preload, "preload");
       break;
     }
     default: break;
@@ -576,6 +697,104 @@ void StructureActions::dialogs() {
         const std::string module = e.kind == ElementKind::Module ? own : e.module;
         done = apply("add joint '" + joinPath(module, joint.name) + "'", [module, joint](Scene& s) {
           addJoint(s, module, joint);
+          return EditNotes{};
+        });
+        break;
+      }
+      case kAddGear: {
+        if (d.teeth <= 0 || !(d.gear_module > 0)) {
+          d.error = "teeth and module must be positive";
+          break;
+        }
+        GearSpec g;
+        g.teeth = d.teeth;
+        g.module = d.gear_module;
+        const Vec3 axis(d.xyz[0], d.xyz[1], d.xyz[2]);
+        if (!axis.allFinite()) {
+          d.error = "the axis must be finite";
+          break;
+        }
+        if (axis.norm() > 0) g.axis = axis.normalized();
+        const std::string module = e.module, link = e.name;
+        const bool check = doc_.compileErrors().empty();
+        done = apply("make link '" + joinPath(module, link) + "' a gear of " + std::to_string(g.teeth) + " teeth",
+                     [module, link, g, check](Scene& s) {
+                       linkIn(s, module, link)->gear = g;
+                       if (check) requireCompiles(s);
+                       return EditNotes{};
+                     });
+        break;
+      }
+      case kAddMotor: {
+        if (!(d.rotor_inertia >= 0) || !std::isfinite(d.rotor_inertia)) {
+          d.error = "the rotor inertia must not be negative";
+          break;
+        }
+        const std::string module = e.module, link = e.name, joint = d.motor_joint;
+        const double inertia = d.rotor_inertia;
+        const bool set_actuation = d.set_motor_actuation, check = doc_.compileErrors().empty();
+        done = apply("make link '" + joinPath(module, link) + "' a motor rotor", [=](Scene& s) {
+          linkIn(s, module, link)->motor = MotorSpec{inertia};
+          EditNotes notes;
+          if (set_actuation && !joint.empty())
+            for (Joint& j : findModule(s, module)->joints)
+              if (j.name == joint && j.actuation != Actuation::Motor) {
+                j.actuation = Actuation::Motor;
+                notes.push_back("joint '" + joint + "' is now driven by the motor");
+              }
+          if (check) requireCompiles(s);
+          return notes;
+        });
+        break;
+      }
+      case kAddMesh: {
+        Mesh mesh;
+        mesh.name = d.name;
+        mesh.type = kMeshTypes[d.mesh_type];
+        mesh.a = d.parent_port;
+        mesh.b = d.child;
+        const std::string module = own;
+        const bool check = doc_.compileErrors().empty();
+        done = apply("add gear mesh '" + joinPath(module, mesh.name) + "'", [module, mesh, check](Scene& s) {
+          Module* m = findModule(s, module);
+          if (!m) throw std::invalid_argument("module '" + module + "' is gone");
+          if (mesh.name.empty()) throw std::invalid_argument("the mesh needs a name");
+          for (const Mesh& x : m->meshes)
+            if (x.name == mesh.name) throw std::invalid_argument("a gear mesh '" + mesh.name + "' exists already");
+          m->meshes.push_back(mesh);
+          if (check) requireCompiles(s);
+          return EditNotes{};
+        });
+        break;
+      }
+      case kAddSpring: {
+        Spring sp;
+        sp.name = d.name;
+        sp.type = d.spring_type == 0 ? SpringType::Linear : SpringType::Torsional;
+        if (d.spring_type == 0) {
+          sp.a = d.parent_port;
+          sp.b = d.child;
+        } else {
+          sp.joint = d.file;
+        }
+        sp.stiffness = d.stiffness;
+        sp.damping = d.damping;
+        sp.rest = d.rest;
+        sp.preload = d.preload;
+        if (!(sp.stiffness >= 0) || !(sp.damping >= 0) || !std::isfinite(sp.stiffness + sp.damping + sp.rest + sp.preload)) {
+          d.error = "stiffness and damping must not be negative (and every value finite)";
+          break;
+        }
+        const std::string module = e.kind == ElementKind::Module ? own : e.module;
+        const bool check = doc_.compileErrors().empty();
+        done = apply("add spring '" + joinPath(module, sp.name) + "'", [module, sp, check](Scene& s) {
+          Module* m = findModule(s, module);
+          if (!m) throw std::invalid_argument("module '" + module + "' is gone");
+          if (sp.name.empty()) throw std::invalid_argument("the spring needs a name");
+          for (const Spring& x : m->springs)
+            if (x.name == sp.name) throw std::invalid_argument("a spring '" + sp.name + "' exists already");
+          m->springs.push_back(sp);
+          if (check) requireCompiles(s);
           return EditNotes{};
         });
         break;

@@ -1,6 +1,8 @@
 // Structural editing from the assembly tree: the context menu of every tree node and the
 // dialogs it opens (Group into module…, Ungroup, Save module to file…, Insert module from
-// file…, Rename…, Delete…, Add link…, Add port…, Add joint…), each applied through
+// file…, Rename…, Delete…, Add link…, Add port…, Add joint…, Add gear to link…, Add motor to
+// link…, Add gear mesh…, Add spring/damper…; the last four refused unless the scene still
+// flattens and compiles), each applied through
 // Document::edit with the engine's scene_edit operations, so undo and redo work and a refused
 // edit changes nothing and says why. Also the tree's multi-selection (ctrl+click adds or
 // removes a node) and which modules included from files are open for editing (closed ones are
@@ -8,7 +10,7 @@
 //
 // Widget names: "<node>/context" (the menu), "<node>/context/Group", ".../Ungroup", ".../Save",
 // ".../Insert", ".../Rename", ".../Delete", ".../AddLink", ".../AddPort", ".../AddJoint",
-// ".../Open"; "Dialog/Group/name", "Dialog/Group/gateway/L3.tool", "Dialog/Group/OK",
+// ".../AddGear", ".../AddMotor", ".../AddMesh", ".../AddSpring", ".../Open"; "Dialog/Group/name", "Dialog/Group/gateway/L3.tool", "Dialog/Group/OK",
 // "Dialog/Group/error"; "Dialog/Rename/name"; "Dialog/Delete/dependents"; "Dialog/<kind>/OK",
 // "Dialog/<kind>/Cancel". ImGui stays inside structure_actions.cpp.
 #pragma once
