@@ -148,12 +148,18 @@ std::vector<Picture> renderPictures(const Scene& scene, const fs::path& dir, std
   render::RenderOptions options;
   options.width = 960;
   options.height = 640;
+  // `hidden`: links left out of the picture (a module's main links, so that the gear train
+  // inside them shows).
   auto shoot = [&](const FlatGraph& graph, const Model& model, const RenderSceneOptions& ro,
-                   const std::vector<int>& focus_links, const std::string& file, const std::string& caption) {
+                   const std::vector<int>& focus_links, const std::string& file, const std::string& caption,
+                   const std::vector<std::string>& hidden = {}) {
     Data data(model);
     VecX q = model.q_init;
     forwardKinematics(model, data, q);
-    const render::Scene rs = buildRenderScene(graph, model, data, meshes, ro, warnings);
+    render::Scene rs = buildRenderScene(graph, model, data, meshes, ro, warnings);
+    std::erase_if(rs.bodies, [&](const render::Body& b) {
+      return std::find(hidden.begin(), hidden.end(), b.name) != hidden.end();
+    });
     render::Camera camera;
     if (focus_links.empty()) {
       camera = render::fitCamera(render::CameraPreset::Iso, render::sceneBounds(rs),
@@ -211,11 +217,14 @@ std::vector<Picture> renderPictures(const Scene& scene, const fs::path& dir, std
     }
     if (!has_transmission || links.empty()) continue;
     RenderSceneOptions ro = by_level;
+    std::vector<std::string> main_links;
     for (int k : links)
-      if (low_model.link_role[k] == Role::Transmission) ro.highlight.push_back(low_model.link_name[k]);
+      (low_model.link_role[k] == Role::Transmission ? ro.highlight : main_links).push_back(low_model.link_name[k]);
     shoot(low, low_model, ro, links, "detail_" + fileKey(low.modules[m].path) + "_low.png",
           "Low-level detail of module '" + low.modules[m].path +
-              "': its transmission elements (gears, shafts, rotors) highlighted in red.");
+              "': its transmission elements (gears, shafts, rotors) in red, its main links left out so that "
+              "the gear train inside them shows; the rest of the robot coloured by level.",
+          main_links);
   }
   return pictures;
 }
