@@ -1,6 +1,8 @@
 // Collision shapes from the renderer's meshes and stand-ins (see collision_shapes.hpp).
 #include "app/collision_shapes.hpp"
 
+#include "app/render_scene.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -19,20 +21,8 @@ SE3 alongZ(const Vec3& origin, const Vec3& dir) {
 
 std::vector<std::vector<CollisionShape>> collisionShapes(const FlatGraph& graph, const Model& model,
                                                          render::MeshCache& meshes, std::vector<Diagnostic>& warnings) {
-  // r as the renderer sizes its stand-ins: 5 % of the longest origin-to-port distance.
-  double longest = 0;
-  for (int k = 0; k < model.nlinks; ++k)
-    for (const Port& p : graph.links[model.link_flat[k]].ports) longest = std::max(longest, p.pose.p.norm());
-  const double r = 0.05 * std::max(longest, 0.02);
-
-  // Ring gears (the larger member of an internal mesh) are solid to their rim.
-  std::vector<bool> ring(graph.links.size(), false);
-  for (const FlatMesh& mesh : graph.meshes) {
-    if (mesh.type != MeshType::Internal) continue;
-    const FlatLink& a = graph.links[mesh.a];
-    const FlatLink& b = graph.links[mesh.b];
-    if (a.gear && b.gear) ring[a.gear->radius() > b.gear->radius() ? mesh.a : mesh.b] = true;
-  }
+  const double r = standInRadius(graph, model);   // as the renderer sizes its stand-ins
+  const std::vector<bool> ring = ringGears(graph);  // solid to their rim
 
   std::map<std::pair<std::string, std::array<double, 3>>, std::shared_ptr<const TriangleMesh>> triangles;
   std::vector<std::vector<CollisionShape>> shapes(model.nlinks);

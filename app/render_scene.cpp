@@ -46,6 +46,24 @@ render::Color levelColor(Level level) {
   return {0.7f, 0.7f, 0.7f, 1};
 }
 
+double standInRadius(const FlatGraph& graph, const Model& model) {
+  double longest = 0;
+  for (int k = 0; k < model.nlinks; ++k)
+    for (const Port& p : graph.links[model.link_flat[k]].ports) longest = std::max(longest, p.pose.p.norm());
+  return 0.05 * std::max(longest, 0.02);
+}
+
+std::vector<bool> ringGears(const FlatGraph& graph) {
+  std::vector<bool> ring(graph.links.size(), false);
+  for (const FlatMesh& mesh : graph.meshes) {
+    if (mesh.type != MeshType::Internal) continue;
+    const FlatLink& a = graph.links[mesh.a];
+    const FlatLink& b = graph.links[mesh.b];
+    if (a.gear && b.gear) ring[a.gear->radius() > b.gear->radius() ? mesh.a : mesh.b] = true;
+  }
+  return ring;
+}
+
 RenderSceneBuilder::RenderSceneBuilder(const FlatGraph& graph, const Model& model, const RenderSceneOptions& options,
                                        render::MeshCache& meshes, std::vector<Diagnostic>& warnings)
     : model_(model), options_(options) {
@@ -60,11 +78,7 @@ RenderSceneBuilder::RenderSceneBuilder(const FlatGraph& graph, const Model& mode
                        (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
     }
 
-  // r from the longest origin-to-port distance of the bodies present.
-  double longest = 0;
-  for (int k = 0; k < model.nlinks; ++k)
-    for (const Port& p : graph.links[model.link_flat[k]].ports) longest = std::max(longest, p.pose.p.norm());
-  radius_ = 0.05 * std::max(longest, 0.02);
+  radius_ = standInRadius(graph, model);
   const auto r = static_cast<float>(radius_);
 
   // Per link: its module's colour, adjacent links a shade apart, transmission darker.
@@ -92,15 +106,7 @@ RenderSceneBuilder::RenderSceneBuilder(const FlatGraph& graph, const Model& mode
     }
   }
 
-  // Ring gears: the larger member of an internal mesh has its teeth on the inside.
-  std::vector<bool> ring(graph.links.size(), false);
-  for (const FlatMesh& mesh : graph.meshes) {
-    if (mesh.type != MeshType::Internal) continue;
-    const FlatLink& a = graph.links[mesh.a];
-    const FlatLink& b = graph.links[mesh.b];
-    if (!a.gear || !b.gear) continue;
-    ring[a.gear->radius() > b.gear->radius() ? mesh.a : mesh.b] = true;
-  }
+  const std::vector<bool> ring = ringGears(graph);
 
   for (int k = 0; k < model.nlinks; ++k) {
     const FlatLink& l = graph.links[model.link_flat[k]];

@@ -38,6 +38,13 @@ struct RenderSceneOptions {
   std::vector<std::string> highlight;    ///< full link names drawn in the highlight red
 };
 
+/// r: the radius of the procedural stand-ins, 5 % of the longest link-origin-to-port distance
+/// of the links present (at least 1 mm): shared by the renderer's shapes and the collision shapes.
+double standInRadius(const FlatGraph& graph, const Model& model);
+
+/// Per flat link: true for a ring gear, the larger member of an internal gear mesh (teeth inside).
+std::vector<bool> ringGears(const FlatGraph& graph);
+
 /// The shapes of a compiled model, made once (meshes loaded, procedural shapes built), and
 /// posed for any number of frames. Keeps a reference to the model: the model must outlive it.
 class RenderSceneBuilder {

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -292,6 +294,17 @@ TEST(EditCommand, HeadlessScriptWritesTheFrame) {
   // A failing expectation fails the command with the script's line.
   { std::ofstream(script) << "expect \"Status\" contains \"no such words\"\n"; }
   EXPECT_NE(std::system(cmd.c_str()), 0);
+}
+
+TEST(EditCommand, SettingTheLevelOfAModuleTheSceneLacksIsBadUsageNamingIt) {
+  RSTATION_REQUIRE_GL();
+  const std::string log = outDir() + "/cli_bad_set.txt";
+  const std::string cmd = std::string(RSTATION_BINARY_DIR) + "/app/rstation edit " + scenePath("hr120.yaml") +
+                          " --headless --set elbow=low > " + log + " 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2) << cmd;
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("no module 'elbow'"), std::string::npos) << text;
 }
 
 }  // namespace

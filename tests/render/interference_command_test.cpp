@@ -53,6 +53,14 @@ TEST(InterferenceCommand, FindsTheFoldedArmCollidingAndNamesTheJoinedPairsItSkip
   std::ostringstream out2, err2;
   EXPECT_EQ(rs::app::runInterference(o, out2, err2), 2);
   EXPECT_NE(err2.str().find("--margin"), std::string::npos) << err2.str();
+  // An allowed pair must be LINK_A:LINK_B, naming links that exist.
+  o.margin = 0;
+  for (const char* bad : {"L1-L3", "L1:L9"}) {
+    o.allow = {bad};
+    std::ostringstream out3, err3;
+    EXPECT_EQ(rs::app::runInterference(o, out3, err3), 2) << bad;
+    EXPECT_NE(err3.str().find("--allow"), std::string::npos) << err3.str();
+  }
 }
 
 TEST(InterferenceCommand, TheWorkspaceWithoutSelfCollisionDropsTheFoldedSamples) {
