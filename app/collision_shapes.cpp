@@ -29,9 +29,22 @@ std::vector<std::vector<CollisionShape>> collisionShapes(const FlatGraph& graph,
   for (int k = 0; k < model.nlinks; ++k) {
     const FlatLink& l = graph.links[model.link_flat[k]];
     std::vector<CollisionShape>& out = shapes[k];
-    if (l.mesh) {
-      const std::string& path = l.mesh->resolved.empty() ? l.mesh->file : l.mesh->resolved;
-      auto& shared = triangles[{path, {l.mesh->scale.x(), l.mesh->scale.y(), l.mesh->scale.z()}}];
+    // Every collision shape (the visuals where the link has none), each at its offset.
+    const std::vector<MeshRef>& collided = l.collided();
+    for (const MeshRef& m : collided) {
+      CollisionShape s;
+      s.pose = m.offset;
+      if (m.kind != ShapeKind::File) {
+        // Same conventions: box full edges, cylinder (radius, length) centred on z, sphere radius.
+        s.kind = m.kind == ShapeKind::Box ? CollisionShape::Kind::Box
+                 : m.kind == ShapeKind::Cylinder ? CollisionShape::Kind::Cylinder
+                                                 : CollisionShape::Kind::Sphere;
+        s.size = m.size;
+        out.push_back(s);
+        continue;
+      }
+      const std::string& path = m.resolved.empty() ? m.file : m.resolved;
+      auto& shared = triangles[{path, {m.scale.x(), m.scale.y(), m.scale.z()}}];
       if (!shared) {
         std::shared_ptr<const render::Mesh> drawn;
         try {
@@ -40,25 +53,23 @@ std::vector<std::vector<CollisionShape>> collisionShapes(const FlatGraph& graph,
           throw SceneError({Diagnostic{l.mark, l.name, std::string("cannot load the link's mesh: ") + e.what()}});
         }
         auto tm = std::make_shared<TriangleMesh>();
-        tm->name = l.mesh->file;
+        tm->name = m.file.empty() ? path : m.file;
         for (const render::Vec3f& p : drawn->positions)
-          tm->vertices.push_back(Vec3(p.x, p.y, p.z).cwiseProduct(l.mesh->scale));
+          tm->vertices.push_back(Vec3(p.x, p.y, p.z).cwiseProduct(m.scale));
         for (size_t i = 0; i + 2 < drawn->indices.size(); i += 3)
           tm->triangles.push_back({static_cast<int>(drawn->indices[i]), static_cast<int>(drawn->indices[i + 1]),
                                    static_cast<int>(drawn->indices[i + 2])});
         const std::string problem = meshManifoldProblem(*tm);
         if (!problem.empty()) {
-          warnings.push_back(Diagnostic{l.mark, l.name, "collision mesh '" + l.mesh->file + "': " + problem + "; checked as it is"});
+          warnings.push_back(Diagnostic{l.mark, l.name, "collision mesh '" + tm->name + "': " + problem + "; checked as it is"});
         }
         shared = tm;
       }
-      CollisionShape s;
       s.kind = CollisionShape::Kind::Mesh;
       s.mesh = shared;
-      s.pose = l.mesh->offset;
       out.push_back(s);
-      continue;
     }
+    if (!collided.empty()) continue;
     for (const Port& p : l.ports) {
       const double len = p.pose.p.norm();
       if (len < 0.05 * r) continue;

@@ -1,6 +1,7 @@
-// The collision shapes of a compiled model's links, from what the renderer draws: a link's
-// mesh file (through the renderer's mesh cache, so each file is read once, and one triangle
-// mesh per file and scale, shared), or, without one, primitives sized as the renderer's
+// The collision shapes of a compiled model's links: every collision shape of a link, or its
+// visuals where it has none, each at its offset — mesh files (through the renderer's mesh
+// cache, so each file is read once, and one triangle mesh per file and scale, shared) and
+// box, cylinder, sphere primitives as FCL primitives — or, without any, primitives sized as the renderer's
 // procedural stand-ins (render_scene.hpp): a capsule of radius r from the link origin to each
 // port, a cylinder over each gear's tip circle and face width, a sphere of 1.3 r on a link
 // with all ports at its origin, the base plate on a ground with nothing else.

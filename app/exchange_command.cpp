@@ -3,6 +3,7 @@
 
 #include "app/atomic_file.hpp"
 #include "app/scene_loading.hpp"
+#include "engine/exchange/mesh_conversion.hpp"
 #include "engine/exchange/mjcf_export.hpp"
 #include "engine/exchange/urdf_export.hpp"
 #include "engine/exchange/urdf_import.hpp"
@@ -18,7 +19,9 @@ int runImport(const ImportCommandOptions& options, std::ostream& out, std::ostre
     o.search_path = options.package_paths;
     o.missing_mesh_is_warning = options.allow_missing_meshes;
     o.unphysical_inertia_is_warning = options.accept_unphysical_inertia;
-    const Scene scene = importUrdf(options.urdf, o);
+    o.flange = options.flange;
+    UrdfImportNotes notes;
+    const Scene scene = importUrdf(options.urdf, o, &notes);
     for (const Diagnostic& d : scene.warnings) err << "rstation: warning: " << d.str() << "\n";
     saveScene(scene, options.output);  // temporary file, renamed into place
     const Scene back = loadScene(options.output);  // what was written loads
@@ -26,6 +29,10 @@ int runImport(const ImportCommandOptions& options, std::ostream& out, std::ostre
     for (const Joint& j : back.top.joints) movable += j.type != JointType::Fixed;
     out << "imported '" << back.top.name << "': " << back.top.links.size() << " links, " << back.top.joints.size()
         << " joints (" << movable << " movable), ground '" << back.ground << "' -> " << options.output << "\n";
+    if (!notes.flange.empty()) out << "flange: '" << notes.flange << "', " << notes.flange_reason << " (--flange LINK chooses another)\n";
+    int visuals = 0, collisions = 0;
+    for (const Link& l : back.top.links) visuals += int(l.visuals.size()), collisions += int(l.collisions.size());
+    out << visuals << " visual shape(s), " << collisions << " collision shape(s) besides them\n";
     if (!back.top.meshes.empty())
       out << back.top.meshes.size() << " mimic joint(s) coupled by belts (their gear loops act at the low level, the module's level)\n";
     return kDone;
@@ -48,12 +55,23 @@ int runExport(const ExportCommandOptions& options, std::ostream& out, std::ostre
     for (size_t i = 0; i < s.scene.top.gateways.size() && i < s.graph.modules[0].gateways.size(); ++i)
       o.frames.emplace_back(s.scene.top.gateways[i].name, s.graph.modules[0].gateways[i]);
     o.output_dir = std::filesystem::absolute(options.output).parent_path().string();
+    o.converted_mesh_dir = std::filesystem::path(options.output).stem().string() + "_meshes";
+    o.convert_mesh = convertMeshToStl;
     ExportReport report;
     const std::string text = options.format == "urdf" ? exportUrdf(s.model, s.graph, o, report)
                                                       : exportMjcf(s.model, s.graph, o, report);
     writeFileAtomically(options.output, text);
     out << "exported '" << o.name << "' at the " << options.level << " level to " << options.output << ": "
         << s.model.nlinks - 1 << " bodies, " << s.model.nq << " joints\n";
+    if (!report.merged_links.empty()) {
+      out << "fixed links merged into the body they are welded to (" << report.merged_links.size() << "):";
+      for (const std::string& l : report.merged_links) out << " " << l;
+      out << "\n";
+    }
+    if (!report.converted_meshes.empty()) {
+      out << "mesh files converted to binary STL for MuJoCo, which reads binary STL, OBJ and MSH (" << report.converted_meshes.size() << "):\n";
+      for (const std::string& m : report.converted_meshes) out << "  - " << m << "\n";
+    }
     if (report.cannot_hold.empty()) {
       out << options.format << " holds everything exported\n";
     } else {

@@ -132,6 +132,8 @@ int main(int argc, char** argv) {
   import_cmd->add_flag("--allow-missing-meshes", import_opts.allow_missing_meshes, "a mesh not found only warns");
   import_cmd->add_flag("--accept-unphysical-inertia", import_opts.accept_unphysical_inertia,
                        "an inertia that is not physical only warns (published data, as inertia_check: warn)");
+  import_cmd->add_option("--flange", import_opts.flange,
+                         "link of the flange gateway (default: the end of the longest chain not on a gripper)");
 
   rs::app::ExportCommandOptions export_opts;
   auto* export_cmd = cli.add_subcommand("export", "the compiled tree to URDF or MJCF; lists what the format cannot hold");

@@ -29,6 +29,22 @@ Color moduleColor(int module) {
 
 }  // namespace
 
+render::Mesh primitiveMesh(const MeshRef& shape) {
+  const Vec3f size = toVec3f(shape.size);
+  switch (shape.kind) {
+    case ShapeKind::Box: return render::boxMesh(size);
+    case ShapeKind::Cylinder: {
+      // cylinderMesh runs from z = 0 to z = length: centred, as URDF's.
+      render::Mesh m;
+      render::appendMesh(m, render::cylinderMesh(size.x, size.y, 32), Mat4f::translation({0, 0, -0.5f * size.y}));
+      return m;
+    }
+    case ShapeKind::Sphere: return render::sphereMesh(size.x, 24, 12);
+    case ShapeKind::File: break;
+  }
+  return {};
+}
+
 render::Mat4f toMat4f(const SE3& pose) {
   float r[9];
   for (int i = 0; i < 3; ++i)
@@ -112,19 +128,28 @@ RenderSceneBuilder::RenderSceneBuilder(const FlatGraph& graph, const Model& mode
     const FlatLink& l = graph.links[model.link_flat[k]];
     const bool lit = std::find(options.highlight.begin(), options.highlight.end(), l.name) != options.highlight.end();
     const Color color = colorOf(k);
+    // Every visual at its offset; a mesh file that cannot be loaded fails the scene, or with
+    // --stand-in is left out with a warning (the procedural shape when none is left).
     bool done = false;
-    if (l.mesh) {
-      const std::string& path = l.mesh->resolved.empty() ? l.mesh->file : l.mesh->resolved;
+    for (size_t i = 0; i < l.visuals.size(); ++i) {
+      const MeshRef& v = l.visuals[i];
+      if (v.kind != ShapeKind::File) {
+        parts_.push_back({k, std::make_shared<const render::Mesh>(primitiveMesh(v)), toMat4f(v.offset), color, lit});
+        done = true;
+        continue;
+      }
+      const std::string& path = v.resolved.empty() ? v.file : v.resolved;
       try {
         Part part{k, meshes.get(path), {}, color, lit};
         // link ← mesh: the mesh's offset pose, then its per-axis scale.
-        part.offset = toMat4f(l.mesh->offset) * Mat4f::scaling(toVec3f(l.mesh->scale));
+        part.offset = toMat4f(v.offset) * Mat4f::scaling(toVec3f(v.scale));
         parts_.push_back(part);
         done = true;
       } catch (const render::MeshLoadError& e) {
-        Diagnostic d{l.mark, l.name, std::string("cannot load the link's mesh: ") + e.what()};
+        const std::string which = l.visuals.size() > 1 ? "mesh " + std::to_string(i + 1) + " of the link" : "the link's mesh";
+        Diagnostic d{l.mark, l.name, "cannot load " + which + ": " + e.what()};
         if (!options.stand_in) throw SceneError({d});
-        d.message += "; drawing the procedural shape instead (--stand-in)";
+        d.message += i + 1 < l.visuals.size() || done ? "; left out (--stand-in)" : "; drawing the procedural shape instead (--stand-in)";
         warnings.push_back(d);
       }
     }

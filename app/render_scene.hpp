@@ -1,5 +1,6 @@
 // From the engine's results to the renderer's API-free scene: a body per link of the compiled
-// model at its pose (its mesh, or a procedural stand-in sized from its ports), joint hubs,
+// model at its pose (each of its visuals at its offset: mesh files and box, cylinder, sphere
+// primitives; without any, a procedural stand-in sized from its ports), joint hubs,
 // frames and ports as triads, labels, colours by module or by level, highlighted links.
 //
 // Procedural shapes, in the link frame, with r = 5 % of the longest link-origin-to-port
@@ -20,6 +21,10 @@
 #include <vector>
 
 namespace rs::app {
+
+/// The triangles of a primitive shape (box, cylinder, sphere) centred at its origin, in its
+/// own frame (its offset is not applied); empty for a mesh file.
+render::Mesh primitiveMesh(const MeshRef& shape);
 
 /// What decides a link's colour.
 enum class ColorBy {

@@ -30,3 +30,10 @@ find_package(tinyxml2 REQUIRED)  # URDF and MJCF exchange (engine/exchange)
 # would add -std=c++11 (PLATFORM.md); only collide/interference.cpp includes it.
 find_package(fcl 0.7 REQUIRED)
 target_link_libraries(rstation_engine PUBLIC Eigen3::Eigen PRIVATE yaml-cpp tinyxml2::tinyxml2 fcl)
+
+# rstation_mesh_conversion: mesh files rewritten for an export's target (COLLADA to STL for
+# MuJoCo) through assimp, apart from rstation_engine, which reads no mesh files.
+find_package(assimp 5.2 REQUIRED)
+add_library(rstation_mesh_conversion STATIC exchange/mesh_conversion.cpp)
+target_include_directories(rstation_mesh_conversion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(rstation_mesh_conversion PRIVATE assimp::assimp)

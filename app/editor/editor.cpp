@@ -1399,10 +1399,21 @@ void Editor::Impl::inspectLink(const Scene& s, const Link& link) {
                [v](Link& l) { l.inertia_check_warn = v; });
     });
   }
-  // Mesh: file, scale, offset; inertia from it.
+  // Shapes: the first visual's file, scale, offset (the others as written); inertia from it.
   ImGui::Separator();
-  if (link.mesh) {
-    const MeshRef mesh = *link.mesh;
+  if (!link.visuals.empty()) {
+    // "2 visuals, 0 collision shapes (collides with its visuals)": the fields edit the first visual.
+    const std::string count = std::to_string(link.visuals.size()) + (link.visuals.size() == 1 ? " visual, " : " visuals, ") +
+                              std::to_string(link.collisions.size()) + " collision shape(s)" +
+                              (link.collisions.empty() ? " (collides with its visuals)" : "");
+    ImGui::TextDisabled("%s", count.c_str());
+    record("Inspector/mesh_count", count);
+  }
+  if (!link.visuals.empty() && link.visuals.front().kind != ShapeKind::File) {
+    const MeshRef& first = link.visuals.front();
+    ImGui::Text("visual 1: %s %.4g %.4g %.4g m", toString(first.kind), first.size.x(), first.size.y(), first.size.z());
+  } else if (!link.visuals.empty()) {
+    const MeshRef mesh = link.visuals.front();
     const std::string doc_path = doc.path();
     textEdit("mesh file", "Inspector/mesh_file", mesh.file, "",
              [&](const std::string& v) {
@@ -1414,19 +1425,20 @@ void Editor::Impl::inspectLink(const Scene& s, const Link& link) {
              [&](const std::string& v) {
                const std::string r = resolveInModule(s, module, doc_path, v);
                editLink("set the mesh of " + full + " to '" + v + "'", [v, r](Link& l) {
-                 l.mesh->file = v;
-                 l.mesh->resolved = r;
+                 l.visuals.front().file = v;
+                 l.visuals.front().resolved = r;
                });
              });
     vectorField("mesh scale", "Inspector/mesh_scale", mesh.scale, "",
                 [](const Vec3& v) { return v.cwiseAbs().minCoeff() > 0 ? std::string() : std::string("a scale must not be zero"); },
-                [&](const Vec3& v) { editLink("set the mesh scale of " + full, [v](Link& l) { l.mesh->scale = v; }); });
+                [&](const Vec3& v) { editLink("set the mesh scale of " + full, [v](Link& l) { l.visuals.front().scale = v; }); });
     vectorField("mesh xyz", "Inspector/mesh_xyz", mesh.offset.p, "m", [](const Vec3&) { return std::string(); },
-                [&](const Vec3& v) { editLink("move the mesh of " + full, [v](Link& l) { l.mesh->offset.p = v; }); });
+                [&](const Vec3& v) { editLink("move the mesh of " + full, [v](Link& l) { l.visuals.front().offset.p = v; }); });
     vectorField("mesh rpy", "Inspector/mesh_rpy", rpyFromRotation(mesh.offset.R) * (180.0 / kPi), "deg",
                 [](const Vec3&) { return std::string(); },
                 [&](const Vec3& v) {
-                  editLink("turn the mesh of " + full, [v](Link& l) { l.mesh->offset.R = rotationFromRpy(v * (kPi / 180.0)); });
+                  editLink("turn the mesh of " + full,
+                           [v](Link& l) { l.visuals.front().offset.R = rotationFromRpy(v * (kPi / 180.0)); });
                 });
     meshInertiaTool(link, editLink);
   } else {
@@ -1488,11 +1500,12 @@ void Editor::Impl::meshInertiaTool(const Link& link,
     mesh_inertia.link = full;
     mesh_inertia.revision = doc.revision();
     try {
-      const std::shared_ptr<const render::Mesh> m = meshes.get(link.mesh->resolved, render::NormalMode::Flat);
+      const MeshRef& first = link.visuals.front();  // the solid of the first visual
+      const std::shared_ptr<const render::Mesh> m = meshes.get(first.resolved, render::NormalMode::Flat);
       std::vector<Vec3> vertices;
       vertices.reserve(m->positions.size());
       for (const render::Vec3f& p : m->positions)  // mesh → link frame: offset · scale
-        vertices.push_back(link.mesh->offset.act(link.mesh->scale.cwiseProduct(Vec3(p.x, p.y, p.z))));
+        vertices.push_back(first.offset.act(first.scale.cwiseProduct(Vec3(p.x, p.y, p.z))));
       std::vector<std::array<std::uint32_t, 3>> triangles(m->triangles());
       for (std::size_t t = 0; t < triangles.size(); ++t)
         triangles[t] = {m->indices[3 * t], m->indices[3 * t + 1], m->indices[3 * t + 2]};

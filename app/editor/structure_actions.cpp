@@ -668,7 +668,7 @@ void StructureActions::dialogs() {
             d.error = "mesh file '" + d.file + "' not found (looked for '" + mesh.resolved + "')";
             break;
           }
-          link.mesh = mesh;
+          link.visuals = {mesh};  // its one visual, collided with too
         }
         done = apply("add link '" + joinPath(own, link.name) + "'", [own, link](Scene& s) {
           addLink(s, own, link);

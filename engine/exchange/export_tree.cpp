@@ -34,6 +34,10 @@ RigidInertia rigidInertiaOf(const Mat6& J) {
 ExportTree exportTree(const Model& model, const FlatGraph& graph, const ExportOptions& options, ExportReport& report) {
   ExportTree t;
   t.ground = model.link_name[0];
+  if (model.link_flat[0] >= 0) {
+    t.ground_visuals = graph.links[model.link_flat[0]].visuals;
+    t.ground_collisions = graph.links[model.link_flat[0]].collisions;
+  }
   for (int k = 1; k < model.nlinks; ++k) {
     ExportBody b;
     b.link = k;
@@ -57,7 +61,10 @@ ExportTree exportTree(const Model& model, const FlatGraph& graph, const ExportOp
     b.has_inertia = model.link_inertia[k].cwiseAbs().maxCoeff() > 0.0;
     b.inertia = rigidInertiaOf(model.link_inertia[k]);
     const int fl = model.link_flat[k];
-    if (fl >= 0 && graph.links[fl].mesh) b.mesh = &*graph.links[fl].mesh;
+    if (fl >= 0) {
+      b.visuals = graph.links[fl].visuals;
+      b.collisions = graph.links[fl].collisions;
+    }
     t.bodies.push_back(b);
   }
   for (const auto& [name, port] : options.frames) {

@@ -7,6 +7,7 @@
 #include "engine/format/model.hpp"
 #include "engine/model/graph.hpp"
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +19,9 @@ namespace rs {
 struct ExportReport {
   std::vector<std::string> cannot_hold;  ///< "closed loop through joint 'j4' ..."
   std::vector<std::string> adjusted_links;  ///< links whose inertia was changed to pass the target's checks
+  std::vector<RigidInertia> adjusted_exact; ///< per adjusted link, its inertia as it was (body frame, merged links included)
+  std::vector<std::string> merged_links;    ///< fixed links written into the body they are welded to
+  std::vector<std::string> converted_meshes;///< "SOURCE -> TARGET": mesh files rewritten in a format the target reads
 };
 
 /// What an exporter needs besides the model.
@@ -26,6 +30,12 @@ struct ExportOptions {
   /// Named frames to write (a gateway's name and its full port name, "flange", "L6.tool").
   std::vector<std::pair<std::string, std::string>> frames;
   std::string output_dir;      ///< directory of the output file: mesh paths are written relative to it ("" : as resolved)
+  /// Writes the mesh file `source` as binary STL at `target` (an absolute path); "" when done,
+  /// else why not. MJCF export calls it for meshes MuJoCo cannot read (not binary STL, OBJ or MSH).
+  /// Unset: such meshes are listed as not held.
+  std::function<std::string(const std::string& source, const std::string& target)> convert_mesh;
+  /// Directory for converted meshes, relative to output_dir ("": NAME_meshes).
+  std::string converted_mesh_dir;
 };
 
 /// Principal axes of a rotational inertia: I_c = R diag(d) Rᵀ, d ascending, det R = +1.
@@ -56,7 +66,8 @@ struct ExportBody {
   double pitch = 0.0;                 ///< screw joints: ω·v / |ω|² [m/rad]
   bool has_inertia = false;           ///< the level in force gives it a mass or a tensor
   RigidInertia inertia;               ///< at the level in force (lumped at the intermediate level)
-  const MeshRef* mesh = nullptr;      ///< the flat link's mesh, or null
+  std::vector<MeshRef> visuals;       ///< the flat link's visual shapes, offsets in its link frame
+  std::vector<MeshRef> collisions;    ///< its collision shapes (none: it collides with its visuals)
 };
 
 /// A named frame to export: on a body, at a pose in its frame.
@@ -69,6 +80,8 @@ struct ExportFrame {
 /// The compiled tree ready for writing: bodies in compiled order (parents first).
 struct ExportTree {
   std::string ground;               ///< ground link's name
+  std::vector<MeshRef> ground_visuals;     ///< the ground's visual shapes, in its frame
+  std::vector<MeshRef> ground_collisions;  ///< the ground's collision shapes (none: its visuals)
   std::vector<ExportBody> bodies;   ///< compiled links 1..nlinks−1
   std::vector<ExportFrame> frames;  ///< named frames found in the model
 };

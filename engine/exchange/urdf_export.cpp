@@ -20,6 +20,31 @@ void pushOrigin(tinyxml2::XMLPrinter& x, const SE3& T) {
   x.CloseElement();
 }
 
+/// <mesh filename scale/>, <box size/>, <cylinder radius length/> or <sphere radius/>.
+void pushGeometry(tinyxml2::XMLPrinter& x, const MeshRef& mesh, const std::string& output_dir) {
+  switch (mesh.kind) {
+    case ShapeKind::File:
+      x.OpenElement("mesh");
+      x.PushAttribute("filename", meshPathFor(mesh, output_dir).c_str());
+      if (mesh.scale != Vec3::Ones()) x.PushAttribute("scale", formatVector(mesh.scale).c_str());
+      break;
+    case ShapeKind::Box:
+      x.OpenElement("box");
+      x.PushAttribute("size", formatVector(mesh.size).c_str());
+      break;
+    case ShapeKind::Cylinder:
+      x.OpenElement("cylinder");
+      x.PushAttribute("radius", formatNumber(mesh.size.x()).c_str());
+      x.PushAttribute("length", formatNumber(mesh.size.y()).c_str());
+      break;
+    case ShapeKind::Sphere:
+      x.OpenElement("sphere");
+      x.PushAttribute("radius", formatNumber(mesh.size.x()).c_str());
+      break;
+  }
+  x.CloseElement();
+}
+
 }  // namespace
 
 SE3 urdfFrameOf(const Model& model, int link) {
@@ -83,11 +108,12 @@ std::string exportUrdf(const Model& model, const FlatGraph& graph, const ExportO
   x.PushAttribute("name", options.name.c_str());
 
   // ---- links: the ground, then every body in its URDF frame F_k
-  auto writeLink = [&](const std::string& name, const ExportBody* b) {
+  auto writeLink = [&](const std::string& name, const ExportBody* b, const std::vector<MeshRef>& visuals,
+                       const std::vector<MeshRef>& collisions) {
     x.OpenElement("link");
     x.PushAttribute("name", name.c_str());
+    const SE3 F = b ? urdfFrameOf(model, b->link) : SE3();
     if (b) {
-      const SE3 F = urdfFrameOf(model, b->link);
       if (b->has_inertia) {
         x.OpenElement("inertial");
         pushOrigin(x, SE3::Translation(b->inertia.com - F.p));  // com in F: c − r
@@ -105,24 +131,25 @@ std::string exportUrdf(const Model& model, const FlatGraph& graph, const ExportO
         x.CloseElement();
         x.CloseElement();
       }
-      if (b->mesh) {
-        for (const char* tag : {"visual", "collision"}) {
-          x.OpenElement(tag);
-          pushOrigin(x, F.inverse() * b->mesh->offset);
-          x.OpenElement("geometry");
-          x.OpenElement("mesh");
-          x.PushAttribute("filename", meshPathFor(*b->mesh, options.output_dir).c_str());
-          if (b->mesh->scale != Vec3::Ones()) x.PushAttribute("scale", formatVector(b->mesh->scale).c_str());
-          x.CloseElement();
-          x.CloseElement();
-          x.CloseElement();
-        }
-      }
     }
+    // Every visual; the collision shapes, or the visuals again where the link has none
+    // (URDF readers collide with <collision> only). Offsets in F: F⁻¹ · offset.
+    auto shapes = [&](const char* tag, const std::vector<MeshRef>& list) {
+      for (const MeshRef& mesh : list) {
+        x.OpenElement(tag);
+        pushOrigin(x, F.inverse() * mesh.offset);
+        x.OpenElement("geometry");
+        pushGeometry(x, mesh, options.output_dir);
+        x.CloseElement();
+        x.CloseElement();
+      }
+    };
+    shapes("visual", visuals);
+    shapes("collision", collisions.empty() ? visuals : collisions);
     x.CloseElement();
   };
-  writeLink(tree.ground, nullptr);
-  for (const ExportBody& b : tree.bodies) writeLink(b.name, &b);
+  writeLink(tree.ground, nullptr, tree.ground_visuals, tree.ground_collisions);
+  for (const ExportBody& b : tree.bodies) writeLink(b.name, &b, b.visuals, b.collisions);
 
   // ---- joints
   for (const ExportBody& b : tree.bodies) {

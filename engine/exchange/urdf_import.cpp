@@ -4,11 +4,13 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <functional>
 #include <initializer_list>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -167,25 +169,54 @@ class UrdfReader {
     return "";
   }
 
-  /// The mesh of a <visual> or <collision>, when it has one.
-  std::optional<MeshRef> meshOf(const XMLElement* v, const std::string& element) {
+  /// The shape of a <visual> or <collision> at its origin: a mesh file, or a box, cylinder or
+  /// sphere primitive (kept as such). Nothing (with an error or warning) when it has none.
+  std::optional<MeshRef> shapeOf(const XMLElement* v, const std::string& element) {
     const XMLElement* g = v->FirstChildElement("geometry");
     if (!g) {
       error(v, element, std::string("<") + v->Name() + "> without <geometry>");
       return std::nullopt;
     }
-    const XMLElement* m = g->FirstChildElement("mesh");
-    if (!m) {
-      const XMLElement* shape = g->FirstChildElement();
-      warn(v, element, std::string("<") + (shape ? shape->Name() : "geometry") + "> shapes are not imported (meshes only)");
+    const XMLElement* shape = g->FirstChildElement();
+    if (!shape) {
+      error(g, element, "<geometry> without a shape (mesh, box, cylinder or sphere)");
       return std::nullopt;
     }
+    const std::string kind = shape->Name();
+    MeshRef ref;
+    ref.offset = origin(v, element);
+    double a = 0.0, b = 0.0;
+    if (kind == "box") {
+      ref.kind = ShapeKind::Box;
+      ref.size = vector(shape, "size", element, Vec3::Zero());  // full edges x y z
+    } else if (kind == "cylinder") {
+      ref.kind = ShapeKind::Cylinder;  // along z, centred on the origin
+      const bool ok = number(shape, "radius", element, a) & number(shape, "length", element, b);
+      if (!ok) a = 0.0;
+      ref.size = Vec3(a, b, 0.0);
+    } else if (kind == "sphere") {
+      ref.kind = ShapeKind::Sphere;
+      number(shape, "radius", element, a);
+      ref.size = Vec3(a, 0.0, 0.0);
+    } else if (kind != "mesh") {
+      warn(shape, element, "<" + kind + "> shapes are not imported (mesh, box, cylinder, sphere)");
+      return std::nullopt;
+    }
+    if (ref.kind != ShapeKind::File) {
+      const int dims = ref.kind == ShapeKind::Box ? 3 : ref.kind == ShapeKind::Cylinder ? 2 : 1;
+      if (!(ref.size.head(dims).minCoeff() > 0.0)) {
+        error(shape, element, "<" + kind + "> needs positive " +
+                                  (kind == "box" ? "size=\"x y z\"" : kind == "cylinder" ? "radius and length" : "radius"));
+        return std::nullopt;
+      }
+      return ref;
+    }
+    const XMLElement* m = shape;
     const std::string filename = attr(m, "filename");
     if (filename.empty()) {
       error(m, element, "<mesh> without a filename");
       return std::nullopt;
     }
-    MeshRef ref;
     ref.resolved = resolveMesh(filename);
     if (ref.resolved.empty()) {
       std::string where = "next to the URDF";
@@ -199,8 +230,12 @@ class UrdfReader {
     }
     ref.file = "";  // saveScene writes it relative to the scene file
     ref.scale = vector(m, "scale", element, Vec3::Ones());
-    ref.offset = origin(v, element);
     return ref;
+  }
+
+  static bool sameShape(const MeshRef& x, const MeshRef& y) {
+    return x.kind == y.kind && x.resolved == y.resolved && x.scale == y.scale && x.size == y.size &&
+           x.offset.isApprox(y.offset, 0.0);
   }
 
   void readLink(const XMLElement* e, Module& top) {
@@ -252,20 +287,15 @@ class UrdfReader {
         }
       }
     }
-    bool have_visual = false;
-    for (const char* tag : {"visual", "collision"}) {
-      for (const XMLElement* v = e->FirstChildElement(tag); v; v = v->NextSiblingElement(tag)) {
-        auto m = meshOf(v, element);
-        if (!m) continue;
-        if (!l.mesh) {
-          l.mesh = m;
-          have_visual = std::string(tag) == "visual";
-        } else if (m->resolved != l.mesh->resolved || !m->offset.isApprox(l.mesh->offset, 0.0) || m->scale != l.mesh->scale) {
-          warn(v, element, std::string("a second mesh (") + tag + ") differs from the " + (have_visual ? "visual" : "first") +
-                               " one: a scene link has one mesh for drawing and collision; the first is kept");
-        }
-      }
-    }
+    // Every <visual> and every <collision>, each at its origin. Collision shapes identical to
+    // the visuals are not repeated: a link without collision shapes collides with its visuals.
+    for (const XMLElement* v = e->FirstChildElement("visual"); v; v = v->NextSiblingElement("visual"))
+      if (auto m = shapeOf(v, element)) l.visuals.push_back(std::move(*m));
+    for (const XMLElement* c = e->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision"))
+      if (auto m = shapeOf(c, element)) l.collisions.push_back(std::move(*m));
+    if (l.collisions.size() == l.visuals.size() &&
+        std::equal(l.collisions.begin(), l.collisions.end(), l.visuals.begin(), sameShape))
+      l.collisions.clear();
     top.links.push_back(std::move(l));
   }
 
@@ -418,11 +448,92 @@ class UrdfReader {
               "on a cycle of joints not reachable from the root '" + roots[0] + "': a URDF is a tree");
     scene.ground = roots[0];
     scene.ground_mark = links[roots[0]]->mark;
-    std::string tip = roots[0];
-    for (const Link& l : top.links)
-      if (depth.count(l.name) && depth[l.name] >= depth[tip]) tip = l.name;
     top.gateways.push_back({"base", roots[0], links[roots[0]]->mark});
-    if (tip != roots[0]) top.gateways.push_back({"flange", tip, links[tip]->mark});
+    if (!errors_.empty()) return;
+    const std::string tip = chooseFlange(robot, top, roots[0], parent_joint, children, depth);
+    if (!tip.empty() && tip != roots[0]) top.gateways.push_back({"flange", tip, links[tip]->mark});
+  }
+
+  static bool named(const std::string& name, const char* word) {
+    std::string lower = name;
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+    return lower.find(word) != std::string::npos;
+  }
+
+  /// The flange: the link asked for, else the deepest link not reached through a gripper joint
+  /// (see the header comment), else the deepest link. Says which and why in notes_.
+  std::string chooseFlange(const XMLElement* robot, const Module& top, const std::string& root,
+                           const std::map<std::string, std::string>& parent_joint,
+                           const std::map<std::string, std::vector<std::string>>& children,
+                           const std::map<std::string, int>& depth) {
+    std::vector<std::string> names;
+    for (const Link& l : top.links) names.push_back(l.name);
+    if (!options_.flange.empty()) {
+      const std::string element = "robot '" + top.name + "'";
+      if (!depth.count(options_.flange)) {
+        const std::string hint = didYouMean(options_.flange, names);
+        error(robot, element, "the flange asked for, '" + options_.flange + "', is not a link of this URDF" +
+                                  (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+        return "";
+      }
+      if (options_.flange == root) {
+        error(robot, element, "the flange asked for, '" + options_.flange + "', is the root link (the ground)");
+        return "";
+      }
+      notes_.flange = options_.flange;
+      notes_.flange_reason = "as asked";
+      return options_.flange;
+    }
+    std::set<std::string> mimic_joints;
+    for (const Mimic& mm : mimics_) mimic_joints.insert(mm.follower), mimic_joints.insert(mm.leader);
+    auto type = [&](const std::string& joint) { return attr(joints_.at(joint).e, "type"); };
+    // Why the joint into `link` starts a gripper ("" : it does not).
+    auto gripperJoint = [&](const std::string& link, bool parent_is_gripper) -> std::string {
+      const std::string& joint = parent_joint.at(link);
+      const std::string& parent = joints_.at(joint).parent;
+      const bool movable = type(joint) != "fixed";
+      if (parent_is_gripper) return "beyond a gripper";
+      if (mimic_joints.count(joint)) return "joint '" + joint + "' is a mimic joint";
+      if (named(joint, "finger") || named(joint, "gripper")) return "joint '" + joint + "' is named as a gripper's";
+      if (named(link, "finger") || named(link, "gripper")) return "link '" + link + "' is named as a gripper's";
+      if (movable && named(parent, "hand")) return "joint '" + joint + "' moves on the hand '" + parent + "'";
+      if (type(joint) == "prismatic") {
+        int slides = 0;  // a finger slide: its link carries another slide (two fingers)
+        for (const std::string& c : children.count(parent) ? children.at(parent) : std::vector<std::string>{})
+          slides += type(parent_joint.at(c)) == "prismatic";
+        if (slides >= 2) return "joint '" + joint + "' is one of the finger slides on '" + parent + "'";
+      }
+      return "";
+    };
+    std::map<std::string, std::string> gripper;  // link → why it is on a gripper
+    // From the root down, a link before its children (iteratively: a chain can be as long as
+    // the URDF); a link's mark depends only on its parent's, so sibling order does not matter.
+    std::vector<std::string> to_mark{root};
+    while (!to_mark.empty()) {
+      const std::string l = std::move(to_mark.back());
+      to_mark.pop_back();
+      if (!children.count(l)) continue;
+      for (const std::string& c : children.at(l)) {
+        const std::string why = gripperJoint(c, gripper.count(l) > 0);
+        if (!why.empty()) gripper[c] = why == "beyond a gripper" ? gripper[l] : why;
+        to_mark.push_back(c);
+      }
+    }
+    std::string longest = root, arm = root;
+    for (const Link& l : top.links) {
+      if (!depth.count(l.name)) continue;
+      if (depth.at(l.name) >= depth.at(longest)) longest = l.name;
+      if (!gripper.count(l.name) && depth.at(l.name) >= depth.at(arm)) arm = l.name;
+    }
+    notes_.flange = arm != root ? arm : longest;
+    if (arm == root) {
+      notes_.flange_reason = "the end of the longest chain (every chain end is on a gripper)";
+    } else if (arm == longest) {
+      notes_.flange_reason = "the end of the longest chain";
+    } else {
+      notes_.flange_reason = "the end of the longest chain not on a gripper ('" + longest + "' is not: " + gripper[longest] + ")";
+    }
+    return notes_.flange;
   }
 
   /// Errors for mimics that name no joint of the URDF, or their own joint.
@@ -581,12 +692,17 @@ class UrdfReader {
   std::vector<std::string> joint_order_;
   std::vector<std::pair<std::string, Port>> pending_ports_;
   std::vector<Mimic> mimics_;
+ public:
+  UrdfImportNotes notes_;  ///< what was chosen, and why
 };
 
 }  // namespace
 
-Scene importUrdf(const std::string& path, const UrdfImportOptions& options) {
-  return UrdfReader(path, options).read();
+Scene importUrdf(const std::string& path, const UrdfImportOptions& options, UrdfImportNotes* notes) {
+  UrdfReader reader(path, options);
+  Scene scene = reader.read();
+  if (notes) *notes = reader.notes_;
+  return scene;
 }
 
 }  // namespace rs

@@ -19,8 +19,13 @@
 //              joints on one parent link with parallel, distinct axes and k ≠ 0; otherwise the
 //              mimic is warned about, saying which condition fails, and the joint stays driven.
 //              A mimic naming no joint of the URDF (or its own) is an error.
-//   root link → the ground; gateways `base` (the root link) and `flange` (the last link of the
-//              longest chain from the root)
+//   root link → the ground; gateways `base` (the root link) and `flange`: the link asked for
+//              (UrdfImportOptions::flange), else the end of the longest chain from the root not
+//              on a gripper, else the end of the longest chain. A link is on a gripper when the
+//              joint into it, or one before it, is a mimic (leader or follower), is named
+//              *finger* or *gripper* (or its child link is), moves on a link named *hand*, or
+//              is a prismatic joint whose parent carries a second one (two finger slides).
+//              UrdfImportNotes says which link and why.
 // Bad input throws SceneError with every problem found, each naming the file, the line
 // (tinyxml2's GetLineNum(); the column is given as 1) and the element: a link with two
 // parents or a cycle (URDF is a tree), a missing link or mesh, a zero axis, an inertia that is
@@ -42,9 +47,17 @@ struct UrdfImportOptions {
   std::vector<std::string> search_path;
   bool missing_mesh_is_warning = false;  ///< a mesh not found only warns (and is left out)
   bool unphysical_inertia_is_warning = false;  ///< published data: an unphysical inertia only warns (inertia_check: warn)
+  std::string flange;  ///< the link of the `flange` gateway ("": chosen, see the header comment); not a link: an error
 };
 
-/// Reads the URDF file at `path` into a Scene (see the header comment). Throws SceneError.
-Scene importUrdf(const std::string& path, const UrdfImportOptions& options = {});
+/// What the import chose that the user should be told.
+struct UrdfImportNotes {
+  std::string flange;         ///< the link of the `flange` gateway ("" : none, a robot of one link)
+  std::string flange_reason;  ///< why that link ("the end of the longest chain not on a gripper (...)")
+};
+
+/// Reads the URDF file at `path` into a Scene (see the header comment), filling `notes` when
+/// given. Throws SceneError.
+Scene importUrdf(const std::string& path, const UrdfImportOptions& options = {}, UrdfImportNotes* notes = nullptr);
 
 }  // namespace rs

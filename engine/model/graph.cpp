@@ -74,6 +74,16 @@ const char* toString(MeshType type) {
   return "?";
 }
 
+const char* toString(ShapeKind kind) {
+  switch (kind) {
+    case ShapeKind::File: return "file";
+    case ShapeKind::Box: return "box";
+    case ShapeKind::Cylinder: return "cylinder";
+    case ShapeKind::Sphere: return "sphere";
+  }
+  return "?";
+}
+
 namespace {
 // Finds the enumerator among `values` whose file name is `text`.
 template <typename E, size_t N>
@@ -307,7 +317,8 @@ class Flattener {
       fl.has_inertia = l.has_inertia;
       fl.inertia = l.inertia;
       fl.ports = l.ports;
-      fl.mesh = l.mesh;
+      fl.visuals = l.visuals;
+      fl.collisions = l.collisions;
       fl.gear = l.gear;
       fl.motor = l.motor;
       fl.mark = l.mark;

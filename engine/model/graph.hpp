@@ -98,13 +98,22 @@ struct Port {
   SourceMark mark;
 };
 
-/// A mesh drawn for and collided with a link, by path relative to the file that names it.
+/// What a link's shape is: a mesh file, or one of URDF's (and MJCF's) primitive geometries.
+enum class ShapeKind { File, Box, Cylinder, Sphere };
+
+/// A shape drawn for or collided with a link: a mesh file, by path relative to the file that
+/// names it, or a primitive centred on its offset (a cylinder along the offset's z axis).
 struct MeshRef {
-  std::string file;                  ///< path as written in the file
-  std::string resolved;              ///< absolute or working-directory path, checked to exist
-  Vec3 scale = Vec3::Ones();         ///< per-axis scale applied to the mesh
-  SE3 offset;                        ///< pose of the mesh in the link frame
+  ShapeKind kind = ShapeKind::File;  ///< mesh file or primitive
+  std::string file;                  ///< File: path as written in the file
+  std::string resolved;              ///< File: absolute or working-directory path, checked to exist
+  Vec3 scale = Vec3::Ones();         ///< File: per-axis scale applied to the mesh
+  Vec3 size = Vec3::Zero();          ///< Box: full edges x y z; Cylinder: radius, length, 0; Sphere: radius, 0, 0 [m]
+  SE3 offset;                        ///< pose of the mesh (a primitive's centre) in the link frame
 };
+
+/// Name of a shape kind as written in scene files ("file", "box", "cylinder", "sphere").
+const char* toString(ShapeKind kind);
 
 /// What makes a link a gear body (a gear, pulley, sprocket or rack): its pitch geometry in
 /// the link frame. A gear's pitch radius is r = module · teeth / 2, or given as pitch_radius.
@@ -136,7 +145,10 @@ struct Link {
   RigidInertia inertia;                ///< mass, centre of mass, inertia about the centre of mass
   bool inertia_check_warn = false;     ///< opt-out: an unphysical inertia is a warning, not an error
   std::vector<Port> ports;             ///< frames on this link
-  std::optional<MeshRef> mesh;         ///< shape, when it has one
+  std::vector<MeshRef> visuals;        ///< shapes drawn, each at its offset (none: a procedural stand-in)
+  std::vector<MeshRef> collisions;     ///< shapes collided with (none: the visuals)
+  /// What interference checks: the collision shapes, or the visuals when there are none.
+  const std::vector<MeshRef>& collided() const { return collisions.empty() ? visuals : collisions; }
   std::optional<GearSpec> gear;        ///< when the link is a gear body (gear, pulley, sprocket, rack)
   std::optional<MotorSpec> motor;      ///< when the link is a motor rotor
   SourceMark mark;
@@ -269,7 +281,10 @@ struct FlatLink {
   bool has_inertia = false;
   RigidInertia inertia;
   std::vector<Port> ports;
-  std::optional<MeshRef> mesh;
+  std::vector<MeshRef> visuals;   ///< shapes drawn (none: a procedural stand-in)
+  std::vector<MeshRef> collisions;///< shapes collided with (none: the visuals)
+  /// What interference checks: the collision shapes, or the visuals when there are none.
+  const std::vector<MeshRef>& collided() const { return collisions.empty() ? visuals : collisions; }
   std::optional<GearSpec> gear;   ///< gear body geometry, as written
   Vec3 gear_axis = Vec3::UnitZ(); ///< gear bodies: resolved unit axis (rack: direction of travel), link frame
   Vec3 gear_center = Vec3::Zero();///< gear bodies: resolved pitch centre on the axis (rack: point of the pitch line), link frame

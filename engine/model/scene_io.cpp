@@ -45,12 +45,13 @@ const std::vector<std::string> kSpringTableKeys = {"length", "force"};
 const std::vector<std::string> kSpringTypeNames = {"linear", "gas", "torsional"};
 const std::vector<std::string> kMotionKeys = {"name", "file"};
 const std::vector<std::string> kLinkKeys = {"name",          "role", "host",  "mass", "com", "inertia",
-                                            "inertia_check", "mesh", "ports", "gear", "motor"};
+                                            "inertia_check", "mesh", "collision", "ports", "gear", "motor"};
 const std::vector<std::string> kGearKeys = {"teeth", "module", "pitch_radius", "rack", "axis", "center"};
 const std::vector<std::string> kMotorKeys = {"rotor_inertia"};
 const std::vector<std::string> kGearMeshKeys = {"name", "type", "a", "b", "crossed", "center_distance"};
 const std::vector<std::string> kPortKeys = {"name", "xyz", "rpy", "rpy_deg"};
-const std::vector<std::string> kMeshKeys = {"file", "scale", "xyz", "rpy", "rpy_deg"};
+// A shape of `mesh:` or `collision:`: a file (with its scale) or one primitive, at xyz/rpy.
+const std::vector<std::string> kMeshKeys = {"file", "scale", "box", "cylinder", "sphere", "xyz", "rpy", "rpy_deg"};
 const std::vector<std::string> kJointKeys = {"name", "type", "parent",    "child",   "axis",        "pitch",
                                              "role", "host", "actuation", "initial", "initial_deg", "limits"};
 const std::vector<std::string> kLimitKeys = {"lower", "upper", "lower_deg", "upper_deg", "velocity", "effort"};
@@ -584,7 +585,8 @@ class Loader {
       }
     }
 
-    if (const YAML::Node* n = v.find("mesh")) l.mesh = readMesh(r, *n, of, el, dir);
+    if (const YAML::Node* n = v.find("mesh")) l.visuals = readShapes(r, *n, "mesh", of, el, dir);
+    if (const YAML::Node* n = v.find("collision")) l.collisions = readShapes(r, *n, "collision", of, el, dir);
     if (const YAML::Node* n = v.find("gear")) l.gear = readGear(r, *n, of, el);
     if (const YAML::Node* n = v.find("motor")) l.motor = readMotor(r, *n, of, el);
     if (const YAML::Node* n = v.find("ports")) {
@@ -607,20 +609,66 @@ class Loader {
     m.links.push_back(std::move(l));
   }
 
-  std::optional<MeshRef> readMesh(Reader& r, const YAML::Node& n, const std::string& of, const std::string& el,
-                                  const fs::path& dir) {
+  // `mesh:` or `collision:` (`key`): one shape (a map, or a path as shorthand) or a list of them.
+  std::vector<MeshRef> readShapes(Reader& r, const YAML::Node& n, const std::string& key, const std::string& of,
+                                  const std::string& el, const fs::path& dir) {
+    std::vector<MeshRef> out;
+    if (!n.IsSequence()) {
+      if (auto m = readMesh(r, n, key + " of " + of, of, el, dir)) out.push_back(std::move(*m));
+      return out;
+    }
+    if (n.size() == 0) r.error(n, el, key + " of " + of + " is an empty list (leave the key out for none)");
+    for (size_t i = 0; i < n.size(); ++i)
+      if (auto m = readMesh(r, n[i], key + " " + std::to_string(i + 1) + " of " + of, of, el, dir))
+        out.push_back(std::move(*m));
+    return out;
+  }
+
+  // One shape `mof` ("mesh 2 of link 'L1'"): {file, scale} or {box | cylinder | sphere}, at xyz/rpy.
+  std::optional<MeshRef> readMesh(Reader& r, const YAML::Node& n, const std::string& mof, const std::string& of,
+                                  const std::string& el, const fs::path& dir) {
     MeshRef mesh;
     YAML::Node file_node = n;
     if (n.IsScalar()) {
       mesh.file = n.Scalar();  // shorthand: mesh: path
     } else {
-      const std::string mof = "mesh of " + of;
       MapView mv(r, n, kMeshKeys, mof, el);
       if (!mv.ok()) return std::nullopt;
       const YAML::Node* f = mv.find("file");
-      if (!f) {
-        r.error(n, el, mof + " has no file");
+      const YAML::Node* box = mv.find("box");
+      const YAML::Node* cyl = mv.find("cylinder");
+      const YAML::Node* sph = mv.find("sphere");
+      const int given = (f != nullptr) + (box != nullptr) + (cyl != nullptr) + (sph != nullptr);
+      if (given != 1) {
+        r.error(n, el, mof + (given == 0 ? " has no file (or box, cylinder, sphere)" : " gives more than one of file, box, cylinder, sphere; give one"));
         return std::nullopt;
+      }
+      mesh.offset = readPose(r, mv, el, mof);
+      if (!f) {
+        const YAML::Node* scale = mv.find("scale");
+        if (scale) r.error(*scale, el, mof + ": scale applies to a mesh file (give a primitive its size)");
+        // box: [x, y, z] full edges; cylinder: [radius, length] along z; sphere: radius [m], all > 0.
+        bool ok = true;
+        if (box) {
+          mesh.kind = ShapeKind::Box;
+          if (auto x = r.vec3(*box, "box of " + mof + " [x y z]", el)) mesh.size = *x;
+          else ok = false;
+        } else if (cyl) {
+          mesh.kind = ShapeKind::Cylinder;
+          if (auto x = r.numbers(*cyl, 2, "cylinder of " + mof + " [radius length]", el)) mesh.size = Vec3((*x)[0], (*x)[1], 0.0);
+          else ok = false;
+        } else {
+          mesh.kind = ShapeKind::Sphere;
+          if (auto x = r.number(*sph, "sphere radius of " + mof, el)) mesh.size = Vec3(*x, 0.0, 0.0);
+          else ok = false;
+        }
+        const int dims = mesh.kind == ShapeKind::Box ? 3 : mesh.kind == ShapeKind::Cylinder ? 2 : 1;
+        if (ok && !(mesh.size.head(dims).minCoeff() > 0.0)) {
+          r.error(box ? *box : cyl ? *cyl : *sph, el, mof + ": a " + toString(mesh.kind) + "'s sizes must be positive");
+          ok = false;
+        }
+        if (!ok) return std::nullopt;
+        return mesh;
       }
       file_node = *f;
       if (auto s = r.string(*f, "file of " + mof, el))
@@ -634,7 +682,6 @@ class Loader {
           mesh.scale = *x;
         }
       }
-      mesh.offset = readPose(r, mv, el, mof);
     }
     // Paths are relative to the file that names them.
     const fs::path resolved = (dir / mesh.file).lexically_normal();
@@ -1132,17 +1179,8 @@ class Saver {
       out << YAML::EndSeq;
     }
     if (l.inertia_check_warn) out << YAML::Key << "inertia_check" << YAML::Value << "warn";
-    if (l.mesh) {
-      const MeshRef& mesh = *l.mesh;
-      out << YAML::Key << "mesh" << YAML::Value << YAML::Flow << YAML::BeginMap;
-      out << YAML::Key << "file" << YAML::Value << meshPath(mesh, dir);
-      if (mesh.scale != Vec3::Ones()) {
-        out << YAML::Key << "scale" << YAML::Value;
-        vec(out, mesh.scale);
-      }
-      pose(out, mesh.offset);
-      out << YAML::EndMap;
-    }
+    shapes(out, "mesh", l.visuals, dir);
+    shapes(out, "collision", l.collisions, dir);
     if (l.gear) {
       const GearSpec& g = *l.gear;
       out << YAML::Key << "gear" << YAML::Value << YAML::Flow << YAML::BeginMap;
@@ -1184,6 +1222,42 @@ class Saver {
       out << YAML::EndSeq;
     }
     out << YAML::EndMap;
+  }
+
+  // `key:` one shape as a flow map, several as a list of them; nothing when there is none.
+  static void shapes(YAML::Emitter& out, const char* key, const std::vector<MeshRef>& list, const fs::path& dir) {
+    if (list.empty()) return;
+    out << YAML::Key << key << YAML::Value;
+    if (list.size() > 1) out << YAML::BeginSeq;
+    for (const MeshRef& mesh : list) {
+      out << YAML::Flow << YAML::BeginMap;
+      switch (mesh.kind) {
+        case ShapeKind::File:
+          out << YAML::Key << "file" << YAML::Value << meshPath(mesh, dir);
+          if (mesh.scale != Vec3::Ones()) {
+            out << YAML::Key << "scale" << YAML::Value;
+            vec(out, mesh.scale);
+          }
+          break;
+        case ShapeKind::Box:
+          out << YAML::Key << "box" << YAML::Value;
+          vec(out, mesh.size);
+          break;
+        case ShapeKind::Cylinder:
+          out << YAML::Key << "cylinder" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+          num(out, mesh.size.x());
+          num(out, mesh.size.y());
+          out << YAML::EndSeq;
+          break;
+        case ShapeKind::Sphere:
+          out << YAML::Key << "sphere" << YAML::Value;
+          num(out, mesh.size.x());
+          break;
+      }
+      pose(out, mesh.offset);
+      out << YAML::EndMap;
+    }
+    if (list.size() > 1) out << YAML::EndSeq;
   }
 
   // The mesh path as written when it still finds the same file from `dir`, else a path

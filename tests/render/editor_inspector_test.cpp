@@ -168,7 +168,8 @@ TEST(EditorInspector, InertiaFromMeshIsAppliedAsTheEngineComputesIt) {
   Session s(scene);
   ASSERT_TRUE(s.doc.hasScene());
   const rs::Link hand = s.link("hand");
-  ASSERT_TRUE(hand.mesh);
+  ASSERT_EQ(hand.visuals.size(), 1u);
+  const rs::MeshRef& hand_mesh = hand.visuals[0];
   ASSERT_EQ(s.run(R"(
 click "Tree/mesh_arm/hand"
 click "Inspector/mesh_inertia"
@@ -177,9 +178,9 @@ click "Inspector/mesh_inertia/apply"
 expect "Status" contains "set the inertia of hand from its mesh"
 )"), "");
   // The engine's result for the same triangles, scaled and offset into the link frame.
-  const rs::render::Mesh mesh = rs::render::loadMeshFile(hand.mesh->resolved, rs::render::NormalMode::Flat);
+  const rs::render::Mesh mesh = rs::render::loadMeshFile(hand_mesh.resolved, rs::render::NormalMode::Flat);
   std::vector<rs::Vec3> v;
-  for (const auto& p : mesh.positions) v.push_back(hand.mesh->offset.act(hand.mesh->scale.cwiseProduct(rs::Vec3(p.x, p.y, p.z))));
+  for (const auto& p : mesh.positions) v.push_back(hand_mesh.offset.act(hand_mesh.scale.cwiseProduct(rs::Vec3(p.x, p.y, p.z))));
   std::vector<std::array<std::uint32_t, 3>> t;
   for (std::size_t k = 0; k < mesh.triangles(); ++k) t.push_back({mesh.indices[3 * k], mesh.indices[3 * k + 1], mesh.indices[3 * k + 2]});
   const rs::RigidInertia expected = rs::meshVolumeProperties(v, t).withMass(0.5);

@@ -2,9 +2,14 @@
 // dynamics (mj_inverse: M q̈ + c − passive, armature included) on the loaded file equals
 // RStation's RNEA on the PUMA 560 and the HR120's open chain at the high and intermediate
 // levels, at 1,000 random states each, per joint to 1e-8 of the state's largest torque; the
-// tool frame's pose agrees too. Skipped, saying so, when libmujoco-dev is not installed.
+// tool frame's pose agrees too. The same on URDFs written for these tests in the shapes of
+// published robots: fixed links merged into their bodies (no 1e-9 kg dummies), joint 7 of an
+// iiwa-like arm to 1e-12, COLLADA meshes converted to STL that MuJoCo loads. Skipped, saying
+// so, when libmujoco-dev is not installed.
 #include "engine/exchange/mjcf_export.hpp"
 
+#include "engine/exchange/mesh_conversion.hpp"
+#include "engine/exchange/urdf_import.hpp"
 #include "engine/solve/ik.hpp"
 #include "engine/solve/kinematics.hpp"
 #include "engine/solve/rnea.hpp"
@@ -13,8 +18,11 @@
 #include <gtest/gtest.h>
 #include <tinyxml2.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <sstream>
 
 #ifdef RSTATION_HAVE_MUJOCO
 #include <mujoco/mujoco.h>
@@ -27,6 +35,95 @@ using testing::compileAt;
 
 std::string exportedMjcf(const testing::CompiledScene& c, ExportReport& report) {
   return exportMjcf(c.model, c.graph, c.options, report);
+}
+
+const std::string kData = std::string(RSTATION_SOURCE_DIR) + "/tests/engine/exchange/data/";
+
+/// A URDF of tests/engine/exchange/data imported and compiled at the high level, its gateways as frames.
+testing::CompiledScene imported(const std::string& urdf) {
+  testing::CompiledScene c;
+  c.scene = importUrdf(kData + urdf);
+  c.graph = flatten(c.scene);
+  c.model = compile(c.graph);
+  c.options.name = c.scene.top.name;
+  for (size_t i = 0; i < c.scene.top.gateways.size(); ++i)
+    c.options.frames.emplace_back(c.scene.top.gateways[i].name, c.graph.modules[0].gateways[i]);
+  return c;
+}
+
+/// Every <body> under `e`, by name.
+void bodiesUnder(const tinyxml2::XMLElement* e, std::map<std::string, const tinyxml2::XMLElement*>& out) {
+  for (auto* ch = e->FirstChildElement("body"); ch; ch = ch->NextSiblingElement("body")) {
+    out[ch->Attribute("name")] = ch;
+    bodiesUnder(ch, out);
+  }
+}
+
+TEST(MjcfExport, FixedLinksAreMergedIntoTheBodyTheyAreWeldedToWithNoDummyMass) {
+  const auto c = imported("iiwa_like.urdf");
+  ExportReport report;
+  const std::string xml = exportedMjcf(c, report);
+  EXPECT_EQ(report.merged_links, (std::vector<std::string>{"link_7_cover", "link_ee"}));
+  EXPECT_TRUE(report.adjusted_links.empty());
+  EXPECT_EQ(xml.find("1e-09"), std::string::npos) << "a dummy mass or moment";
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.Parse(xml.c_str()), tinyxml2::XML_SUCCESS);
+  std::map<std::string, const tinyxml2::XMLElement*> bodies;
+  bodiesUnder(doc.RootElement()->FirstChildElement("worldbody"), bodies);
+  EXPECT_EQ(bodies.size(), 7u);  // link_1 .. link_7
+  ASSERT_TRUE(bodies.count("link_7"));
+  // link_7 carries the cover's mass, at the mass-weighted centre: m = m₇ + m_c, c = (m₇c₇ + m_c X c_c)/m.
+  const auto* inertial = bodies["link_7"]->FirstChildElement("inertial");
+  ASSERT_NE(inertial, nullptr);
+  EXPECT_DOUBLE_EQ(inertial->DoubleAttribute("mass"), 0.3 + 0.2);
+  const SE3 X = poseFromXyzRpy(Vec3(0.03, 0, 0.02), Vec3(0.2, 0, 0.1));  // joint_cover's origin
+  const Vec3 c7(0, -0.03, 0.11), cc = X.act(Vec3(0.01, 0.02, 0.03));
+  const Vec3 com = (0.3 * c7 + 0.2 * cc) / 0.5;
+  std::istringstream pos(inertial->Attribute("pos"));
+  Vec3 written;
+  pos >> written.x() >> written.y() >> written.z();
+  EXPECT_LT((written - com).norm(), 1e-15);
+  // The flange site (link_ee's frame) and the cover's geom moved onto link_7.
+  bool flange = false, cover = false;
+  for (auto* e = bodies["link_7"]->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    flange |= std::string(e->Name()) == "site" && std::string(e->Attribute("name")) == "flange";
+    cover |= std::string(e->Name()) == "geom" && std::string(e->Attribute("type")) == "box";
+  }
+  EXPECT_TRUE(flange);
+  EXPECT_TRUE(cover);
+}
+
+TEST(MjcfExport, EveryVisualAndCollisionShapeIsAGeom) {
+  auto c = imported("iiwa_like.urdf");
+  c.options.output_dir = testing::scratchDir("mjcf");
+  c.options.convert_mesh = convertMeshToStl;  // its meshes are ASCII STL, which MuJoCo refuses
+  ExportReport report;
+  const std::string xml = exportedMjcf(c, report);
+  EXPECT_EQ(report.converted_meshes.size(), 2u);  // box.stl and upper.stl, as binary STL
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.Parse(xml.c_str()), tinyxml2::XML_SUCCESS);
+  int visual = 0, collision = 0;
+  std::function<void(const tinyxml2::XMLElement*)> walk = [&](const tinyxml2::XMLElement* e) {
+    for (auto* ch = e->FirstChildElement(); ch; ch = ch->NextSiblingElement()) {
+      if (std::string(ch->Name()) == "geom") (std::string(ch->Attribute("group")) == "1" ? visual : collision)++;
+      walk(ch);
+    }
+  };
+  walk(doc.RootElement()->FirstChildElement("worldbody"));
+  int visuals = 0, collisions = 0;
+  for (const Link& l : c.scene.top.links) visuals += int(l.visuals.size()), collisions += int(l.collisions.size());
+  EXPECT_EQ(visual, visuals);
+  EXPECT_EQ(collision, collisions);
+}
+
+TEST(MjcfExport, AColladaMeshWithoutAConverterIsListedAsNotHeld) {
+  const auto c = imported("dae_arm.urdf");
+  ExportReport report;
+  const std::string xml = exportedMjcf(c, report);
+  EXPECT_EQ(xml.find(".dae"), std::string::npos);
+  int listed = 0;
+  for (const std::string& s : report.cannot_hold) listed += s.find("wedge.dae") != std::string::npos;
+  EXPECT_EQ(listed, 2);  // two files, each said once
 }
 
 TEST(MjcfExport, IsWellFormedXmlWithOneBodyPerLinkAndOneJointPerCoordinate) {
@@ -44,7 +141,7 @@ TEST(MjcfExport, IsWellFormedXmlWithOneBodyPerLinkAndOneJointPerCoordinate) {
     }
   };
   walk(doc.RootElement()->FirstChildElement("worldbody"));
-  EXPECT_EQ(bodies, c.model.nlinks - 1);
+  EXPECT_EQ(bodies, c.model.nlinks - 1 - static_cast<int>(report.merged_links.size()));
   EXPECT_EQ(joints, c.model.nq);
 }
 
@@ -84,21 +181,26 @@ mjModel* loadWithMujoco(const std::string& xml, const std::string& name) {
   return m;
 }
 
-/// Worst per-joint |τ_RStation − τ_MuJoCo| / max_j |τ_RStation,j| over 1,000 random states.
-double worstInverseDynamicsError(const std::string& scene, Level level) {
-  const auto c = compileAt(scene, level);
+/// MuJoCo's inverse dynamics against RStation's over 1,000 random states.
+struct MujocoAgreement {
+  double worst = 1.0;            ///< worst per-joint |τ_RStation − τ_MuJoCo| / max_j |τ_RStation,j|
+  std::vector<double> per_joint; ///< per joint i: worst |Δτ_i| / max over the states of |τ_RStation,i|
+};
+
+/// Exports `c` (with its options), loads it with MuJoCo as NAME.xml and compares.
+MujocoAgreement compareWithMujoco(const testing::CompiledScene& c, const std::string& name) {
+  MujocoAgreement out;
   const Model& model = c.model;
   ExportReport report;
-  mjModel* m = loadWithMujoco(exportedMjcf(c, report), scene + "_" + toString(level));
-  if (!m) return 1.0;
+  mjModel* m = loadWithMujoco(exportedMjcf(c, report), name);
+  if (!m) return out;
   // The links whose published inertia MuJoCo's compiler rejects (PUMA L1's zero mass, L3's
   // triangle inequality) were written with the least change that passes its checks. Its
   // dynamics do not need those checks, so the exact values go back into the compiled mjModel
   // (same principal axes: only the mass and the principal moments differ).
-  for (const std::string& name : report.adjusted_links) {
-    const int k = std::find(model.link_name.begin(), model.link_name.end(), name) - model.link_name.begin();
-    const int body = mj_name2id(m, mjOBJ_BODY, name.c_str());
-    const RigidInertia exact = rigidInertiaOf(model.link_inertia[k]);
+  for (size_t a = 0; a < report.adjusted_links.size(); ++a) {
+    const int body = mj_name2id(m, mjOBJ_BODY, report.adjusted_links[a].c_str());
+    const RigidInertia& exact = report.adjusted_exact[a];  // its merged fixed links included
     const PrincipalInertia p = principalInertia(exact.I_com);
     m->body_mass[body] = exact.mass;
     for (int i = 0; i < 3; ++i) m->body_inertia[3 * body + i] = p.moments[i];
@@ -124,6 +226,7 @@ double worstInverseDynamicsError(const std::string& scene, Level level) {
   Data data(model);
   std::uint64_t rng = 8;
   double worst = 0.0, worst_fk = 0.0;
+  std::vector<double> joint_error(model.nq, 0.0), joint_scale(model.nq, 0.0);
   for (int trial = 0; trial < 1000; ++trial) {
     VecX q(model.nq);
     randomConfiguration(model, rng, q);
@@ -137,18 +240,69 @@ double worstInverseDynamicsError(const std::string& scene, Level level) {
     mj_inverse(m, d);
     const VecX coupled = A_off * qdd;
     const double scale = data.tau.cwiseAbs().maxCoeff();
-    for (int i = 0; i < model.nq; ++i)
-      worst = std::max(worst, std::abs(data.tau[i] - (d->qfrc_inverse[dof[i]] + coupled[i])) / scale);
+    for (int i = 0; i < model.nq; ++i) {
+      const double error = std::abs(data.tau[i] - (d->qfrc_inverse[dof[i]] + coupled[i]));
+      worst = std::max(worst, error / scale);
+      joint_error[i] = std::max(joint_error[i], error);
+      joint_scale[i] = std::max(joint_scale[i], std::abs(data.tau[i]));
+    }
     forwardKinematics(model, data, q);
     const SE3 T = framePose(model, data, tool_frame);
     for (int i = 0; i < 3; ++i) worst_fk = std::max(worst_fk, std::abs(T.p[i] - d->site_xpos[3 * tool_site + i]));
   }
   EXPECT_LT(worst_fk, 1e-12) << "tool position [m]";
-  std::cout << "[ mujoco ] " << scene << " " << toString(level) << ": worst per-joint relative error "
-            << worst << ", tool position " << worst_fk << " m\n";
+  std::cout << "[ mujoco ] " << name << ": worst per-joint relative error " << worst << ", tool position " << worst_fk
+            << " m\n";
   mj_deleteData(d);
   mj_deleteModel(m);
-  return worst;
+  out.worst = worst;
+  for (int i = 0; i < model.nq; ++i) out.per_joint.push_back(joint_error[i] / joint_scale[i]);
+  return out;
+}
+
+/// Worst per-joint |τ_RStation − τ_MuJoCo| / max_j |τ_RStation,j| over 1,000 random states.
+double worstInverseDynamicsError(const std::string& scene, Level level) {
+  return compareWithMujoco(compileAt(scene, level), scene + "_" + toString(level)).worst;
+}
+
+TEST(MjcfMujoco, IiwaLikeWithFixedLinksMergedAgreesOnJoint7To1e12) {
+  // link_7 carries a massive fixed cover and a massless tool frame: merged, not 1e-9 kg dummies.
+  auto c = imported("iiwa_like.urdf");
+  c.options.output_dir = testing::scratchDir("mjcf");
+  c.options.convert_mesh = convertMeshToStl;  // ASCII STL, which MuJoCo 2.2 refuses, as binary STL
+  const MujocoAgreement a = compareWithMujoco(c, "iiwa_like");
+  ASSERT_EQ(a.per_joint.size(), 7u);
+  std::cout << "[ mujoco ] iiwa_like joint 7: worst |dtau| / max |tau_7| = " << a.per_joint[6] << "\n";
+  EXPECT_LT(a.per_joint[6], 1e-12);
+  EXPECT_LT(a.worst, 1e-12);
+}
+
+TEST(MjcfMujoco, ColladaMeshesAreConvertedToStlFilesMujocoLoads) {
+  auto c = imported("dae_arm.urdf");
+  const std::string dir = testing::scratchDir("mjcf");
+  std::filesystem::remove_all(dir + "/dae_arm_meshes");
+  c.options.output_dir = dir;
+  c.options.convert_mesh = convertMeshToStl;
+  ExportReport report;
+  const std::string xml = exportedMjcf(c, report);
+  // Two different files named wedge.dae: two STL files, never the same name.
+  ASSERT_EQ(report.converted_meshes.size(), 2u);
+  EXPECT_NE(report.converted_meshes[0].find("-> dae_arm_meshes/wedge.stl"), std::string::npos) << report.converted_meshes[0];
+  EXPECT_NE(report.converted_meshes[1].find("-> dae_arm_meshes/wedge_2.stl"), std::string::npos) << report.converted_meshes[1];
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir + "/dae_arm_meshes/wedge.stl"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir + "/dae_arm_meshes/wedge_2.stl"));
+  EXPECT_EQ(xml.find(".dae"), std::string::npos);
+  for (const std::string& s : report.cannot_hold) EXPECT_EQ(s.find("mesh"), std::string::npos) << s;
+  mjModel* m = loadWithMujoco(xml, "dae_arm");
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ(m->nmesh, 4);  // base, arm's visual and collision mesh, forearm
+  EXPECT_EQ(m->ngeom, 5);  // and the arm's collision box
+  // The wedge's eight triangles as MuJoCo read them from the STL file.
+  const int wedge = mj_name2id(m, mjOBJ_MESH, "mesh:base");
+  ASSERT_GE(wedge, 0);
+  EXPECT_EQ(m->mesh_facenum[wedge], 8);
+  mj_deleteModel(m);
+  EXPECT_LT(compareWithMujoco(c, "dae_arm").worst, 1e-12);
 }
 
 TEST(MjcfMujoco, Hr120LowLevelLoadsWithOneEqualityPerGearLoopOffTheCutJoint) {
@@ -165,7 +319,7 @@ TEST(MjcfMujoco, Hr120LowLevelLoadsWithOneEqualityPerGearLoopOffTheCutJoint) {
         ++through_cut;
         break;
       }
-  EXPECT_EQ(m->nbody, c.model.nlinks);
+  EXPECT_EQ(m->nbody, c.model.nlinks - static_cast<int>(report.merged_links.size()));  // fixed links merged
   EXPECT_EQ(m->neq, c.model.ngear - through_cut);
   mj_deleteModel(m);
 }

@@ -76,9 +76,9 @@ TEST(UrdfImport, FindsPackageAndRelativeMeshes) {
   const Scene s = importUrdf(kData + "arm.urdf", withPackages());
   int meshes = 0;
   for (const Link& l : s.top.links)
-    if (l.mesh) {
+    for (const MeshRef& m : l.visuals) {
       ++meshes;
-      EXPECT_TRUE(std::filesystem::exists(l.mesh->resolved)) << l.mesh->resolved;
+      EXPECT_TRUE(std::filesystem::exists(m.resolved)) << m.resolved;
     }
   EXPECT_EQ(meshes, 2);
 }
@@ -111,7 +111,7 @@ TEST(UrdfImport, ImportExportImportGivesTheSameModel) {
     EXPECT_EQ(a.q_velocity[i], b.q_velocity[i]);
   }
   int meshes = 0;
-  for (const Link& l : second.top.links) meshes += l.mesh.has_value();
+  for (const Link& l : second.top.links) meshes += static_cast<int>(l.visuals.size());
   EXPECT_EQ(meshes, 2);
 }
 

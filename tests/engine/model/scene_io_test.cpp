@@ -307,8 +307,8 @@ TEST(LoadScene, MeshWhoseFileDoesNotExistIsAnError) {
   // Resolved against the including file's directory, the same text finds the file.
   t.write("assets/l1.stl", "solid l1\nendsolid l1\n");
   const Scene s = loadScene(p);
-  ASSERT_TRUE(s.top.links[1].mesh.has_value());
-  EXPECT_TRUE(fs::equivalent(s.top.links[1].mesh->resolved, t.path("assets/l1.stl")));
+  ASSERT_EQ(s.top.links[1].visuals.size(), 1u);
+  EXPECT_TRUE(fs::equivalent(s.top.links[1].visuals[0].resolved, t.path("assets/l1.stl")));
 }
 
 // A scene including a wrist module whose gateway is "flange".
@@ -482,11 +482,16 @@ void expectSameGraph(const FlatGraph& a, const FlatGraph& b) {
       EXPECT_EQ(x.ports[k].name, y.ports[k].name);
       EXPECT_TRUE(x.ports[k].pose.isApprox(y.ports[k].pose, 1e-15)) << x.name << "." << x.ports[k].name;
     }
-    ASSERT_EQ(x.mesh.has_value(), y.mesh.has_value());
-    if (x.mesh) {
-      EXPECT_TRUE(fs::equivalent(x.mesh->resolved, y.mesh->resolved));
-      EXPECT_EQ(x.mesh->scale, y.mesh->scale);
-      EXPECT_TRUE(x.mesh->offset.isApprox(y.mesh->offset, 1e-15));
+    for (const auto& [xs, ys] : {std::pair{&x.visuals, &y.visuals}, std::pair{&x.collisions, &y.collisions}}) {
+      ASSERT_EQ(xs->size(), ys->size()) << x.name;
+      for (size_t k = 0; k < xs->size(); ++k) {
+        const MeshRef &xm = (*xs)[k], &ym = (*ys)[k];
+        EXPECT_EQ(xm.kind, ym.kind) << x.name;
+        if (xm.kind == ShapeKind::File) EXPECT_TRUE(fs::equivalent(xm.resolved, ym.resolved));
+        EXPECT_EQ(xm.scale, ym.scale);
+        EXPECT_EQ(xm.size, ym.size);
+        EXPECT_TRUE(xm.offset.isApprox(ym.offset, 1e-15));
+      }
     }
   }
   ASSERT_EQ(a.joints.size(), b.joints.size());
