@@ -4,6 +4,8 @@ add_library(rstation_engine STATIC
   model/graph.cpp
   model/library_modules.cpp
   model/scene_io.cpp
+  model/scene_save.cpp
+  model/yaml_patch.cpp
   model/scene_edit.cpp
   model/mesh_inertia.cpp
   model/yaml_util.cpp
@@ -29,7 +31,10 @@ find_package(tinyxml2 REQUIRED)  # URDF and MJCF exchange (engine/exchange)
 # FCL (collision, distance, broad phase): its CMake target, not its pkg-config file, which
 # would add -std=c++11 (PLATFORM.md); only collide/interference.cpp includes it.
 find_package(fcl 0.7 REQUIRED)
-target_link_libraries(rstation_engine PUBLIC Eigen3::Eigen PRIVATE yaml-cpp tinyxml2::tinyxml2 fcl)
+# libfyaml: start and end marks of every YAML node, for comment-preserving saves (model/yaml_patch.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBFYAML REQUIRED IMPORTED_TARGET libfyaml)
+target_link_libraries(rstation_engine PUBLIC Eigen3::Eigen PRIVATE yaml-cpp tinyxml2::tinyxml2 fcl PkgConfig::LIBFYAML)
 
 # rstation_mesh_conversion: mesh files rewritten for an export's target (COLLADA to STL for
 # MuJoCo) through assimp, apart from rstation_engine, which reads no mesh files.

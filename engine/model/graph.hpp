@@ -252,6 +252,9 @@ struct Scene {
   /// Motions the scene names: name, file as written, and the file resolved against the scene's directory.
   struct NamedMotion {
     std::string name, file, resolved;
+    /// The file's new text after edits renamed joints it names (scene_edit); saveScene
+    /// writes it with the scene files, listed in the save plan. Unset: the file is unchanged.
+    std::optional<std::string> edited_text;
   };
   std::vector<NamedMotion> motions;    ///< the first is the default motion
 };

@@ -6,6 +6,7 @@
 // [SECTION] saver: emitting modules, atomic writes
 #include "engine/model/scene_io.hpp"
 
+#include "engine/model/scene_save_detail.hpp"
 #include "engine/model/yaml_util.hpp"
 
 #include <unistd.h>
@@ -94,19 +95,22 @@ struct OpenFile {
 class Loader {
  public:
   explicit Loader(const LoadOptions& options) : options_(options) {}
+  /// A loader for checking a save plan: `texts` (by fileKey) stand in for files on disk, and
+  /// with `check` false the result is not flattened.
+  Loader(const LoadOptions& options, const std::map<std::string, std::string>* texts, bool check)
+      : options_(options), texts_(texts), check_(check) {}
 
   Scene load(const std::string& path) {
     Scene scene;
     scene.path = path;
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) {
+    if (!isFile(path)) {
       SourceMark m;
       m.file = path;
       throw SceneError({{m, "", "cannot open scene file '" + path + "': no such file"}});
     }
     const std::optional<YAML::Node> root = parse(path);
     if (root) {
-      stack_.push_back({fs::canonical(path, ec).string(), path});
+      stack_.push_back({canonicalOf(path), path});
       Reader r(path, errors_);
       readModuleFile(r, *root, scene.top, "", &scene);
       stack_.pop_back();
@@ -115,13 +119,12 @@ class Loader {
     if (!errors_.empty()) throw SceneError(errors_);
     scene.warnings = warnings_;
     // A loaded scene is always flattenable: validate once (throws SceneError).
-    flatten(scene);
+    if (check_) flatten(scene);
     return scene;
   }
 
   Module loadModule(const std::string& path, const std::string& name) {
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) {
+    if (!isFile(path)) {
       SourceMark m;
       m.file = path;
       throw SceneError({{m, "", "cannot open module file '" + path + "': no such file"}});
@@ -131,7 +134,7 @@ class Loader {
     if (root) {
       module.name = name.empty() ? peekModuleName(*root) : name;
       if (module.name.empty()) module.name = fs::path(path).stem().string();
-      stack_.push_back({fs::canonical(path, ec).string(), path});
+      stack_.push_back({canonicalOf(path), path});
       Reader r(path, errors_);
       readModuleFile(r, *root, module, module.name, nullptr);
       stack_.pop_back();
@@ -146,22 +149,26 @@ class Loader {
     ground.name = wrapper.ground;
     wrapper.top.links.push_back(ground);
     wrapper.top.modules.push_back(module);
-    flatten(wrapper);
+    if (check_) flatten(wrapper);
     return module;
   }
 
  private:
   // Reads and parses one file; a syntax error is recorded at yaml-cpp's mark.
   std::optional<YAML::Node> parse(const std::string& shown) {
-    std::ifstream in(shown, std::ios::binary);
     SourceMark m;
     m.file = shown;
-    if (!in) {
-      errors_.push_back({m, "", "cannot open file '" + shown + "': " + std::strerror(errno)});
-      return std::nullopt;
-    }
     std::stringstream text;
-    text << in.rdbuf();
+    if (const std::string* given = textOf(shown)) {
+      text << *given;
+    } else {
+      std::ifstream in(shown, std::ios::binary);
+      if (!in) {
+        errors_.push_back({m, "", "cannot open file '" + shown + "': " + std::strerror(errno)});
+        return std::nullopt;
+      }
+      text << in.rdbuf();
+    }
     try {
       YAML::Node root = YAML::Load(text.str());
       if (root.IsNull()) {
@@ -232,8 +239,7 @@ class Loader {
       if (auto s = requiredString(r, mv, "file", "motion '" + nm.name + "'", element)) nm.file = *s;
       if (nm.file.empty()) continue;
       nm.resolved = (fs::path(r.file()).parent_path() / nm.file).lexically_normal().string();
-      std::error_code ec;
-      if (!fs::is_regular_file(nm.resolved, ec))
+      if (!isFile(nm.resolved))
         r.error(*mv.find("file"), "motion " + nm.name, "motion file '" + nm.file + "' not found (looked for '" + nm.resolved + "')");
       for (const auto& other : scene.motions)
         if (other.name == nm.name) r.error(list[i], "motion " + nm.name, "duplicate motion name '" + nm.name + "'");
@@ -840,13 +846,12 @@ class Loader {
     sub.file = *written;
     const std::string shown = (dir / *written).lexically_normal().string();
     sub.source_path = shown;
-    std::error_code ec;
-    if (!fs::is_regular_file(shown, ec)) {
+    if (!isFile(shown)) {
       r.error(*file, el,
               "included module file '" + *written + "' of " + of + " not found (looked for '" + shown + "')");
       return;
     }
-    const std::string canonical = fs::canonical(shown, ec).string();
+    const std::string canonical = canonicalOf(shown);
     for (size_t i = 0; i < stack_.size(); ++i) {
       if (stack_[i].canonical != canonical) continue;
       std::string chain;
@@ -877,7 +882,25 @@ class Loader {
     return {};
   }
 
+  // The text standing in for `path` (save plan checks), or null: read the disk.
+  const std::string* textOf(const std::string& path) const {
+    if (!texts_) return nullptr;
+    const auto it = texts_->find(detail::fileKey(path));
+    return it == texts_->end() ? nullptr : &it->second;
+  }
+  bool isFile(const std::string& path) const {
+    std::error_code ec;
+    return textOf(path) || fs::is_regular_file(path, ec);
+  }
+  // For cycle detection; a file that is only a stand-in text has no canonical path yet.
+  static std::string canonicalOf(const std::string& path) {
+    std::error_code ec;
+    return fs::weakly_canonical(path, ec).string();
+  }
+
   LoadOptions options_;
+  const std::map<std::string, std::string>* texts_ = nullptr;
+  bool check_ = true;
   std::vector<Diagnostic> errors_, warnings_;
   std::vector<OpenFile> stack_;
 };
@@ -992,19 +1015,35 @@ void pose(YAML::Emitter& out, const SE3& T) {
 }
 
 struct PendingFile {
-  fs::path target;      // where it goes
-  std::string content;  // what it says
-  std::string module;   // which module, for messages
+  fs::path target;         // where it goes
+  std::string content;     // what it says
+  std::string module;      // which module, for messages
+  std::string path;        // module path ("" for the top)
+  std::string written_as;  // how its including file names it
 };
+
+// `to` as written from `dir`: `written` when that still reaches it, else a relative path.
+std::string relativeFile(const std::string& written, const fs::path& to, const fs::path& dir) {
+  const fs::path base = fs::absolute(dir.empty() ? fs::path(".") : dir).lexically_normal();
+  const fs::path target = fs::absolute(to).lexically_normal();
+  if (!written.empty() && (base / written).lexically_normal() == target) return written;
+  return target.lexically_proximate(base).generic_string();
+}
 
 class Saver {
  public:
-  explicit Saver(const Scene& scene) : scene_(scene) {}
+  /// Emits every file-included module where its include entry resolves from its including
+  /// file's target; `module_targets` (module path -> file) and `motion_targets` (motion name
+  /// -> file) say otherwise; with `recurse` false only the first module's own file is emitted.
+  explicit Saver(const Scene& scene, const std::map<std::string, std::string>* module_targets = nullptr,
+                 const std::map<std::string, std::string>* motion_targets = nullptr, bool recurse = true)
+      : scene_(scene), module_targets_(module_targets), motion_targets_(motion_targets), recurse_(recurse) {}
 
-  void collect(const Module& m, const fs::path& target, bool top, const std::string& path) {
+  void collect(const Module& m, const fs::path& target, bool top, const std::string& path,
+               const std::string& written_as = "") {
     // The including file comes before the files it includes: a failure names the outermost.
     const size_t slot = files.size();
-    files.push_back({target, "", path.empty() ? m.name : path});
+    files.push_back({target, "", path.empty() ? m.name : path, path, written_as});
     YAML::Emitter out;
     out.SetIndent(2);
     out << YAML::BeginMap;
@@ -1018,8 +1057,10 @@ class Saver {
     if (top && !scene_.motions.empty()) {
       out << YAML::Key << "motions" << YAML::Value << YAML::BeginSeq;
       for (const auto& nm : scene_.motions) {
-        // Keep pointing at the same file from the new location.
-        const std::string file = fs::relative(fs::absolute(nm.resolved), fs::absolute(target.parent_path())).string();
+        // Keep pointing at the same file (or the one it is saved to) from the new location.
+        const auto to = motion_targets_ ? motion_targets_->find(nm.name) : std::map<std::string, std::string>::const_iterator{};
+        const fs::path file_target = motion_targets_ && to != motion_targets_->end() ? fs::path(to->second) : fs::path(nm.resolved);
+        const std::string file = relativeFile(nm.file, file_target, target.parent_path());
         out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << nm.name << YAML::Key << "file"
             << YAML::Value << file << YAML::EndMap;
       }
@@ -1029,25 +1070,6 @@ class Saver {
     if (!out.good())
       throw std::runtime_error("cannot write scene file '" + target.string() + "': " + out.GetLastError());
     files[slot].content = spaced(out.c_str());
-  }
-
-  // Drops a module file written twice with the same text (one file included twice); two
-  // different texts for one file cannot both be saved.
-  void dedupe() {
-    std::vector<PendingFile> unique;
-    for (PendingFile& f : files) {
-      const fs::path key = fs::absolute(f.target).lexically_normal();
-      bool seen = false;
-      for (const PendingFile& g : unique) {
-        if (fs::absolute(g.target).lexically_normal() != key) continue;
-        if (g.content != f.content)
-          throw std::runtime_error("cannot write scene file '" + f.target.string() + "': modules '" + g.module +
-                                   "' and '" + f.module + "' would both be written there with different contents");
-        seen = true;
-      }
-      if (!seen) unique.push_back(std::move(f));
-    }
-    files = std::move(unique);
   }
 
   std::vector<PendingFile> files;
@@ -1146,12 +1168,15 @@ class Saver {
       for (const Module& sub : m.modules) {
         const std::string sub_path = path.empty() ? sub.name : path + "/" + sub.name;
         if (!sub.file.empty()) {
+          const auto to = module_targets_ ? module_targets_->find(sub_path) : std::map<std::string, std::string>::const_iterator{};
+          const fs::path sub_target = module_targets_ && to != module_targets_->end() ? fs::path(to->second) : dir / sub.file;
+          const std::string file = relativeFile(sub.file, sub_target, dir);
           out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << sub.name << YAML::Key << "file"
-              << YAML::Value << sub.file;
+              << YAML::Value << file;
           if (sub.level) out << YAML::Key << "level" << YAML::Value << toString(*sub.level);
           if (!sub.host.empty()) out << YAML::Key << "host" << YAML::Value << sub.host;
           out << YAML::EndMap;
-          collect(sub, dir / sub.file, false, sub_path);
+          if (recurse_) collect(sub, sub_target, false, sub_path, file);
         } else {
           out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << sub.name;
           if (sub.level) out << YAML::Key << "level" << YAML::Value << toString(*sub.level);
@@ -1317,6 +1342,9 @@ class Saver {
   }
 
   const Scene& scene_;
+  const std::map<std::string, std::string>* module_targets_;
+  const std::map<std::string, std::string>* motion_targets_;
+  bool recurse_;
 };
 
 // Writes every file to a temporary beside it, then renames them all; on any failure the
@@ -1368,11 +1396,40 @@ Module loadModuleFile(const std::string& path, const std::string& name, const Lo
   return loader.loadModule(path, name);
 }
 
-void saveScene(const Scene& scene, const std::string& path) {
-  Saver saver(scene);
-  saver.collect(scene.top, fs::path(path), true, "");
-  saver.dedupe();
-  writeAll(saver.files);
+namespace detail {
+
+std::string fileKey(const std::string& path) { return fs::absolute(path).lexically_normal().string(); }
+
+std::vector<EmittedFile> emitFiles(const Scene& scene, const Module& m, const std::string& target, bool top,
+                                   const std::string& module_path, const std::map<std::string, std::string>& module_targets,
+                                   const std::map<std::string, std::string>& motion_targets, bool recurse) {
+  Saver saver(scene, &module_targets, &motion_targets, recurse);
+  saver.collect(m, fs::path(target), top, module_path);
+  std::vector<EmittedFile> out;
+  for (PendingFile& f : saver.files) out.push_back({f.target.string(), std::move(f.content), f.module, f.path, f.written_as});
+  return out;
 }
+
+Scene loadSceneFrom(const std::string& path, const std::map<std::string, std::string>& texts) {
+  LoadOptions options;
+  options.missing_mesh_is_warning = true;
+  Loader loader(options, &texts, false);
+  return loader.load(path);
+}
+
+Module loadModuleFrom(const std::string& path, const std::string& name, const std::map<std::string, std::string>& texts) {
+  LoadOptions options;
+  options.missing_mesh_is_warning = true;
+  Loader loader(options, &texts, false);
+  return loader.loadModule(path, name);
+}
+
+void writeFiles(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<PendingFile> pending;
+  for (const auto& [target, content] : files) pending.push_back({fs::path(target), content, "", "", ""});
+  writeAll(pending);
+}
+
+}  // namespace detail
 
 }  // namespace rs

@@ -528,14 +528,16 @@ TEST(SaveScene, LoadSaveLoadGivesTheSameFlattenedGraph) {
   EXPECT_EQ(g1.modules[g1.findModule("arm/nutmod")].level, Level::High);  // inherited from arm
   fs::create_directories(t.dir() / "copy");
   saveScene(first, t.path("copy/robot.yaml"));
-  EXPECT_TRUE(fs::exists(t.path("copy/arm.yaml")));
-  EXPECT_TRUE(fs::exists(t.path("copy/hand.yaml")));
+  // Save As elsewhere writes the top file only: its include entry still reaches the module
+  // files, which did not change and are not copied.
+  EXPECT_FALSE(fs::exists(t.path("copy/arm.yaml")));
+  EXPECT_NE(readText(t.path("copy/robot.yaml")).find("file: ../scenes/arm.yaml"), std::string::npos);
   const Scene second = loadScene(t.path("copy/robot.yaml"));
   expectSameGraph(g1, flatten(second));
   // Saving what was loaded from the copy writes the same text again.
-  const std::string text = readText(t.path("copy/arm.yaml"));
+  const std::string text = readText(t.path("copy/robot.yaml"));
   saveScene(second, t.path("copy/robot.yaml"));
-  EXPECT_EQ(readText(t.path("copy/arm.yaml")), text);
+  EXPECT_EQ(readText(t.path("copy/robot.yaml")), text);
   // Overrides apply to the reloaded scene just as to the original.
   expectSameGraph(flatten(first, {{"arm", Level::Low}}), flatten(second, {{"arm", Level::Low}}));
 }
@@ -594,7 +596,9 @@ TEST(SaveScene, FailingToWriteAnIncludedModuleLeavesEveryOldFileIntact) {
   writeRichScene(t);
   Scene s = loadScene(t.path("scenes/robot.yaml"));
   s.top.modules[0].modules[0].file = "missing_dir/hand.yaml";  // arm's hand goes where nothing can be written
-  EXPECT_THROW(saveScene(s, t.path("out/robot.yaml")), std::runtime_error);
+  SaveOptions copy;  // the module files are copied beside the new top file (as the autosave does)
+  copy.copy_modules = true;
+  EXPECT_THROW(writeSave(planSave(s, t.path("out/robot.yaml"), copy)), std::runtime_error);
   EXPECT_EQ(readText(t.path("out/robot.yaml")), "old robot\n");
   EXPECT_EQ(readText(t.path("out/arm.yaml")), "old arm\n");
   size_t files = 0;
