@@ -21,6 +21,21 @@ find_package(CLI11 REQUIRED)
 # angle become one sincos call on the kinematics hot path.
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -fno-math-errno)
 
+# AddressSanitizer and UndefinedBehaviorSanitizer (tools/test-sanitize builds build-asan with
+# it, RelWithDebInfo): any undefined behaviour stops the program instead of printing and going on.
+option(RSTATION_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(RSTATION_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer (clang only; tools/fuzz builds build-fuzz with it): every library instrumented for
+# coverage, the fuzz targets of tests/fuzz linked with the fuzzer's main.
+option(RSTATION_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(RSTATION_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(engine)
 add_subdirectory(render)
 add_subdirectory(app)
@@ -28,4 +43,7 @@ add_subdirectory(app)
 if(RSTATION_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(RSTATION_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

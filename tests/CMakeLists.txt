@@ -13,8 +13,9 @@ foreach(src ${RSTATION_TEST_SOURCES})
   target_compile_definitions(${name} PRIVATE
     RSTATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RSTATION_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # LABELS engine: the subset tools/test-sanitize runs under ASan/UBSan (no OpenGL in it).
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "RSTATION_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    PROPERTIES ENVIRONMENT "RSTATION_SOURCE_DIR=${PROJECT_SOURCE_DIR}" LABELS engine)
 endforeach()
 
 # Render tests: tests/render/*_test.cpp, linked with the renderer and the app (they need an
@@ -122,4 +123,25 @@ endif()
 if(RSTATION_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The fuzz regression corpus (tests/fuzz/TARGET/: every input that ever crashed, and a
+# minimised sample): each tests/fuzz/TARGET_fuzz.cpp fed every file there by a plain driver, no
+# fuzzing (tools/fuzz fuzzes with clang's libFuzzer). The script parser links the editor; the
+# others the engine only (LABELS engine: tools/test-sanitize replays them under ASan too).
+file(GLOB RSTATION_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*_fuzz.cpp)
+foreach(src ${RSTATION_FUZZ_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  string(REGEX REPLACE "_fuzz$" "" corpus ${name})
+  add_executable(fuzz_replay_${corpus} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay_main.cpp)
+  if(corpus STREQUAL "script")
+    target_link_libraries(fuzz_replay_${corpus} PRIVATE rstation_editor)
+    set(labels fuzz)
+  else()
+    target_link_libraries(fuzz_replay_${corpus} PRIVATE rstation_engine)
+    set(labels fuzz engine)
+  endif()
+  add_test(NAME Fuzz.Replay.${corpus}
+    COMMAND fuzz_replay_${corpus} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${corpus})
+  set_tests_properties(Fuzz.Replay.${corpus} PROPERTIES LABELS "${labels}")
+endforeach()
 
