@@ -1,14 +1,18 @@
 // URDF import (see urdf_import.hpp).
 #include "engine/exchange/urdf_import.hpp"
 
+#include "engine/model/text_check.hpp"
+
 #include <tinyxml2.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <initializer_list>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -31,6 +35,7 @@ class UrdfReader {
       const int line = doc.ErrorLineNum();
       throw SceneError({{{file_, line, line > 0 ? 1 : 0}, "", std::string("cannot read URDF: ") + doc.ErrorStr()}});
     }
+    checkUtf8();
     const XMLElement* robot = doc.RootElement();
     if (!robot || std::string(robot->Name()) != "robot")
       throw SceneError({{mark(robot), "", "the root element must be <robot>"}});
@@ -123,11 +128,29 @@ class UrdfReader {
     return out;
   }
 
-  /// The pose of an element's <origin xyz rpy> (identity when absent).
+  /// Every name read reaches JSON output and messages: a URDF tinyxml2 accepted must still be
+  /// UTF-8 (it does not check). Throws SceneError at the first invalid byte.
+  void checkUtf8() const {
+    std::ifstream in(file_, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const size_t bad = firstInvalidUtf8(text);
+    if (bad == std::string::npos) return;
+    const TextPosition at = positionOf(text, bad);
+    throw SceneError({{{file_, at.line, at.column}, "",
+                       "invalid UTF-8 (" + describeByte(static_cast<unsigned char>(text[bad])) + "): a URDF must be UTF-8 text"}});
+  }
+
+  /// The pose of an element's <origin xyz rpy> (identity when absent); |x| ≤ kMaxCoordinate.
   SE3 origin(const XMLElement* parent, const std::string& element) {
     const XMLElement* o = parent->FirstChildElement("origin");
     if (!o) return SE3();
-    return poseFromXyzRpy(vector(o, "xyz", element, Vec3::Zero()), vector(o, "rpy", element, Vec3::Zero()));
+    const Vec3 xyz = vector(o, "xyz", element, Vec3::Zero());
+    if (xyz.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      error(o, element, std::string("<origin xyz=\"") + attr(o, "xyz") + "\"> is out of range: each coordinate must lie within ±" +
+                            formatShort(kMaxCoordinate) + " m");
+      return SE3();
+    }
+    return poseFromXyzRpy(xyz, vector(o, "rpy", element, Vec3::Zero()));
   }
 
   /// Warns about children other than `known`.
@@ -436,12 +459,16 @@ class UrdfReader {
     // Depth of every link from the root; links never reached sit on a cycle.
     std::map<std::string, std::vector<std::string>> children;
     for (const auto& [child, joint] : parent_joint) children[joints_[joint].parent].push_back(child);
+    // Iteratively, with a stack of (link, depth): a chain as long as the URDF would overflow
+    // the call stack if walked recursively (100,000 links).
     std::map<std::string, int> depth;
-    std::function<void(const std::string&, int)> walk = [&](const std::string& l, int d) {
+    std::vector<std::pair<std::string, int>> to_visit{{roots[0], 0}};
+    while (!to_visit.empty()) {
+      auto [l, d] = std::move(to_visit.back());
+      to_visit.pop_back();
       depth[l] = d;
-      for (const std::string& c : children[l]) walk(c, d + 1);
-    };
-    walk(roots[0], 0);
+      for (const std::string& c : children[l]) to_visit.emplace_back(c, d + 1);
+    }
     for (const Link& l : top.links)
       if (!depth.count(l.name))
         error(joints_[parent_joint[l.name]].e, "link '" + l.name + "'",
@@ -633,17 +660,33 @@ class UrdfReader {
     // Pitch radii: along each tree of mimics from its root leader (factor 1), r_f = r_l / |k|, all
     // scaled by R per tree so that every pair's radii sum to half its centre distance (no overlap,
     // open or crossed). Offsets: initial_f = k initial_l + c.
-    std::function<std::string(const std::string&)> root = [&](const std::string& j) {
-      return accepted.count(j) ? root(accepted[j].mimic->leader) : j;
+    // root(j), factor(j) and initial(j) along j's chain of leaders, evaluated from the root
+    // leader down (factor_f = factor_l / |k|, initial_f = k initial_l + c, as the recursion
+    // would) without recursion, and memoised: each joint of a chain as long as the URDF once.
+    struct ChainValue {
+      std::string root;
+      double factor = 1.0;
+      double initial = 0.0;
     };
-    std::function<double(const std::string&)> factor = [&](const std::string& j) {
-      return accepted.count(j) ? factor(accepted[j].mimic->leader) / std::abs(accepted[j].mimic->multiplier) : 1.0;
+    std::map<std::string, ChainValue> chain_values;
+    auto chainValue = [&](const std::string& j) -> const ChainValue& {
+      std::vector<std::string> pending;  // j, its leader, ... up to a known or a root joint
+      std::string x = j;
+      while (!chain_values.count(x) && accepted.count(x)) {
+        pending.push_back(x);
+        x = accepted[x].mimic->leader;
+      }
+      if (!chain_values.count(x)) chain_values[x] = {x, 1.0, joints[x]->initial};
+      for (auto it = pending.rbegin(); it != pending.rend(); ++it) {
+        const ChainValue leader = chain_values[accepted[*it].mimic->leader];
+        const Mimic& mm = *accepted[*it].mimic;
+        chain_values[*it] = {leader.root, leader.factor / std::abs(mm.multiplier), mm.multiplier * leader.initial + mm.offset};
+      }
+      return chain_values[j];
     };
-    std::function<double(const std::string&)> initial = [&](const std::string& j) {
-      const auto it = accepted.find(j);
-      return it == accepted.end() ? joints[j]->initial
-                                  : it->second.mimic->multiplier * initial(it->second.mimic->leader) + it->second.mimic->offset;
-    };
+    auto root = [&](const std::string& j) { return chainValue(j).root; };
+    auto factor = [&](const std::string& j) { return chainValue(j).factor; };
+    auto initial = [&](const std::string& j) { return chainValue(j).initial; };
     std::map<std::string, double> scale;  // root joint → R
     for (const auto& [follower, c] : accepted) {
       const double R = c.distance / (2.0 * (factor(c.mimic->leader) + factor(follower)));

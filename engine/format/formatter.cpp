@@ -17,8 +17,10 @@
 
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <sstream>
 
 namespace rs {
@@ -235,20 +237,29 @@ static Model compileStructure(const FlatGraph& g) {
   }
 
   // Tree joints through a module's gateway port: the wrench into the module at every sample.
+  // Gateways by port name, as (module, index) in module order: one look-up per tree joint (a
+  // scan of every module's gateways per joint is quadratic in a model of many modules).
+  std::map<std::string, std::vector<std::pair<size_t, size_t>>> gateway_at;
+  for (size_t mod = 1; mod < g.modules.size(); ++mod)
+    for (size_t i = 0; i < g.modules[mod].gateways.size(); ++i) gateway_at[g.modules[mod].gateways[i]].emplace_back(mod, i);
   for (int k = 1; k < m.nlinks; ++k) {
     const FlatJoint& fj = g.joints[m.link_joint[k]];
     const std::string& here = span.reversed[m.link_flat[k]] ? fj.parent_port_name : fj.child_port_name;
     const std::string& there = span.reversed[m.link_flat[k]] ? fj.child_port_name : fj.parent_port_name;
-    for (size_t mod = 1; mod < g.modules.size(); ++mod)
-      for (const std::string& gw : g.modules[mod].gateways)
-        if (gw == here || gw == there) {
-          GatewayJoint gj;
-          gj.name = gw;
-          gj.module = g.modules[mod].path;
-          gj.link = k;
-          gj.port = span.reversed[m.link_flat[k]] ? fj.parent_port : fj.child_port;
-          m.gateway_joints.push_back(gj);
-        }
+    std::vector<std::pair<size_t, size_t>> hits;  // gateways named `here` or `there`, in module order
+    for (const std::string* name : {&here, &there}) {
+      if (name == &there && there == here) break;
+      if (auto it = gateway_at.find(*name); it != gateway_at.end()) hits.insert(hits.end(), it->second.begin(), it->second.end());
+    }
+    std::sort(hits.begin(), hits.end());
+    for (const auto& [mod, gi] : hits) {
+      GatewayJoint gj;
+      gj.name = g.modules[mod].gateways[gi];
+      gj.module = g.modules[mod].path;
+      gj.link = k;
+      gj.port = span.reversed[m.link_flat[k]] ? fj.parent_port : fj.child_port;
+      m.gateway_joints.push_back(gj);
+    }
   }
 
   // Coordinates: movable tree joints in link order, then movable cut joints.

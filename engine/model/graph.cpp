@@ -322,14 +322,16 @@ class Flattener {
       fl.gear = l.gear;
       fl.motor = l.motor;
       fl.mark = l.mark;
-      std::set<std::string> port_names;
-      for (const Port& p : l.ports) {
+      std::map<std::string, size_t> port_index;  // name -> its first port, for resolveRef
+      for (size_t i = 0; i < l.ports.size(); ++i) {
+        const Port& p = l.ports[i];
         if (!validName(p.name))
           error(p.mark, "port " + full + "." + p.name,
                 "port name '" + p.name + "' of link '" + full + "' must be non-empty without '.' or '/'");
-        else if (!port_names.insert(p.name).second)
+        else if (!port_index.emplace(p.name, i).second)
           error(p.mark, "port " + full + "." + p.name, "duplicate port name '" + p.name + "' on link '" + full + "'");
       }
+      port_index_[static_cast<int>(graph_.links.size())] = std::move(port_index);
       scopes_[idx].links[l.name] = static_cast<int>(graph_.links.size());
       graph_.links.push_back(std::move(fl));
     }
@@ -447,15 +449,16 @@ class Flattener {
         error(mark, element, head + " has too many parts: a port is named \"link.port\"");
         return std::nullopt;
       }
-      std::vector<std::string> names;
-      for (const Port& p : link.ports) {
-        if (p.name == parts[1]) {
-          r.pose = p.pose;
-          r.port = link.name + "." + p.name;
-          return r;
-        }
-        names.push_back(p.name);
+      // By name through the link's index (a scan of its ports per reference is quadratic in
+      // a link with many ports); the names are listed only for the error.
+      const auto& index = port_index_.at(it->second);
+      if (auto p = index.find(parts[1]); p != index.end()) {
+        r.pose = link.ports[p->second].pose;
+        r.port = link.name + "." + parts[1];
+        return r;
       }
+      std::vector<std::string> names;
+      for (const Port& p : link.ports) names.push_back(p.name);
       error(mark, element,
             head + ": link '" + link.name + "' has no port '" + parts[1] + "'" + hint(parts[1], names) +
                 "; its ports: " + quotedList(names));
@@ -925,6 +928,7 @@ class Flattener {
   FlatGraph graph_;
   std::vector<Scope> scopes_;
   std::vector<Diagnostic> errors_, warnings_;
+  std::map<int, std::map<std::string, size_t>> port_index_;        // flat link -> port name -> index in its ports
   std::map<std::string, std::string> child_of_;                      // full port name -> joint whose child it is
   std::map<std::pair<int, std::string>, std::string> gateway_user_;  // gateway -> joint connecting it from outside
   std::set<std::pair<std::string, std::string>> reported_pairs_;  // joint pairs already reported as double connections

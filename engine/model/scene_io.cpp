@@ -7,6 +7,7 @@
 #include "engine/model/scene_io.hpp"
 
 #include "engine/model/scene_save_detail.hpp"
+#include "engine/model/text_check.hpp"
 #include "engine/model/yaml_util.hpp"
 
 #include <unistd.h>
@@ -45,6 +46,8 @@ const std::vector<std::string> kSpringKeys = {"name",    "type",      "a",    "b
 const std::vector<std::string> kSpringTableKeys = {"length", "force"};
 const std::vector<std::string> kSpringTypeNames = {"linear", "gas", "torsional"};
 const std::vector<std::string> kMotionKeys = {"name", "file"};
+// How deep modules may nest (inline or by file): far beyond any robot, and well within the stack.
+constexpr int kMaxModuleDepth = 100;
 const std::vector<std::string> kLinkKeys = {"name",          "role", "host",  "mass", "com", "inertia",
                                             "inertia_check", "mesh", "collision", "ports", "gear", "motor"};
 const std::vector<std::string> kGearKeys = {"teeth", "module", "pitch_radius", "rack", "axis", "center"};
@@ -154,8 +157,13 @@ class Loader {
   }
 
  private:
-  // Reads and parses one file; a syntax error is recorded at yaml-cpp's mark.
+  // Reads and parses one file, once: a file included many times is read the first time (its
+  // errors recorded once); a syntax error is recorded at yaml-cpp's mark.
   std::optional<YAML::Node> parse(const std::string& shown) {
+    if (auto it = parsed_.find(shown); it != parsed_.end()) return it->second;
+    return parsed_[shown] = parseOnce(shown);
+  }
+  std::optional<YAML::Node> parseOnce(const std::string& shown) {
     SourceMark m;
     m.file = shown;
     std::stringstream text;
@@ -169,8 +177,18 @@ class Loader {
       }
       text << in.rdbuf();
     }
+    // Every name read from the file reaches JSON output and messages: the file must be UTF-8.
+    const std::string all = text.str();
+    if (const size_t bad = firstInvalidUtf8(all); bad != std::string::npos) {
+      const TextPosition at = positionOf(all, bad);
+      m.line = at.line;
+      m.column = at.column;
+      errors_.push_back({m, "", "invalid UTF-8 (" + describeByte(static_cast<unsigned char>(all[bad])) +
+                                    "): a scene or module file must be UTF-8 text"});
+      return std::nullopt;
+    }
     try {
-      YAML::Node root = YAML::Load(text.str());
+      YAML::Node root = YAML::Load(all);
       if (root.IsNull()) {
         errors_.push_back(
             {m, "", "file '" + shown + "' is empty; a module file is a map starting with 'module: NAME'"});
@@ -335,7 +353,7 @@ class Loader {
       }
     }
     if (const YAML::Node* x = v.find("center"))
-      if (auto c = r.vec3(*x, "center of " + gof, el)) g.center = *c;
+      if (auto c = r.position(*x, "center of " + gof, el)) g.center = *c;
     if (r.errorCount() != before) return std::nullopt;
     if (g.rack) {
       if (v.has("teeth") || v.has("pitch_radius"))
@@ -491,7 +509,7 @@ class Loader {
   SE3 readPose(Reader& r, const MapView& v, const std::string& element, const std::string& of) {
     SE3 T;
     if (const YAML::Node* n = v.find("xyz"))
-      if (auto p = r.vec3(*n, "xyz of " + of, element)) T.p = *p;
+      if (auto p = r.position(*n, "xyz of " + of, element)) T.p = *p;
     const YAML::Node* rad = v.find("rpy");
     const YAML::Node* deg = v.find("rpy_deg");
     if (rad && deg) {
@@ -570,7 +588,7 @@ class Loader {
         inertia_ok = false;
       }
       if (com) {
-        if (auto c = r.vec3(*com, "com of " + of, el)) l.inertia.com = *c;
+        if (auto c = r.position(*com, "com of " + of, el)) l.inertia.com = *c;
       }
       if (inertia) {
         // [ixx iyy izz ixy ixz iyz] is the symmetric tensor [[ixx ixy ixz] [ixy iyy iyz] [ixz iyz izz]].
@@ -813,6 +831,18 @@ class Loader {
     const std::string path = prefix + peekName(node);
     const std::string of = "module '" + path + "'";
     const std::string el = "module " + path;
+    // Modules nest at most kMaxModuleDepth deep (the readers and flatten recurse once a level).
+    struct DepthCount {
+      int& depth;
+      explicit DepthCount(int& d) : depth(++d) {}
+      ~DepthCount() { --depth; }
+    } depth_count(module_depth_);
+    if (module_depth_ > kMaxModuleDepth) {
+      r.error(node, el,
+              of + " is nested " + std::to_string(module_depth_) + " modules deep; modules nest at most " +
+                  std::to_string(kMaxModuleDepth) + " deep");
+      return;
+    }
     MapView v(r, node, kIncludeKeys, "module entry " + of, el);
     if (!v.ok()) return;
     Module sub;
@@ -903,6 +933,8 @@ class Loader {
   bool check_ = true;
   std::vector<Diagnostic> errors_, warnings_;
   std::vector<OpenFile> stack_;
+  std::map<std::string, std::optional<YAML::Node>> parsed_;  // file as opened -> its root, parsed once
+  int module_depth_ = 0;                                      // sub-modules being read, one inside the other
 };
 
 // ----------------------------------------------------------------------------------------

@@ -1,6 +1,8 @@
 // Reading scene YAML with diagnostics, and writing numbers that read back exactly.
 #include "engine/model/yaml_util.hpp"
 
+#include "engine/model/text_check.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -117,6 +119,18 @@ std::optional<Vec3> Reader::vec3(const YAML::Node& node, const std::string& what
   const auto v = numbers(node, 3, what, element);
   if (!v) return std::nullopt;
   return Vec3((*v)[0], (*v)[1], (*v)[2]);
+}
+
+std::optional<Vec3> Reader::position(const YAML::Node& node, const std::string& what, const std::string& element) {
+  const auto v = vec3(node, what, element);
+  if (!v) return std::nullopt;
+  if (v->cwiseAbs().maxCoeff() > kMaxCoordinate) {
+    error(node, element,
+          what + " [" + formatNumber(v->x()) + ", " + formatNumber(v->y()) + ", " + formatNumber(v->z()) +
+              "] is out of range: each coordinate must lie within ±" + formatNumber(kMaxCoordinate) + " m");
+    return std::nullopt;
+  }
+  return v;
 }
 
 std::optional<Vec3> Reader::angles3(const YAML::Node& node, const std::string& what, const std::string& element,

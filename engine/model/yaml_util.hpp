@@ -42,7 +42,8 @@ class Reader {
   /// Count of errors recorded so far (by every reader sharing the list).
   size_t errorCount() const { return errors_.size(); }
 
-  /// A string scalar; error "WHAT must be a string" otherwise.
+  /// A string scalar; error "WHAT must be a string" otherwise. (Its bytes are UTF-8: the loader
+  /// checks the file's text, and yaml-cpp refuses an escape of a surrogate or past U+10FFFF.)
   std::optional<std::string> string(const YAML::Node& node, const std::string& what, const std::string& element);
   /// A number; infinities only when allowed; error "WHAT must be a number" otherwise.
   std::optional<double> number(const YAML::Node& node, const std::string& what, const std::string& element,
@@ -55,6 +56,8 @@ class Reader {
                                              const std::string& element);
   /// Three numbers [x, y, z].
   std::optional<Vec3> vec3(const YAML::Node& node, const std::string& what, const std::string& element);
+  /// A point [x, y, z] in metres, each |x| ≤ kMaxCoordinate (engine/model/text_check.hpp).
+  std::optional<Vec3> position(const YAML::Node& node, const std::string& what, const std::string& element);
   /// Three angles: [a, b, c] whose entries may be {deg: x}, or {deg: [a, b, c]}; `deg` reads bare numbers as degrees.
   std::optional<Vec3> angles3(const YAML::Node& node, const std::string& what, const std::string& element,
                               bool deg = false);
