@@ -11,6 +11,7 @@
 
 #include "app/atomic_file.hpp"
 #include "app/collision_shapes.hpp"
+#include "app/report_folder.hpp"
 #include "app/render_scene.hpp"
 #include "app/scene_loading.hpp"
 #include "app/text_format.hpp"
@@ -123,11 +124,17 @@ std::string cpuModel() {
   return "unknown CPU";
 }
 
-/// Writes a PNG atomically (temporary file, then rename).
+/// Writes a PNG atomically (temporary file, then rename); the temporary is removed when either fails.
 void writePngAtomically(const render::Image& image, const fs::path& path) {
   const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp.png");
-  render::writePng(image, tmp.string());
-  fs::rename(tmp, path);
+  try {
+    render::writePng(image, tmp.string());
+    fs::rename(tmp, path);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  }
 }
 
 // [SECTION] pictures -------------------------------------------------------------------------
@@ -653,8 +660,9 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
                                              : loadSceneMotion(scene, o.motion);
     std::string motion_name = !o.profile.empty() ? o.profile : !o.traj.empty() ? o.traj : o.motion;
     if (motion_name.empty() && !scene.motions.empty()) motion_name = scene.motions.front().name;
-    const fs::path dir(o.output);
-    fs::create_directories(dir);
+    // Written whole or not at all: into a temporary folder beside the target, swapped in at the end.
+    ReportFolder folder(o.output);
+    const fs::path dir = folder.path();
 
     const std::vector<LevelSet> sets = levelSets(graph);
     Progress progress(err, static_cast<int>(sets.size()) + 8, o.progress);
@@ -734,9 +742,10 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     }
     writeFileAtomically((dir / "index.md").string(), md.str());
     writeFileAtomically((dir / "index.html").string(), toHtml(md.str(), "RStation report: " + scene.top.name));
+    folder.commit();
     progress.step("done");
     progress.finish();
-    out << "wrote " << (dir / "index.html").string() << " and index.md with " << pictures.size() + plots.size()
+    out << "wrote " << (fs::path(o.output) / "index.html").string() << " and index.md with " << pictures.size() + plots.size()
         << " pictures and " << runs.size() << " dynamics runs\n";
     return kDone;
   }, kAnalysisFailed);
