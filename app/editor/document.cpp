@@ -27,6 +27,20 @@ std::string_view nextSegment(std::string_view& rest) {
   return head;
 }
 
+/// Sets the source_path of the modules below `m` as if read from directory `dir` (inline
+/// ones: `file`, the file holding them).
+void rebaseSources(Module& m, const fs::path& dir, const std::string& file) {
+  for (Module& sub : m.modules) {
+    if (sub.file.empty()) {
+      sub.source_path = file;
+      rebaseSources(sub, dir, file);
+      continue;
+    }
+    sub.source_path = (dir / sub.file).lexically_normal().string();
+    rebaseSources(sub, fs::path(sub.source_path).parent_path(), sub.source_path);
+  }
+}
+
 }  // namespace
 
 Module* findModule(Scene& scene, const std::string& path) {
@@ -68,21 +82,45 @@ bool Document::open(const std::string& path) {
   return false;
 }
 
+SavePlan Document::planSave(const std::string& path, const SaveOptions& options) const {
+  if (!scene_) throw std::runtime_error("there is no scene to save");
+  return rs::planSave(*scene_, path, options);
+}
+
 std::string Document::save() {
   if (path_.empty()) return "the document has no file name yet: use Save As";
   return saveAs(path_);
 }
 
-std::string Document::saveAs(const std::string& path) {
+std::string Document::saveAs(const std::string& path, const SaveOptions& options) {
   if (!scene_) return "there is no scene to save";
+  SavePlan plan;
   try {
-    saveScene(*scene_, path);
+    plan = rs::planSave(*scene_, path, options);
+    if (!plan.undecided().empty()) {
+      // The default for a changed included file: save it as a new file beside the scene.
+      SaveOptions decided = options;
+      for (const PlannedFile& f : plan.files) {
+        if (!f.needs_decision) continue;
+        (f.kind == PlannedFile::Kind::Motion ? decided.motion_files : decided.module_files)[f.owner] = f.suggested;
+      }
+      plan = rs::planSave(*scene_, path, decided);
+    }
+    writeSave(plan);
   } catch (const std::exception& e) {
     return e.what();
   }
   if (path != path_) discardAutosave();
   path_ = path;
-  scene_->path = path;
+  adoptSave(*scene_, plan);
+  // Undo and redo go back to other contents, not to other files.
+  for (std::vector<Snapshot>* history : {&undo_, &redo_})
+    for (Snapshot& s : *history) {
+      std::vector<std::optional<std::string>> edited;
+      for (const Scene::NamedMotion& nm : s.scene.motions) edited.push_back(nm.edited_text);
+      adoptSave(s.scene, plan);
+      for (size_t i = 0; i < edited.size() && i < s.scene.motions.size(); ++i) s.scene.motions[i].edited_text = edited[i];
+    }
   saved_revision_ = revision_;
   discardAutosave();
   return "";
@@ -150,7 +188,9 @@ std::string Document::autosave() {
   try {
     const fs::path target = autosavePath(path_);
     fs::create_directories(target.parent_path());
-    saveScene(*scene_, target.string());
+    SaveOptions copy;  // the module files too, beside the autosave (never over their own files)
+    copy.copy_modules = true;
+    writeSave(rs::planSave(*scene_, target.string(), copy));
   } catch (const std::exception& e) {
     return e.what();
   }
@@ -171,7 +211,11 @@ std::string Document::recoverAutosave() {
   const std::string from = autosavePath(path_);
   try {
     Scene recovered = loadScene(from);
+    // The autosave copied the module files as their include entries name them: the recovered
+    // scene's own files are the ones beside the document's path.
     recovered.path = path_;
+    recovered.top.source_path = path_;
+    rebaseSources(recovered.top, fs::path(path_).parent_path(), path_);
     if (!scene_) {
       scene_ = std::move(recovered);
       revision_ = next_revision_++;
@@ -194,8 +238,8 @@ void Document::discardAutosave() const {
   if (path_.empty()) return;
   std::error_code ec;
   const fs::path a = autosavePath(path_);
-  // saveScene writes the included module files next to the top file, all in the scene's own
-  // directory: remove it; then the shared parent when it is left empty.
+  // The autosave copies the included module files next to its top file, all in the scene's
+  // own directory: remove it; then the shared parent when it is left empty.
   if (fs::is_regular_file(a, ec)) fs::remove_all(a.parent_path(), ec);
   fs::remove(a.parent_path().parent_path(), ec);  // only succeeds when empty
 }

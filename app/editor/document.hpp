@@ -7,6 +7,7 @@
 
 #include "engine/format/model.hpp"
 #include "engine/model/graph.hpp"
+#include "engine/model/scene_io.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -33,10 +34,18 @@ class Document {
   /// failure returns false and lists the problems in loadErrors(); an open scene is kept as it
   /// was (nothing is lost), and an empty document remembers the path it failed to open.
   bool open(const std::string& path);
-  /// Saves to the document's path (atomically, see saveScene). "" on success, else the reason.
+  /// The files saving to `path` would write with `options`, each new, changed or unchanged
+  /// (rs::planSave). Throws std::runtime_error when it cannot be planned.
+  SavePlan planSave(const std::string& path, const SaveOptions& options = {}) const;
+  /// Saves to the document's path: changed files only (atomically, see rs::writeSave), the
+  /// included module files in place. "" on success, else the reason.
   std::string save();
-  /// Saves to `path` (atomically) and makes it the document's path. "" or the reason.
-  std::string saveAs(const std::string& path);
+  /// Saves to `path` (atomically) and makes it the document's path. An included module or
+  /// motion file whose content would change is saved as `options` says, else as its suggested
+  /// new file beside `path` (PlannedFile::suggested); the original is never overwritten unless
+  /// `options` allows it. Afterwards the scene (and its undo history) names the files written,
+  /// so the next save goes there. "" or the reason.
+  std::string saveAs(const std::string& path, const SaveOptions& options = {});
 
   /// Applies an edit to a copy of the scene; when `change` throws, nothing changes and the
   /// message is returned. Otherwise the copy becomes the scene, the previous scene goes on the
@@ -77,8 +86,8 @@ class Document {
   /// Writes the scene to the autosave location of its path (see autosavePath), when it has
   /// unsaved changes. "" on success or when there was nothing to write, else the reason.
   std::string autosave();
-  /// The autosave of a scene path: `.rstation-autosave/NAME/NAME` in the file's directory (its
-  /// included module files beside it).
+  /// The autosave of a scene path: `.rstation-autosave/NAME/NAME` in the file's directory (a
+  /// copy of its included module files beside it, as their include entries name them).
   static std::string autosavePath(const std::string& path);
   /// True when an autosave of the document's path exists and is newer than the file.
   bool hasRecoverableAutosave() const;

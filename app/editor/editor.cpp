@@ -298,6 +298,19 @@ struct Editor::Impl {
   Pending pending = Pending::None;
   bool prompt_opening = false, recover_opening = false;
   bool quit_requested = false, quit_confirmed = false;
+  // The save dialog: the files a save writes and, for Save As, where each changed included
+  // module or motion file goes (save as a new file, or overwrite its own file).
+  struct SaveChoice {
+    std::string owner;     ///< module path or motion name
+    bool motion = false;
+    bool overwrite = false;
+    std::string file;      ///< the new file when not overwriting
+    std::string original;  ///< its own file
+  };
+  bool save_files_opening = false;
+  std::string save_files_path, save_files_error;
+  SavePlan save_plan;
+  std::vector<SaveChoice> save_choices;
 
   Impl(Document& d, render::Renderer& r, const EditorOptions& o) : doc(d), renderer(r), options(o) {}
 
@@ -550,11 +563,56 @@ struct Editor::Impl {
   }
   void save() {
     if (doc.path().empty()) return openDialog(Dialog::SaveAs);
-    const std::string error = doc.save();
+    planSaveFiles(doc.path(), false);
+  }
+
+  /// Plans saving to `path`. A plain save that writes only the scene file goes ahead; else
+  /// (and always when `ask`, Save As) the save dialog lists the files and asks where changed
+  /// included files go, defaulting to a new file for each.
+  void planSaveFiles(const std::string& path, bool ask) {
+    try {
+      save_plan = doc.planSave(path);
+    } catch (const std::exception& e) {
+      return setStatus(std::string("save failed (nothing written): ") + e.what(), true);
+    }
+    save_choices.clear();
+    bool others = false;
+    for (const PlannedFile& f : save_plan.files) {
+      if (f.needs_decision)
+        save_choices.push_back({f.owner, f.kind == PlannedFile::Kind::Motion, false, f.suggested, f.original});
+      others = others || (f.kind != PlannedFile::Kind::Top && f.state != PlannedFile::State::Unchanged);
+    }
+    if (!ask && !others) return finishSave(path, {});
+    save_files_path = path;
+    replanSaveFiles();
+    save_files_opening = true;
+  }
+  /// The dialog's choices as save options.
+  SaveOptions saveChoices() const {
+    SaveOptions o;
+    for (const SaveChoice& c : save_choices) {
+      if (c.overwrite)
+        (c.motion ? o.overwrite_motions : o.overwrite_modules).insert(c.owner);
+      else
+        (c.motion ? o.motion_files : o.module_files)[c.owner] = c.file;
+    }
+    return o;
+  }
+  void replanSaveFiles() {
+    save_files_error.clear();
+    try {
+      save_plan = doc.planSave(save_files_path, saveChoices());
+    } catch (const std::exception& e) {
+      save_files_error = e.what();
+    }
+  }
+  void finishSave(const std::string& path, const SaveOptions& options) {
+    const std::string error = doc.saveAs(path, options);
     if (error.empty())
       setStatus("saved " + doc.path());
     else
       setStatus("save failed (nothing written): " + error, true);
+    if (error.empty() && pending == Pending::Quit) quit_confirmed = true;
   }
 
   void openDialog(Dialog d) {
@@ -641,6 +699,7 @@ struct Editor::Impl {
   void shortcuts();
   void menuBar();
   void dialogs();
+  void saveFilesDialog();
   void treePanel(float x, float y, float w, float h);
   void treeModule(const Scene& s, const Module& m, const std::string& path);
   void inspectorPanel(float x, float y, float w, float h);
@@ -829,6 +888,79 @@ void Editor::Impl::menuBar() {
   ImGui::EndMainMenuBar();
 }
 
+void Editor::Impl::saveFilesDialog() {
+  if (save_files_opening) {
+    ImGui::OpenPopup("Save files###savefiles");
+    save_files_opening = false;
+  }
+  ImGui::SetNextWindowSize(ImVec2(680, 0));
+  if (!ImGui::BeginPopupModal("Save files###savefiles", nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
+  ImGui::Text("Saving %s writes:", save_files_path.c_str());
+  std::string list;
+  int unchanged = 0;
+  for (const PlannedFile& f : save_plan.files) {
+    if (f.state == PlannedFile::State::Unchanged) {
+      ++unchanged;
+      continue;
+    }
+    list += std::string(f.state == PlannedFile::State::New ? "new      " : "changed  ") + f.path;
+    if (f.needs_decision) list += "  (its own file: choose below)";
+    if (!f.comments_kept) list += "  (written afresh: no comments kept)";
+    list += "\n";
+  }
+  if (list.empty()) list = "nothing: every file is as on disk\n";
+  ImGui::TextUnformatted(list.c_str());
+  record("Dialog/SaveFiles/list", list);
+  if (unchanged > 0) ImGui::Text("%d unchanged file%s not written.", unchanged, unchanged == 1 ? " is" : "s are");
+  bool changed = false;
+  for (SaveChoice& c : save_choices) {
+    const std::string name = std::string("Dialog/SaveFiles/") + (c.motion ? "motion/" : "module/") + c.owner;
+    ImGui::PushID(name.c_str());
+    ImGui::Separator();
+    ImGui::Text("%s %s changed; its file %s belongs to the scene you opened.", c.motion ? "Motion" : "Module",
+                c.owner.c_str(), c.original.c_str());
+    if (ImGui::RadioButton(c.motion ? "save motion as" : "save module as", !c.overwrite)) {
+      changed = changed || c.overwrite;
+      c.overwrite = false;
+    }
+    record(name + "/saveas", c.overwrite ? "off" : "on");
+    ImGui::SameLine();
+    char buf[1024];
+    std::snprintf(buf, sizeof buf, "%s", c.file.c_str());
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputText("##file", buf, sizeof buf);
+    if (c.file != buf) {
+      c.file = buf;
+      changed = true;
+    }
+    record(name + "/file", c.file);
+    if (ImGui::RadioButton(("overwrite " + c.original).c_str(), c.overwrite)) {
+      changed = changed || !c.overwrite;
+      c.overwrite = true;
+    }
+    record(name + "/overwrite", c.overwrite ? "on" : "off");
+    ImGui::PopID();
+  }
+  if (changed) replanSaveFiles();
+  if (!save_files_error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+    ImGui::TextWrapped("%s", save_files_error.c_str());
+    ImGui::PopStyleColor();
+    record("Dialog/SaveFiles/error", save_files_error);
+  }
+  ImGui::Separator();
+  if (button("Save", "Dialog/SaveFiles/OK") && save_files_error.empty()) {
+    ImGui::CloseCurrentPopup();
+    finishSave(save_files_path, saveChoices());
+  }
+  ImGui::SameLine();
+  if (button("Cancel", "Dialog/SaveFiles/Cancel")) {
+    ImGui::CloseCurrentPopup();
+    setStatus("save cancelled: nothing written");
+  }
+  ImGui::EndPopup();
+}
+
 void Editor::Impl::dialogs() {
   // The path dialog (open, save as, export).
   if (dialog_opening) {
@@ -865,12 +997,7 @@ void Editor::Impl::dialogs() {
       if (d == Dialog::Open) {
         openFile(dialog_path);
       } else if (d == Dialog::SaveAs) {
-        const std::string error = doc.saveAs(dialog_path);
-        if (error.empty())
-          setStatus("saved " + doc.path());
-        else
-          setStatus("save failed (nothing written): " + error, true);
-        if (error.empty() && pending == Pending::Quit) quit_confirmed = true;
+        planSaveFiles(dialog_path, true);
       } else if (d == Dialog::ExportPlots) {
         exportPlots(dialog_path);
       } else if (d == Dialog::ExportCsv) {
@@ -883,6 +1010,8 @@ void Editor::Impl::dialogs() {
     }
     ImGui::EndPopup();
   }
+
+  saveFilesDialog();
 
   // The unsaved-changes prompt, before opening another file or quitting.
   if (quit_requested) {
