@@ -3,7 +3,9 @@
 
 #include "engine/model/yaml_util.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <fstream>
 #include <sstream>
 
@@ -14,6 +16,9 @@ namespace {
 bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
+
+/// The last component of a full name ("U" of "base/arm/U").
+std::string leafOf(const std::string& name) { return name.substr(name.rfind('/') + 1); }
 
 std::string trim(const std::string& s) {
   const auto a = s.find_first_not_of(" \t\r");
@@ -34,11 +39,17 @@ std::vector<std::pair<std::string, int>> cells(const std::string& line) {
   return out;
 }
 
-}  // namespace
+/// The whole file, or nullopt when it cannot be opened.
+std::optional<std::string> readWholeFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
-Motion loadMotionCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw SceneError({Diagnostic{{path, 0, 0}, "", "cannot open the motion file"}});
+Motion parseMotionCsv(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
   std::vector<Diagnostic> errors;
   auto fail = [&](int line, int col, const std::string& element, const std::string& message) {
     errors.push_back(Diagnostic{{path, line, col}, element, message});
@@ -94,16 +105,18 @@ Motion loadMotionCsv(const std::string& path) {
   return Motion::fromSamples(names, times, columns);
 }
 
-Motion loadMotionProfile(const std::string& path) {
-  std::vector<Diagnostic> errors;
-  YAML::Node root;
+/// The profile's YAML document. Throws SceneError at a syntax error.
+YAML::Node parseProfileYaml(const std::string& text, const std::string& path) {
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw SceneError({Diagnostic{{path, 0, 0}, "", "cannot open the motion profile"}});
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw SceneError({Diagnostic{{path, e.mark.line + 1, e.mark.column + 1}, "", "malformed YAML: " + e.msg}});
   }
+}
+
+Motion parseMotionProfile(const std::string& text, const std::string& path) {
+  std::vector<Diagnostic> errors;
+  const YAML::Node root = parseProfileYaml(text, path);
   yamlutil::Reader reader(path, errors);
   yamlutil::MapView top(reader, root, {"joints", "start", "start_deg", "segments"}, "motion profile", "");
   if (!top.ok()) throw SceneError(errors);
@@ -162,15 +175,172 @@ Motion loadMotionProfile(const std::string& path) {
   return Motion::fromSegments(joints, start, segments);
 }
 
-Motion loadMotionFile(const std::string& path) {
-  return endsWith(path, ".csv") ? loadMotionCsv(path) : loadMotionProfile(path);
+/// The CSV header: the first line that is neither blank nor a `#` comment. Its bytes
+/// [begin, end) without the line break, its 1-based number; nullopt when there is none.
+struct TextLine {
+  std::size_t begin = 0, end = 0;
+  int number = 0;
+};
+std::optional<TextLine> csvHeaderLine(const std::string& text) {
+  std::size_t begin = 0;
+  for (int number = 1; begin < text.size(); ++number) {
+    const std::size_t newline = text.find('\n', begin);
+    const std::size_t end = newline == std::string::npos ? text.size() : newline;
+    const std::string line = text.substr(begin, end - begin);
+    if (!trim(line).empty() && trim(line)[0] != '#') return TextLine{begin, end, number};
+    begin = end + 1;
+  }
+  return std::nullopt;
+}
+
+/// A name as a plain YAML scalar in a flow or block sequence reads back as itself.
+bool plainYamlSafe(const std::string& name) {
+  if (name.empty() || name.front() == ' ' || name.back() == ' ') return false;
+  if (std::string("-?!&*|>%@`\"'").find(name.front()) != std::string::npos) return false;
+  return name.find_first_of(",[]{}#:\"'\\\t") == std::string::npos;
+}
+
+/// `name` as a double-quoted YAML scalar.
+std::string doubleQuoted(const std::string& name) {
+  std::string out = "\"";
+  for (char ch : name) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+Motion loadMotionCsv(const std::string& path) {
+  const auto text = readWholeFile(path);
+  if (!text) throw SceneError({Diagnostic{{path, 0, 0}, "", "cannot open the motion file"}});
+  return parseMotionText(*text, true, path);
+}
+
+Motion loadMotionProfile(const std::string& path) {
+  const auto text = readWholeFile(path);
+  if (!text) throw SceneError({Diagnostic{{path, 0, 0}, "", "cannot open the motion profile"}});
+  return parseMotionText(*text, false, path);
+}
+
+Motion loadMotionFile(const std::string& path) { return isMotionCsv(path) ? loadMotionCsv(path) : loadMotionProfile(path); }
+
+bool isMotionCsv(const std::string& path) { return endsWith(path, ".csv"); }
+
+Motion parseMotionText(const std::string& text, bool is_csv, const std::string& path) {
+  Motion motion = is_csv ? parseMotionCsv(text, path) : parseMotionProfile(text, path);
+  std::vector<SourceMark> marks;
+  for (const MotionJointName& j : motionJointNames(text, is_csv, path)) marks.push_back(j.mark);
+  motion.setJointMarks(std::move(marks));
+  return motion;
+}
+
+std::vector<MotionJointName> motionJointNames(const std::string& text, bool is_csv, const std::string& path) {
+  std::vector<MotionJointName> out;
+  if (is_csv) {
+    const auto header = csvHeaderLine(text);
+    if (!header) throw SceneError({Diagnostic{{path, 0, 0}, "", "no header line"}});
+    const std::string line = text.substr(header->begin, header->end - header->begin);
+    const auto row = cells(line);
+    for (std::size_t c = 1; c < row.size(); ++c) {
+      std::string name = row[c].first;
+      if (endsWith(name, "_deg")) name.resize(name.size() - 4);
+      // The trimmed cell starts after the cell's leading blanks.
+      const std::size_t cell = static_cast<std::size_t>(row[c].second - 1);
+      const std::size_t at = line.find_first_not_of(" \t\r", cell);
+      out.push_back({name, {path, header->number, static_cast<int>(at) + 1}, header->begin + at, name.size()});
+    }
+    return out;
+  }
+  const YAML::Node root = parseProfileYaml(text, path);
+  const YAML::Node joints = root.IsMap() ? root["joints"] : YAML::Node();
+  if (!joints || !joints.IsSequence())
+    throw SceneError({Diagnostic{{path, 1, 1}, "joints", "the profile needs 'joints: [NAME, ...]'"}});
+  for (const YAML::Node& n : joints) {
+    const YAML::Mark m = n.Mark();
+    const SourceMark mark{path, m.line + 1, m.column + 1};
+    if (!n.IsScalar()) throw SceneError({Diagnostic{mark, "joints", "a joint name must be a string"}});
+    const std::string name = n.Scalar();
+    // A quoted name's mark is at its opening quote (yaml-cpp tags a quoted scalar "!").
+    const bool quoted = n.Tag() == "!";
+    out.push_back({name, mark, static_cast<std::size_t>(m.pos) + (quoted ? 1 : 0), name.size()});
+  }
+  return out;
+}
+
+std::string renameJointsInMotionText(const std::string& text, bool is_csv,
+                                     const std::map<std::string, std::string>& renames, const std::string& path) {
+  std::string out = text;
+  const std::vector<MotionJointName> names = motionJointNames(text, is_csv, path);
+  // From the last name to the first, so that earlier offsets stay valid.
+  for (auto it = names.rbegin(); it != names.rend(); ++it) {
+    const auto found = renames.find(it->name);
+    if (found == renames.end()) continue;
+    const std::string& to = found->second;
+    auto refuse = [&](const std::string& why) {
+      throw SceneError({Diagnostic{it->mark, "joint '" + it->name + "'", "cannot rename it to '" + to + "': " + why}});
+    };
+    if (text.compare(it->offset, it->length, it->name) != 0)
+      refuse("the name is written with escapes; rename it in the file by hand");
+    std::string written = to;
+    if (is_csv) {
+      if (to.find_first_of(",\r\n") != std::string::npos) refuse("a CSV column name cannot hold a comma or a line break");
+    } else {
+      const bool quoted = it->offset > 0 && (text[it->offset - 1] == '"' || text[it->offset - 1] == '\'');
+      if (quoted) {
+        const char quote = text[it->offset - 1];
+        const bool clean = quote == '"' ? to.find_first_of("\"\\") == std::string::npos : to.find('\'') == std::string::npos;
+        if (!clean) refuse(std::string("the new name holds the quote ") + quote + " the file writes the name in");
+      } else if (!plainYamlSafe(to)) {
+        written = doubleQuoted(to);
+      }
+    }
+    out.replace(it->offset, it->length, written);
+  }
+  return out;
+}
+
+std::string sceneMotionText(const Scene::NamedMotion& motion) {
+  if (motion.edited_text) return *motion.edited_text;
+  const auto text = readWholeFile(motion.resolved);
+  if (!text) throw SceneError({Diagnostic{{motion.resolved, 0, 0}, "motion '" + motion.name + "'", "cannot open the motion file"}});
+  return *text;
 }
 
 Motion loadSceneMotion(const Scene& scene, const std::string& name) {
   std::vector<std::string> names;
   for (const auto& m : scene.motions) {
-    if (name.empty() || m.name == name) return loadMotionFile(m.resolved);
-    names.push_back(m.name);
+    if (!name.empty() && m.name != name) {
+      names.push_back(m.name);
+      continue;
+    }
+    Motion motion = parseMotionText(sceneMotionText(m), isMotionCsv(m.resolved), m.resolved);
+    // Every joint it names must be a joint of the scene (at any level: flattening keeps every
+    // joint). A scene that does not flatten is reported by whoever flattens it.
+    std::vector<std::string> scene_joints;
+    try {
+      for (const FlatJoint& j : flatten(scene).joints) scene_joints.push_back(j.name);
+    } catch (const SceneError&) {
+      return motion;
+    }
+    std::vector<Diagnostic> unknown;
+    for (std::size_t c = 0; c < motion.joints().size(); ++c) {
+      const std::string& j = motion.joints()[c];
+      if (std::find(scene_joints.begin(), scene_joints.end(), j) != scene_joints.end()) continue;
+      std::string hint = didYouMean(j, scene_joints);
+      if (hint.empty()) {  // moved into or out of a module: the one joint of the same own name
+        std::vector<std::string> same_leaf;
+        for (const std::string& s : scene_joints)
+          if (leafOf(s) == leafOf(j)) same_leaf.push_back(s);
+        if (same_leaf.size() == 1) hint = same_leaf.front();
+      }
+      unknown.push_back({motion.jointMark(c), "motion '" + m.name + "'",
+                         "no joint '" + j + "' in scene '" + scene.path + "'" +
+                             (hint.empty() ? std::string() : " (did you mean '" + hint + "'?)")});
+    }
+    if (!unknown.empty()) throw SceneError(unknown);
+    return motion;
   }
   std::string message = name.empty() ? "the scene names no motion (add `motions: [{name, file}]`)"
                                      : "the scene names no motion '" + name + "'";

@@ -49,13 +49,17 @@ DynamicsRun inverseDynamicsAt(const Model& model, const Motion& motion, const st
   const int samples = static_cast<int>(times.size());
   // The motion's joints become the independent set of a copy of the model; the rest follow.
   std::vector<int> prescribed;
-  for (const std::string& name : motion.joints()) {
+  for (size_t c = 0; c < motion.joints().size(); ++c) {
+    const std::string& name = motion.joints()[c];
     const int i = model.findCoordinate(name);
     if (i < 0) {
       std::vector<int> all(model.nq);
       for (int k = 0; k < model.nq; ++k) all[k] = k;
-      throw std::runtime_error("the motion moves '" + name + "', which is not a joint coordinate at the levels in force (" +
-                               names(model, all) + ")");
+      const std::string message = "the motion moves '" + name + "', which is not a joint coordinate at the levels in force (" +
+                                  names(model, all) + ")";
+      // Bad input, at the name in the motion's file when it came from one.
+      if (!motion.jointMark(c).file.empty()) throw SceneError({Diagnostic{motion.jointMark(c), "joint '" + name + "'", message}});
+      throw std::runtime_error(message);
     }
     prescribed.push_back(i);
   }

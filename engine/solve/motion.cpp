@@ -4,6 +4,8 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace rs {
@@ -115,6 +117,37 @@ void Motion::sample(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::Ve
   q = start_;
   qd.setZero();
   qdd.setZero();
+}
+
+std::vector<LimitExcess> limitExcesses(const Motion& motion, const std::vector<JointLimits>& limits, int samples) {
+  if (samples < 2) throw std::invalid_argument("limit checking needs at least two samples");
+  const size_t n = motion.joints().size();
+  if (limits.size() != n) throw std::invalid_argument("one set of limits per joint of the motion");
+  constexpr double kTolerance = 1e-9;
+  // found[3c + kind]: joint c's excess of that kind so far (first time past, furthest value).
+  std::vector<std::optional<LimitExcess>> found(3 * n);
+  // `value` is past the limit by `excess` > 0; keeps the first time and the largest excess.
+  auto record = [&](size_t c, LimitKind kind, double limit, double value, double excess, double t) {
+    if (!(excess > kTolerance)) return;
+    std::optional<LimitExcess>& e = found[3 * c + static_cast<size_t>(kind)];
+    if (!e) e = LimitExcess{c, kind, limit, value, t, t};
+    else if (std::abs(value - limit) > std::abs(e->peak - limit)) e->peak = value, e->peak_time = t;
+  };
+  Eigen::VectorXd q, qd, qdd;
+  for (int k = 0; k < samples; ++k) {
+    const double t = motion.start_time() + motion.duration() * k / (samples - 1);
+    motion.sample(t, q, qd, qdd);
+    for (size_t c = 0; c < n; ++c) {
+      const JointLimits& L = limits[c];
+      record(c, LimitKind::Velocity, L.velocity, std::abs(qd[c]), std::abs(qd[c]) - L.velocity, t);
+      record(c, LimitKind::Lower, L.lower, q[c], L.lower - q[c], t);
+      record(c, LimitKind::Upper, L.upper, q[c], q[c] - L.upper, t);
+    }
+  }
+  std::vector<LimitExcess> out;
+  for (const auto& e : found)
+    if (e) out.push_back(*e);
+  return out;
 }
 
 }  // namespace rs

@@ -2,7 +2,10 @@
 //   - a C2 cubic spline through sampled positions (not-a-knot ends), one per joint;
 //   - point-to-point segments with quintic time scaling s(τ) = 10τ³ − 15τ⁴ + 6τ⁵, τ = t/T,
 //     which starts and ends each segment at rest (zero velocity and acceleration).
+// and where a motion passes its joints' position and velocity limits, found by sampling.
 #pragma once
+
+#include "engine/model/graph.hpp"
 
 #include <Eigen/Core>
 
@@ -49,12 +52,36 @@ class Motion {
   /// q, q̇, q̈ (sized to joints()) at time t.
   void sample(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) const;
 
+  /// Where joint `c`'s name is written in the motion's file (an empty mark when not from a file).
+  SourceMark jointMark(size_t c) const { return c < joint_marks_.size() ? joint_marks_[c] : SourceMark{}; }
+  /// Records where the joint names are written, one mark per joint (motion_io does).
+  void setJointMarks(std::vector<SourceMark> marks) { joint_marks_ = std::move(marks); }
+
  private:
   std::vector<std::string> joints_;
+  std::vector<SourceMark> joint_marks_;     // where each joint's name is written
   double begin_ = 0.0, end_ = 0.0;
   std::vector<CubicSpline> splines_;        // sampled motions
   Eigen::VectorXd start_;                   // segment motions
   std::vector<MotionSegment> segments_;
 };
+
+/// Which joint limit a motion passes.
+enum class LimitKind { Velocity, Lower, Upper };
+
+/// One joint passing one of its limits along a motion.
+struct LimitExcess {
+  size_t joint = 0;                    ///< column in Motion::joints()
+  LimitKind kind = LimitKind::Velocity;
+  double limit = 0.0;                  ///< the limit passed: |q̇| max, or the lower or upper position
+  double peak = 0.0;                   ///< the furthest value reached: max |q̇|, min q or max q
+  double peak_time = 0.0;              ///< when the peak is reached [s]
+  double first_time = 0.0;             ///< the first sampled time past the limit [s]
+};
+
+/// Samples the motion at `samples` (≥ 2) evenly spaced times, both ends included, and returns
+/// for each joint c every limit of `limits[c]` (one per joint) that q or |q̇| passes, speed
+/// first, then lower, then upper; in joint order. Limits are passed by more than 1e-9.
+std::vector<LimitExcess> limitExcesses(const Motion& motion, const std::vector<JointLimits>& limits, int samples);
 
 }  // namespace rs
