@@ -8,12 +8,14 @@
 // [SECTION] adding links, ports, joints
 #include "engine/model/scene_edit.hpp"
 
+#include "engine/model/motion_io.hpp"
 #include "engine/model/scene_io.hpp"
 
 #include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <tuple>
@@ -191,6 +193,73 @@ std::string freeName(const std::string& base, const std::set<std::string>& taken
   if (!taken.count(base)) return base;
   for (int i = 2;; ++i)
     if (!taken.count(base + "_" + std::to_string(i))) return base + "_" + std::to_string(i);
+}
+
+/// How an edit changes full joint names: one joint renamed (its library expansions "name~x"
+/// with it), or a module moved or renamed (every name under "from/").
+struct JointNameChange {
+  std::string from, to;
+  bool module = false;
+};
+
+/// The new full name of joint `name` after `changes`, or nullopt when it keeps its name.
+std::optional<std::string> changedJointName(const std::string& name, const std::vector<JointNameChange>& changes) {
+  for (const JointNameChange& c : changes) {
+    if (c.module) {
+      if (name.rfind(c.from + "/", 0) == 0) return c.to + name.substr(c.from.size());
+    } else if (name == c.from || name.rfind(c.from + "~", 0) == 0) {
+      return c.to + name.substr(c.from.size());
+    }
+  }
+  return std::nullopt;
+}
+
+/// Renames the changed joints in every motion file of the scene that names one: sets its
+/// edited_text (from the edited text when an earlier edit set it), saved with the scene, or
+/// unsets it when the text is back to the file's. The notes say which files change; a file
+/// that cannot be read is said and left alone; a name the file cannot hold refuses the edit
+/// (`what`).
+void renameJointsInMotions(Scene& s, const std::vector<JointNameChange>& changes, EditNotes& notes,
+                           const std::string& what) {
+  for (Scene::NamedMotion& m : s.motions) {
+    const bool csv = isMotionCsv(m.resolved);
+    std::string text;
+    std::vector<MotionJointName> names;
+    try {
+      text = sceneMotionText(m);
+      names = motionJointNames(text, csv, m.resolved);
+    } catch (const SceneError& e) {
+      notes.push_back("motion '" + m.name + "' ('" + m.file + "') cannot be read, so joint names are not renamed in it: " +
+                      e.diagnostics().front().str());
+      continue;
+    }
+    std::map<std::string, std::string> renames;
+    for (const MotionJointName& n : names)
+      if (auto to = changedJointName(n.name, changes); to && *to != n.name) renames[n.name] = *to;
+    if (renames.empty()) continue;
+    std::string renamed;
+    try {
+      renamed = renameJointsInMotionText(text, csv, renames, m.resolved);
+    } catch (const SceneError& e) {
+      refuse(what + " would leave motion '" + m.name + "' naming the old joint: " + e.diagnostics().front().str());
+    }
+    // Back to what the file says (an edit undone by its inverse): nothing to write.
+    Scene::NamedMotion on_disk = m;
+    on_disk.edited_text.reset();
+    try {
+      if (renamed == sceneMotionText(on_disk)) {
+        m.edited_text.reset();
+        continue;
+      }
+    } catch (const SceneError&) {
+      // the file is gone: the new text is written on save
+    }
+    m.edited_text = std::move(renamed);
+    std::string list;
+    for (const auto& [from, to] : renames) list += (list.empty() ? "'" : ", '") + from + "' → '" + to + "'";
+    notes.push_back("motion file '" + m.file + "' (motion '" + m.name + "') names " + list +
+                    "; it is rewritten when the scene is saved");
+  }
 }
 
 }  // namespace
@@ -403,6 +472,12 @@ EditNotes groupIntoModule(Scene& scene, const std::string& parent, const GroupSe
   P.allowed_contacts = std::move(keep);
   P.modules.push_back(std::move(g));
 
+  // The grouped joints and the joints of the grouped modules now have full names under new_path.
+  std::vector<JointNameChange> moved;
+  for (const std::string& j : joints) moved.push_back({joinPath(parent, j), joinPath(new_path, j), false});
+  for (const std::string& m : subs) moved.push_back({joinPath(parent, m), joinPath(new_path, m), true});
+  renameJointsInMotions(s, moved, notes, "grouping into module '" + new_path + "'");
+
   checkNoNewProblem(scene, s, "grouping into module '" + new_path + "'");
   scene = std::move(s);
   return notes;
@@ -439,9 +514,19 @@ EditNotes ungroup(Scene& scene, const std::string& path) {
     }
     taken.insert(n);
   };
+  // Its joints and its sub-modules' joints move from under `path` to the parent.
+  std::vector<JointNameChange> moved;
   for (Link& l : S.links) place(l.name, heads, "link", &head_map);
-  for (Module& m : S.modules) place(m.name, heads, "module", &head_map);
-  for (Joint& j : S.joints) place(j.name, joint_names, "joint", &joint_map);
+  for (Module& m : S.modules) {
+    const std::string old_path = joinPath(path, m.name);
+    place(m.name, heads, "module", &head_map);
+    moved.push_back({old_path, joinPath(parent, m.name), true});
+  }
+  for (Joint& j : S.joints) {
+    const std::string old_name = joinPath(path, j.name);
+    place(j.name, joint_names, "joint", &joint_map);
+    moved.push_back({old_name, joinPath(parent, j.name), false});
+  }
   for (Mesh& m : S.meshes) place(m.name, mesh_names, "mesh", nullptr);
   for (Spring& sp : S.springs) place(sp.name, spring_names, "spring", nullptr);
 
@@ -499,6 +584,7 @@ EditNotes ungroup(Scene& scene, const std::string& path) {
   append(P.springs, S.springs);
   append(P.allowed_contacts, S.allowed_contacts);
   append(P.modules, S.modules);
+  renameJointsInMotions(s, moved, notes, "ungrouping module '" + path + "'");
 
   checkNoNewProblem(scene, s, "ungrouping module '" + path + "'");
   scene = std::move(s);
@@ -602,7 +688,8 @@ EditNotes rename(Scene& scene, const ElementRef& e, const std::string& new_name)
       if (headOf(ref) == e.name) ref = new_name + "." + tailOf(ref);
     });
     notes.push_back("the full names of its elements change ('" + joinPath(e.module, e.name) + "/…' → '" +
-                    joinPath(e.module, new_name) + "/…'); motion files naming its joints are not rewritten");
+                    joinPath(e.module, new_name) + "/…')");
+    renameJointsInMotions(s, {{joinPath(e.module, e.name), joinPath(e.module, new_name), true}}, notes, what);
   } else if (e.kind == ElementKind::Gateway) {
     if (e.module.empty()) {
       Module& M = s.top;
@@ -657,9 +744,7 @@ EditNotes rename(Scene& scene, const ElementRef& e, const std::string& new_name)
         j->name = new_name;
         for (Spring& sp : M.springs)
           if (sp.type == SpringType::Torsional && sp.joint == e.name) sp.joint = new_name;
-        if (!s.motions.empty())
-          notes.push_back("motion files name joints by full name: '" + joinPath(e.module, e.name) +
-                          "' is not rewritten in them");
+        renameJointsInMotions(s, {{joinPath(e.module, e.name), joinPath(e.module, new_name), false}}, notes, what);
         break;
       }
       case ElementKind::Mesh: {

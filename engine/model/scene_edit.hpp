@@ -10,7 +10,9 @@
 //
 // References are rewritten in the scope they are written in (graph.hpp): a module's joints,
 // meshes, springs, allowed contacts, gateways, hosts and its sub-module entries' hosts name
-// "link", "link.port" or "sub.gateway" of that module.
+// "link", "link.port" or "sub.gateway" of that module. Motion files name joints by full name
+// ("base/U"): an edit that changes full joint names (renaming a joint or a module, grouping,
+// ungrouping) renames them in the motion files' texts too (edited_text, written on save).
 #pragma once
 
 #include "engine/model/graph.hpp"
@@ -63,7 +65,8 @@ struct GroupSelection {
 /// the group whose host stays outside keep it as the new module's default host. Throws
 /// std::invalid_argument when an outside element names a port of the group that is not a
 /// gateway (naming both), when a grouped element names something that stays outside, when the
-/// ground link would leave the top module, or when a name is taken or unknown.
+/// ground link would leave the top module, or when a name is taken or unknown. The grouped
+/// joints' full names gain "name/": motion files naming them are rewritten (see rename).
 EditNotes groupIntoModule(Scene& scene, const std::string& parent, const GroupSelection& elements,
                           const std::string& name, const std::vector<GatewaySpec>& gateways);
 
@@ -71,7 +74,7 @@ EditNotes groupIntoModule(Scene& scene, const std::string& parent, const GroupSe
 /// "sub.gateway" become the gateway's inner port; an element whose name is taken in the parent
 /// is renamed "sub_name" (said in the notes), its default host becomes explicit, a level it had
 /// that differs from the parent's is said. Throws std::invalid_argument for the top or an
-/// unknown module.
+/// unknown module. Its joints' full names lose "sub/": motion files naming them are rewritten.
 EditNotes ungroup(Scene& scene, const std::string& path);
 
 /// Makes module `path` an included file entry: `file` is written relative to the directory of
@@ -88,7 +91,9 @@ EditNotes insertModuleFromFile(Scene& scene, const std::string& parent, const st
 
 /// Renames an element and every reference to it (joints, meshes, springs, contacts, gateways,
 /// hosts, the ground). Throws std::invalid_argument when the name is invalid or taken.
-/// Motion files name joints by full name and are not rewritten: the notes say so.
+/// Renaming a joint or a module changes full joint names: the scene's motion files that name
+/// them get their new text (Scene::NamedMotion::edited_text, saved with the scene), as grouping
+/// and ungrouping do; the notes say which files change.
 EditNotes rename(Scene& scene, const ElementRef& element, const std::string& new_name);
 
 /// The elements that name `element` and would break without it (joints on a link's ports,

@@ -4,7 +4,9 @@
 #include "engine/model/scene_edit.hpp"
 
 #include "engine/format/model.hpp"
+#include "engine/model/motion_io.hpp"
 #include "engine/model/scene_io.hpp"
+#include "engine/solve/dynamics.hpp"
 #include "engine/solve/kinematics.hpp"
 
 #include <gtest/gtest.h>
@@ -15,6 +17,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <sstream>
 #include <string>
 
 namespace rs {
@@ -257,7 +260,9 @@ TEST(SceneEdit, SavedModuleFileReloadsIntoTheSameModel) {
   groupPumaArm(s);
   saveModuleToFile(s, "arm", "arm.yaml");
   EXPECT_EQ(moduleAt(s, "arm")->file, "arm.yaml");
-  saveScene(s, dir.path("puma.yaml"));
+  SaveOptions options;  // the motion names j3 and j4 as arm/j3 and arm/j4 now: a copy beside the new scene
+  options.motion_files["wave"] = dir.path("puma_wave.yaml");
+  writeSave(planSave(s, dir.path("puma.yaml"), options));
   ASSERT_TRUE(fs::exists(dir.path("arm.yaml")));
   const Scene again = loadScene(dir.path("puma.yaml"));
   const Module* arm = moduleAt(again, "arm");
@@ -267,6 +272,7 @@ TEST(SceneEdit, SavedModuleFileReloadsIntoTheSameModel) {
   EXPECT_EQ(arm->gateways[0].name, "shoulder");
   EXPECT_EQ(arm->gateways[0].port, "L2.dh");
   expectSameRobot(before, robotOf(again), pumaRename);
+  EXPECT_EQ(loadSceneMotion(again, "wave").joints()[3], "arm/j4");
 
   // The file inserts into another scene as a module of its own, to be connected there.
   Scene other = loadScene(scenePath("puma560.yaml"));
@@ -372,6 +378,97 @@ TEST(SceneEdit, AddedJointToAnUnknownPortIsRefusedWithTheReason) {
   EXPECT_EQ(after.nlinks, before.nlinks + 1);
   EXPECT_NEAR(after.mass, before.mass + 0.5, 1e-12);
   EXPECT_NE(refusal([&] { addPort(s, "", "gripper", p); }).find("already"), std::string::npos);
+}
+
+// ---- Motion files follow the joints' full names
+
+/// The whole file.
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// The HR120 scene, its two module files and its pick motion, copied into `dir`.
+std::string copyHr120(const TempDir& dir) {
+  for (const char* f : {"hr120.yaml", "hr120_base.yaml", "hr120_wrist.yaml"}) dir.write(f, fileText(scenePath(f)));
+  fs::create_directories(dir.path("motions"));
+  dir.write("motions/hr120_pick.yaml", fileText(scenePath("motions/hr120_pick.yaml")));
+  return dir.path("hr120.yaml");
+}
+
+/// Whether the motion runs through inverse dynamics on the scene as it is now.
+void expectDynamicsRuns(const Scene& s, const std::string& motion) {
+  const Model model = compile(flatten(s));
+  const DynamicsRun run = inverseDynamicsAlong(model, loadSceneMotion(s, motion), 5);
+  EXPECT_EQ(run.t.size(), 5u);
+}
+
+TEST(SceneEditMotions, RenamingJointURewritesOnlyItsNameInThePickMotion) {
+  TempDir dir;
+  Scene s = loadScene(copyHr120(dir));
+  const std::string original = fileText(dir.path("motions/hr120_pick.yaml"));
+  const EditNotes notes = rename(s, {ElementKind::Joint, "base", "U", ""}, "elbow");
+  ASSERT_TRUE(s.motions.front().edited_text.has_value());
+  std::string expected = original;
+  const std::string joints_line = "joints: [base/S, base/L, base/U, wrist/R1, wrist/B, wrist/R2]";
+  ASSERT_NE(expected.find(joints_line), std::string::npos);
+  expected.replace(expected.find(joints_line), joints_line.size(),
+                   "joints: [base/S, base/L, base/elbow, wrist/R1, wrist/B, wrist/R2]");
+  EXPECT_EQ(*s.motions.front().edited_text, expected);  // the comments naming U stay as written
+  std::string all;
+  for (const std::string& n : notes) all += n + "\n";
+  EXPECT_NE(all.find("motions/hr120_pick.yaml"), std::string::npos) << all;
+  EXPECT_NE(all.find("'base/U' → 'base/elbow'"), std::string::npos) << all;
+  EXPECT_EQ(fileText(dir.path("motions/hr120_pick.yaml")), original);  // written only on save
+  EXPECT_EQ(loadSceneMotion(s, "pick").joints()[2], "base/elbow");
+  expectDynamicsRuns(s, "pick");
+
+  // A second rename starts from the edited text.
+  rename(s, {ElementKind::Joint, "base", "elbow", ""}, "U3");
+  EXPECT_EQ(loadSceneMotion(s, "pick").joints()[2], "base/U3");
+  EXPECT_EQ(s.motions.front().edited_text->find("base/elbow"), std::string::npos);
+}
+
+TEST(SceneEditMotions, RenamingAModuleRenamesEveryJointInsideIt) {
+  TempDir dir;
+  Scene s = loadScene(copyHr120(dir));
+  rename(s, {ElementKind::Module, "", "wrist", ""}, "hand");
+  EXPECT_EQ(loadSceneMotion(s, "pick").joints(),
+            (std::vector<std::string>{"base/S", "base/L", "base/U", "hand/R1", "hand/B", "hand/R2"}));
+  expectDynamicsRuns(s, "pick");
+}
+
+TEST(SceneEditMotions, GroupingJointsMovesTheirNamesInTheMotionAndUngroupingRestoresTheFile) {
+  Scene s = loadScene(scenePath("puma560.yaml"));
+  groupPumaArm(s);  // j3 and j4 into module "arm"
+  EXPECT_EQ(loadSceneMotion(s, "wave").joints(),
+            (std::vector<std::string>{"j1", "j2", "arm/j3", "arm/j4", "j5", "j6"}));
+  expectDynamicsRuns(s, "wave");
+  ungroup(s, "arm");
+  EXPECT_FALSE(s.motions.front().edited_text.has_value());  // back to the file's text: nothing to write
+  EXPECT_EQ(loadSceneMotion(s, "wave").joints()[2], "j3");
+}
+
+TEST(SceneEditMotions, GroupingAModuleIntoAnotherMovesItsJointsInTheMotion) {
+  TempDir dir;
+  Scene s = loadScene(copyHr120(dir));
+  GroupSelection sel;
+  sel.modules = {"wrist"};
+  const EditNotes notes = groupIntoModule(s, "", sel, "arm", {{"mount", "wrist.mount"}, {"flange", "wrist.flange"}});
+  EXPECT_EQ(loadSceneMotion(s, "pick").joints(),
+            (std::vector<std::string>{"base/S", "base/L", "base/U", "arm/wrist/R1", "arm/wrist/B", "arm/wrist/R2"}));
+  expectDynamicsRuns(s, "pick");
+  std::string all;
+  for (const std::string& n : notes) all += n + "\n";
+  EXPECT_NE(all.find("'wrist/R1' → 'arm/wrist/R1'"), std::string::npos) << all;
+}
+
+TEST(SceneEditMotions, AnEditOfNoJointLeavesTheMotionFilesAlone) {
+  Scene s = loadScene(scenePath("puma560.yaml"));
+  rename(s, {ElementKind::Link, "", "L3", ""}, "upper");
+  EXPECT_FALSE(s.motions.front().edited_text.has_value());
 }
 
 }  // namespace
