@@ -1,8 +1,9 @@
-// The commands of the `rstation` executable: info, check, fk, ik.
+// The commands of the `rstation` executable: info, check (the scene and every motion it names), fk, ik.
 #include "app/commands.hpp"
 
 #include "app/scene_loading.hpp"
 #include "app/text_format.hpp"
+#include "engine/model/motion_io.hpp"
 #include "engine/solve/ik.hpp"
 #include "engine/solve/kinematics.hpp"
 #include "engine/solve/loops.hpp"
@@ -160,6 +161,101 @@ void printModuleTree(const FlatGraph& g, int module, int depth, std::ostream& ou
     if (g.modules[c].parent == module) printModuleTree(g, static_cast<int>(c), depth + 1, out);
 }
 
+/// Samples per second of motion for the limit checks, and the bounds on their count: 1 ms
+/// steps find a quintic segment's peak speed 1.875 Δq/T to within 1e-5 of it for T ≥ 0.1 s.
+constexpr int kLimitSamplesPerSecond = 1000, kMinLimitSamples = 1001, kMaxLimitSamples = 100001;
+
+/// What checking a scene's motions found: errors (bad input), warnings, and one JSON object
+/// per motion.
+struct MotionChecks {
+  std::vector<Diagnostic> errors, warnings;
+  json report = json::array();
+};
+
+/// A position or speed with its unit: rad (and degrees) for a turning joint, m for a sliding one.
+std::string quantityText(double value, JointType type, bool speed) {
+  if (type == JointType::Prismatic) return number(value, 4) + (speed ? " m/s" : " m");
+  return number(value, 4) + (speed ? " rad/s (" : " rad (") + number(value / kDeg, 4) + (speed ? "°/s)" : "°)");
+}
+
+const char* toString(LimitKind kind) {
+  switch (kind) {
+    case LimitKind::Velocity: return "velocity";
+    case LimitKind::Lower: return "lower";
+    case LimitKind::Upper: return "upper";
+  }
+  return "?";
+}
+
+/// Loads every motion the scene names: one that does not load or names a joint the scene has
+/// not is an error at its file's line; a joint that is no coordinate at the levels in force,
+/// and a speed or position past a joint's limits (sampled every millisecond, bounded by
+/// count), are warnings at the joint's name in the motion file.
+MotionChecks checkMotions(const LoadedScene& s) {
+  MotionChecks out;
+  for (const Scene::NamedMotion& nm : s.scene.motions) {
+    json entry = {{"name", nm.name}, {"file", nm.resolved}};
+    Motion motion;
+    try {
+      motion = loadSceneMotion(s.scene, nm.name);
+    } catch (const SceneError& e) {
+      json errors = json::array();
+      for (const Diagnostic& d : e.diagnostics()) {
+        out.errors.push_back(d);
+        errors.push_back(d.str());
+      }
+      entry["ok"] = false;
+      entry["errors"] = errors;
+      out.report.push_back(entry);
+      continue;
+    }
+    const std::string element = "motion '" + nm.name + "'";
+    std::vector<JointLimits> limits;
+    std::vector<JointType> types;
+    for (size_t c = 0; c < motion.joints().size(); ++c) {
+      const std::string& name = motion.joints()[c];
+      const auto j = std::find_if(s.graph.joints.begin(), s.graph.joints.end(),
+                                  [&](const FlatJoint& f) { return f.name == name; });
+      limits.push_back(j->limits);  // loadSceneMotion found every joint in the scene
+      types.push_back(j->type);
+      if (s.model.findCoordinate(name) < 0)
+        out.warnings.push_back({motion.jointMark(c), element,
+                                "joint '" + name + "' is not a coordinate at the levels in force: dynamics along the "
+                                "motion needs it at another level"});
+    }
+    const int samples = std::clamp(static_cast<int>(std::ceil(motion.duration() * kLimitSamplesPerSecond)) + 1,
+                                   kMinLimitSamples, kMaxLimitSamples);
+    json excesses = json::array();
+    for (const LimitExcess& e : limitExcesses(motion, limits, samples)) {
+      const std::string& name = motion.joints()[e.joint];
+      const JointType type = types[e.joint];
+      const bool speed = e.kind == LimitKind::Velocity;
+      const std::string what = speed ? "speed" : "position";
+      const std::string past = speed ? "over its velocity limit" : e.kind == LimitKind::Lower ? "below its lower limit"
+                                                                                               : "above its upper limit";
+      out.warnings.push_back({motion.jointMark(e.joint), element,
+                              "joint '" + name + "' " + what + " reaches " + quantityText(e.peak, type, speed) +
+                                  " at t = " + number(e.peak_time, 4) + " s, " + past + " " +
+                                  quantityText(e.limit, type, speed) + "; first past it at t = " +
+                                  number(e.first_time, 4) + " s"});
+      excesses.push_back({{"joint", name},
+                          {"limit", toString(e.kind)},
+                          {"limit_value", e.limit},
+                          {"peak", e.peak},
+                          {"peak_time", e.peak_time},
+                          {"first_time", e.first_time},
+                          {"units", type == JointType::Prismatic ? (speed ? "m/s" : "m") : (speed ? "rad/s" : "rad")}});
+    }
+    entry["ok"] = true;
+    entry["joints"] = motion.joints();
+    entry["duration"] = motion.duration();
+    entry["samples"] = samples;
+    entry["limit_excesses"] = excesses;
+    out.report.push_back(entry);
+  }
+  return out;
+}
+
 }  // namespace
 
 int runInfo(const SceneOptions& o, std::ostream& out, std::ostream& err) {
@@ -250,14 +346,25 @@ int runCheck(const SceneOptions& o, std::ostream& out, std::ostream& err) {
     const LoadedScene s = loadCompiled(o.scene, parseLevelSets(o.sets));
     printWarnings(s, err);
     const Counts c = countModel(s.graph, s.model);
+    const MotionChecks motions = checkMotions(s);
+    for (const Diagnostic& d : motions.warnings) err << "rstation: warning: " << d.str() << "\n";
+    for (const Diagnostic& d : motions.errors) err << "rstation: error: " << d.str() << "\n";
+    const bool ok = motions.errors.empty();
+    const size_t warnings = s.graph.warnings.size() + motions.warnings.size();
     if (o.json) {
-      out << json{{"scene", o.scene}, {"ok", true}, {"counts", countsJson(c)}, {"warnings", warningsJson(s)}}.dump(2)
+      json w = warningsJson(s), e = json::array();
+      for (const Diagnostic& d : motions.warnings) w.push_back(d.str());
+      for (const Diagnostic& d : motions.errors) e.push_back(d.str());
+      out << json{{"scene", o.scene}, {"ok", ok},          {"counts", countsJson(c)},
+                  {"warnings", w},    {"errors", e},       {"motions", motions.report}}
+                     .dump(2)
           << "\n";
-    } else {
+    } else if (ok) {
       out << o.scene << ": ok (" << c.links << " links, " << c.joints << " joints, " << s.model.dof
-          << " degrees of freedom, " << s.graph.warnings.size() << " warnings)\n";
+          << " degrees of freedom, " << motions.report.size() << (motions.report.size() == 1 ? " motion, " : " motions, ")
+          << warnings << " warnings)\n";
     }
-    return kDone;
+    return ok ? kDone : kBadInput;
   });
 }
 

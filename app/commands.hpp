@@ -37,7 +37,9 @@ struct IkCommandOptions : SceneOptions {
 
 /// `rstation info`: modules, counts per level, loops, degrees of freedom.
 int runInfo(const SceneOptions& options, std::ostream& out, std::ostream& err);
-/// `rstation check`: loads and compiles, prints warnings; exit 0 when the scene is sound.
+/// `rstation check`: loads and compiles, and loads every motion the scene names; prints
+/// warnings (a motion past a joint's velocity or position limits among them); exit 0 when the
+/// scene and its motions are sound, 2 when a motion does not load or names an unknown joint.
 int runCheck(const SceneOptions& options, std::ostream& out, std::ostream& err);
 /// `rstation fk`.
 int runFk(const FkOptions& options, std::ostream& out, std::ostream& err);

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
 
   auto* info = cli.add_subcommand("info", "modules, counts per level, loops and degrees of freedom");
   addSceneOptions(info, info_opts);
-  auto* check = cli.add_subcommand("check", "load and compile a scene; exit 0 when it is sound");
+  auto* check = cli.add_subcommand("check", "load and compile a scene and every motion it names (joints, speed and position limits); exit 0 when sound");
   addSceneOptions(check, check_opts);
 
   auto* fk = cli.add_subcommand("fk", "forward kinematics: poses of frames for given joint coordinates");
