@@ -499,6 +499,15 @@ struct Editor::Impl {
     setStatus("framed " + link);
   }
 
+  /// Why the selected element cannot be edited in the inspector ("" when it can): it is in a
+  /// module included from a file and not open for editing (StructureActions::readOnlyReason).
+  std::string readOnlyReason() const {
+    if (selection.kind == Selection::Kind::None || selection.kind == Selection::Kind::Module) return "";
+    const std::string element = prefixOf(selection.module) + selection.name +
+                                (selection.kind == Selection::Kind::Port ? "." + selection.port : std::string());
+    return structure.readOnlyReason(selection.module, element);
+  }
+
   std::string selectedLinkName() const {
     if (selection.kind != Selection::Kind::Link && selection.kind != Selection::Kind::Port) return "";
     return prefixOf(selection.module) + selection.name;
@@ -527,6 +536,10 @@ struct Editor::Impl {
   /// Applies an inspector edit only when the edited scene still flattens and compiles (when
   /// the scene compiled before): otherwise nothing changes and the reason is given.
   void applyChecked(const std::string& what, const std::function<void(Scene&)>& change) {
+    if (const std::string why = readOnlyReason(); !why.empty()) {  // the fields are disabled: a safeguard
+      last_refusal = why;
+      return setStatus(why, true);
+    }
     const bool compiled = doc.compileErrors().empty();
     applyEdit(what, [change, compiled](Scene& sc) {
       change(sc);
@@ -1275,10 +1288,17 @@ void Editor::Impl::inspectorPanel(float x, float y, float w, float h) {
     ImGui::TextDisabled("select an element in the tree or the viewport");
     record("Inspector/title", "");
   } else if (const Module* m = findModule(*s, selection.module)) {
-    // Inside a module included from a file: read-only until opened (tree › right-click).
-    const std::string closed = selection.kind == Selection::Kind::Module ? "" : structure.closedModule(selection.module);
-    if (!closed.empty()) ImGui::TextDisabled("in module %s, from a file: read-only (right-click › Open)", closed.c_str());
-    ImGui::BeginDisabled(!closed.empty());
+    // Inside a module included from a file: read-only until opened (tree › right-click). The
+    // fields are drawn disabled; a click on them says why, with the way to open the module.
+    const std::string read_only = readOnlyReason();
+    if (!read_only.empty()) {
+      ImGui::PushTextWrapPos(0.0f);  // wrapped at the panel's edge
+      ImGui::TextDisabled("%s", read_only.c_str());
+      ImGui::PopTextWrapPos();
+      record("Inspector/readonly", read_only);
+    }
+    ImGui::BeginGroup();
+    ImGui::BeginDisabled(!read_only.empty());
     switch (selection.kind) {
       case Selection::Kind::Module: inspectModule(*s, *m); break;
       case Selection::Kind::Link:
@@ -1301,6 +1321,10 @@ void Editor::Impl::inspectorPanel(float x, float y, float w, float h) {
       case Selection::Kind::None: break;
     }
     ImGui::EndDisabled();
+    ImGui::EndGroup();
+    if (!read_only.empty() && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && ImGui::IsWindowHovered() &&
+        ImGui::IsMouseHoveringRect(ImGui::GetItemRectMin(), ImGui::GetItemRectMax()))
+      setStatus(read_only, true);  // an edit refused before it starts
   }
   ImGui::Spacing();
   if (ImGui::CollapsingHeader("Pose (joint sliders)", ImGuiTreeNodeFlags_DefaultOpen)) posePanel();

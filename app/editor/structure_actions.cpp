@@ -169,6 +169,37 @@ std::string StructureActions::closedModule(const std::string& path) const {
 
 bool StructureActions::readOnly(const std::string& path) const { return !closedModule(path).empty(); }
 
+std::string StructureActions::readOnlyReason(const std::string& path, const std::string& element) const {
+  const std::string closed = closedModule(path);
+  if (closed.empty()) return "";
+  const Scene* s = doc_.scene();
+  const Module* m = s ? findModule(*s, closed) : nullptr;
+  const std::string from = m ? " (included from " + m->file + ")" : "";
+  const std::string how = ": right-click " + closed + " › Open module for editing";
+  if (element.empty() || element == closed) return "module '" + closed + "' is read-only" + from + how;
+  return element + " is in module '" + closed + "', read-only" + from + how;
+}
+
+namespace {
+/// The module an action of the context menu (a dialog kind) writes into: the node's own module,
+/// or for a module node its own path where the action adds inside it.
+std::string writesInto(int kind, const ElementRef& e) {
+  switch (kind) {
+    case kInsertModule:
+    case kAddLink:
+    case kAddMesh: return ownPath(e);
+    case kAddJoint:
+    case kAddSpring: return e.kind == ElementKind::Module ? ownPath(e) : e.module;
+    default: return e.module;
+  }
+}
+
+/// The element's full name as the read-only reason gives it ("base/lower_arm", "base/L1.tool").
+std::string fullName(const ElementRef& e) {
+  return joinPath(e.module, e.name) + (e.kind == ElementKind::Port ? "." + e.port : std::string());
+}
+}  // namespace
+
 bool StructureActions::apply(const std::string& what, const std::function<EditNotes(Scene&)>& change) {
   EditNotes notes;
   const std::string error = doc_.edit(what, [&](Scene& s) { notes = change(s); });
@@ -236,19 +267,32 @@ void StructureActions::contextMenu(const ElementRef& e, const std::string& widge
     record_(base + word, label);
     return clicked;
   };
-  // A node inside a closed module offers only to open it.
+  // An editing item whose module (`into`) is read-only is drawn dimmed and, clicked, refuses
+  // with the reason in the status bar instead of acting.
+  auto edit = [&](const char* label, const std::string& word, const std::string& into, bool enabled = true) {
+    const std::string why = readOnlyReason(into, into == e.module ? fullName(e) : into);
+    if (!why.empty()) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    const bool clicked = item(label, word, enabled);
+    if (!why.empty()) ImGui::PopStyleColor();
+    if (clicked && !why.empty()) status_(why, true);
+    return clicked && why.empty();
+  };
+  // A node inside a closed module: the reason, the way to open it, then the (refusing) actions.
   const bool is_module = e.kind == ElementKind::Module;
   const std::string where = e.module;  // structural edits of the node happen in its module
   const std::string closed = closedModule(where);
   const Scene* s = doc_.scene();
   if (!closed.empty()) {
-    ImGui::TextDisabled("inside module '%s', included from a file: read-only", closed.c_str());
+    const std::string why = readOnlyReason(where, fullName(e));
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 340);
+    ImGui::TextDisabled("%s", why.c_str());
+    ImGui::PopTextWrapPos();
+    record_(base + "readonly", why);
     if (item(("Open module '" + closed + "' for editing").c_str(), "Open")) {
       opened_.insert(closed);
       status_("module '" + closed + "' is open for editing (saving writes its file)", false);
     }
-    ImGui::EndPopup();
-    return;
+    ImGui::Separator();
   }
   const bool top = is_module && e.name.empty();
   if (is_module && !top) {
@@ -275,7 +319,7 @@ void StructureActions::contextMenu(const ElementRef& e, const std::string& widge
     });
     const std::string label = members.size() > 1 ? "Group " + std::to_string(members.size()) + " elements into module…"
                                                  : std::string("Group into module…");
-    if (item(label.c_str(), "Group", one_module && e.kind != ElementKind::Port)) {
+    if (edit(label.c_str(), "Group", e.module, one_module && e.kind != ElementKind::Port)) {
       DialogState& d = *dialog_;
       d = DialogState{};
       d.kind = kGroup;
@@ -310,34 +354,37 @@ void StructureActions::contextMenu(const ElementRef& e, const std::string& widge
         }
       }
     }
-    if (is_module && item("Ungroup", "Ungroup")) {
+    if (is_module && edit("Ungroup", "Ungroup", e.module)) {
       const std::string path = ownPath(e);
       apply("ungroup module '" + path + "'", [path](Scene& sc) { return ungroup(sc, path); });
     }
-    if (is_module && item("Save module to file…", "Save")) open(kSaveModule, e);
-    if (item("Rename…", "Rename")) open(kRename, e);
-    if (item("Delete…", "Delete")) open(kDelete, e);
+    if (is_module && edit("Save module to file…", "Save", e.module)) open(kSaveModule, e);
+    if (edit("Rename…", "Rename", e.module)) open(kRename, e);
+    if (edit("Delete…", "Delete", e.module)) open(kDelete, e);
   }
   if (is_module) {
     ImGui::Separator();
-    const bool inner_closed = readOnly(ownPath(e));
-    if (item("Insert module from file…", "Insert", !inner_closed)) open(kInsertModule, e);
-    if (item("Add link…", "AddLink", !inner_closed)) open(kAddLink, e);
-    if (item("Add joint…", "AddJoint", !inner_closed)) open(kAddJoint, e);
-    if (item("Add gear mesh…", "AddMesh", !inner_closed)) open(kAddMesh, e);
-    if (item("Add spring/damper…", "AddSpring", !inner_closed)) open(kAddSpring, e);
+    if (edit("Insert module from file…", "Insert", writesInto(kInsertModule, e))) open(kInsertModule, e);
+    if (edit("Add link…", "AddLink", writesInto(kAddLink, e))) open(kAddLink, e);
+    if (edit("Add joint…", "AddJoint", writesInto(kAddJoint, e))) open(kAddJoint, e);
+    if (edit("Add gear mesh…", "AddMesh", writesInto(kAddMesh, e))) open(kAddMesh, e);
+    if (edit("Add spring/damper…", "AddSpring", writesInto(kAddSpring, e))) open(kAddSpring, e);
   }
   if (e.kind == ElementKind::Link) {
-    if (item("Add port…", "AddPort")) open(kAddPort, e);
-    if (item("Add joint from this link…", "AddJoint")) open(kAddJoint, e);
-    if (item("Add gear to link…", "AddGear")) open(kAddGear, e);
-    if (item("Add motor to link…", "AddMotor")) open(kAddMotor, e);
-    if (item("Add spring/damper from this link…", "AddSpring")) open(kAddSpring, e);
+    if (edit("Add port…", "AddPort", e.module)) open(kAddPort, e);
+    if (edit("Add joint from this link…", "AddJoint", e.module)) open(kAddJoint, e);
+    if (edit("Add gear to link…", "AddGear", e.module)) open(kAddGear, e);
+    if (edit("Add motor to link…", "AddMotor", e.module)) open(kAddMotor, e);
+    if (edit("Add spring/damper from this link…", "AddSpring", e.module)) open(kAddSpring, e);
   }
   ImGui::EndPopup();
 }
 
 void StructureActions::open(int kind, const ElementRef& e) {
+  // Every dialog that writes into a read-only module is refused before it opens.
+  const std::string into = writesInto(kind, e);
+  if (const std::string why = readOnlyReason(into, into == e.module ? fullName(e) : into); !why.empty())
+    return status_(why, true);
   DialogState& d = *dialog_;
   d = DialogState{};
   d.kind = kind;

@@ -56,6 +56,11 @@ class StructureActions {
   bool readOnly(const std::string& path) const;
   /// The outermost closed module around `path` (itself included), "" when none.
   std::string closedModule(const std::string& path) const;
+  /// Why an edit of `element` (its full name, e.g. "base/lower_arm"; "" for the module itself)
+  /// in module `path` is refused, with the way to open it ("" when editable): "base/lower_arm is
+  /// in module 'base', read-only (included from hr120_base.yaml): right-click base › Open module
+  /// for editing". Every editing path (inspector, context menu, dialogs) refuses with it.
+  std::string readOnlyReason(const std::string& path, const std::string& element) const;
   /// The nodes selected for grouping (ctrl+click), in the order picked.
   const std::vector<ElementRef>& multiSelection() const { return multi_; }
 
