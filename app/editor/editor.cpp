@@ -465,17 +465,34 @@ struct Editor::Impl {
               (ik.last().position_only ? " (position only: fewer than 6 joints)" : ""));
   }
 
-  /// Moves the joints towards the IK target: one bounded solve per frame while it is pending.
+  /// Moves the joints towards the IK target: one bounded solve per frame while it is pending. A
+  /// stalled solve says so once and is not repeated until the target moves; a slider or
+  /// playback that moved the pose since is left alone (IkDrag::solve), status bar included.
   void stepIk() {
     if (!ik.active() || !ik.pending() || !shown || !data) return;
+    const int solves = ik.solves();
     const IkDragStatus st = ik.solve(shown->model, *data, q);
+    if (ik.solves() == solves) return;  // nothing solved: the pose was taken over
     scene_stale = true;
+    if (st.stalled) return setStatus(ikStallMessage(st), true);
     char buf[200];
     std::snprintf(buf, sizeof buf, "IK %s: residual %.2e m%s (%d steps, %.2f ms)",
-                  st.converged ? "converged" : "not converged (target out of reach?)", st.error_position,
+                  st.converged ? "converged" : "not converged yet", st.error_position,
                   st.position_only ? ", position only" : (", " + formatNumber(st.error_rotation) + " rad").c_str(),
                   st.iterations, st.seconds * 1e3);
     setStatus(buf, !st.converged);
+  }
+
+  /// "IK: target out of reach, closest 12.3 mm" (and the angle left for a full pose).
+  static std::string ikStallMessage(const IkDragStatus& st) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "IK: target out of reach, closest %.1f mm", st.error_position * 1e3);
+    std::string text = buf;
+    if (!st.position_only && st.error_rotation > 1e-6) {
+      std::snprintf(buf, sizeof buf, " and %.2f°", st.error_rotation * 180.0 / kPi);
+      text += buf;
+    }
+    return text;
   }
 
   /// Fits the camera about the selected link, keeping the view direction.
@@ -1937,6 +1954,12 @@ void Editor::Impl::viewportPanel(float x, float y, float w, float h) {
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                              ImGuiButtonFlags_MouseButtonMiddle);
   record("Viewport", selectedLinkName());
+  if (ik.active() && ik.stalled() && ik.atSolvedPose(q)) {  // said in the viewport while the pose is the closest
+    const std::string text = ikStallMessage(ik.last());
+    ImGui::GetWindowDrawList()->AddText(ImVec2(pos.x + 10, pos.y + 8), IM_COL32(200, 30, 150, 255), text.c_str());
+    recordRect("Viewport/IK", ImVec2(pos.x + 10, pos.y + 8),
+               ImVec2(pos.x + 10 + ImGui::CalcTextSize(text.c_str()).x, pos.y + 8 + ImGui::GetTextLineHeight()), text);
+  }
   const ImGuiIO& io = ImGui::GetIO();
   if (ImGui::IsItemActive()) {
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left) && io.KeyShift && ik.active()) {  // move the IK target

@@ -42,7 +42,8 @@ int selectedToolFrame(const Model& m, const std::string& link, const std::string
 
 void IkDrag::start(const Model& model, Data& data, const VecX& q, int frame) {
   frame_ = frame;
-  pending_ = false;
+  pending_ = stalled_ = target_moved_ = false;
+  solved_q_ = q;
   last_ = {};
   if (frame < 0) return;
   forwardKinematics(model, data, q);
@@ -65,13 +66,44 @@ void IkDrag::start(const Model& model, Data& data, const VecX& q, int frame) {
   plane_normal_ = n;
 }
 
+namespace {
+/// The angle of R⁻¹ R_target [rad], from trace = 1 + 2 cos θ.
+double rotationAngle(const Mat3& R, const Mat3& target) {
+  return std::acos(std::clamp(0.5 * ((R.transpose() * target).trace() - 1.0), -1.0, 1.0));
+}
+}  // namespace
+
 IkDragStatus IkDrag::solve(const Model& model, Data& data, VecX& q, int max_iterations, double budget_seconds) {
+  if (frame_ < 0 || !pending_) return last_;
+  if (!target_moved_ && !atSolvedPose(q)) {  // a slider or playback took the pose over
+    pending_ = false;
+    return last_;
+  }
+  target_moved_ = false;
   IkDragStatus s;
-  if (frame_ < 0) return s;
   const auto begin = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(); };
   constexpr double kTolerance = 1e-9;
   s.position_only = model.independent.size() < 6;
+  // The residual the stall test compares: |Δp| for the position only, else the norm of the
+  // error twist's parts √(|Δp|² + θ²) (m and rad, as solveIk's |e|).
+  auto residual = [&](double ep, double er) { return s.position_only ? ep : std::hypot(ep, er); };
+  forwardKinematics(model, data, q);
+  const SE3 T0 = framePose(model, data, frame_);
+  const double seed_p = (target_.p - T0.p).norm(), seed_r = s.position_only ? 0.0 : rotationAngle(T0.R, target_.R);
+  const double before = residual(seed_p, seed_r);
+  // The best pose reached (the seed to begin with): what a stalled solve leaves.
+  VecX best_q = q;
+  double best = before;
+  s.error_position = seed_p;
+  s.error_rotation = seed_r;
+  auto keep = [&](const VecX& at, double ep, double er) {
+    if (residual(ep, er) >= best) return;
+    best = residual(ep, er);
+    best_q = at;
+    s.error_position = ep;
+    s.error_rotation = er;
+  };
   if (!s.position_only) {
     // Full pose: solveIk in short bursts, so the time budget is checked between them.
     IkOptions o;
@@ -82,12 +114,10 @@ IkDragStatus IkDrag::solve(const Model& model, Data& data, VecX& q, int max_iter
       o.max_iterations = std::min(8, max_iterations - s.iterations);
       const IkResult r = solveIk(model, data, frame_, target_, trial, o);
       s.iterations += std::max(1, r.iterations);
-      s.error_position = r.error_position;
-      s.error_rotation = r.error_rotation;
+      keep(trial, r.error_position, r.error_rotation);
       if (r.error_position < kTolerance && r.error_rotation < kTolerance) break;
       if (elapsed() > budget_seconds) break;
     }
-    q = trial;
     s.converged = s.error_position < kTolerance && s.error_rotation < kTolerance;
   } else {
     // Position only, damped least squares in ground axes.
@@ -98,8 +128,8 @@ IkDragStatus IkDrag::solve(const Model& model, Data& data, VecX& q, int max_iter
       forwardKinematics(model, data, q);
       const SE3 T = framePose(model, data, frame_);
       const Vec3 e = target_.p - T.p;
-      s.error_position = e.norm();
-      if (s.error_position < kTolerance || s.iterations >= max_iterations || elapsed() > budget_seconds) break;
+      keep(q, e.norm(), 0.0);
+      if (e.norm() < kTolerance || s.iterations >= max_iterations || elapsed() > budget_seconds) break;
       frameJacobianBody(model, data, frame_, J);
       for (int c = 0; c < nu; ++c) Ju.col(c) = T.R * J.col(model.independent[std::size_t(c)]).tail<3>();
       const double lambda2 = 1e-2 * e.squaredNorm() + 1e-12;
@@ -116,7 +146,12 @@ IkDragStatus IkDrag::solve(const Model& model, Data& data, VecX& q, int max_iter
     }
     s.converged = s.error_position < kTolerance;
   }
-  if (s.converged) pending_ = false;
+  q = best_q;
+  // Stalled: short of the target and this frame gained (almost) nothing over its seed.
+  s.stalled = !s.converged && before - best <= std::max(kTolerance, kStallFraction * before);
+  if (s.converged || s.stalled) pending_ = false;
+  stalled_ = s.stalled;
+  solved_q_ = q;
   s.seconds = elapsed();
   worst_ = std::max(worst_, s.seconds);
   total_ += s.seconds;

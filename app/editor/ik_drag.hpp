@@ -9,8 +9,13 @@
 //                                 Δq_u = J_uᵀ (J_u J_uᵀ + λ² 1)⁻¹ e with J_u = R_0F J_b,v (ground
 //                                 axes), λ² = μ|e|² + 1e-12, steps clamped, limits respected
 // Each frame stops after its iteration bound or its time budget, whichever comes first, so the
-// UI never stalls; an unconverged solve goes on from where it stopped in the next frame. The
-// pose is view state: the document (and its undo history) never sees it. Knows nothing of ImGui.
+// UI never stalls; an unconverged solve goes on from where it stopped in the next frame while it
+// still gains (its residual falls by more than kStallFraction of itself, or 1e-9). A solve that
+// gains less has stalled (the target is out of reach, or a limit holds the arm): the pose is left
+// at the best reached and nothing is solved again until the target moves. Nor is anything solved
+// when the pose was moved by something else (a slider, playback) since the last solve while the
+// target stayed: the designer took the pose over. The pose is view state: the document (and its
+// undo history) never sees it. Knows nothing of ImGui.
 #pragma once
 
 #include "engine/format/model.hpp"
@@ -34,7 +39,11 @@ struct IkDragStatus {
   double error_position = 0.0;   ///< |p − p_target| [m]
   double error_rotation = 0.0;   ///< angle of R⁻¹ R_target [rad] (0 when position only)
   double seconds = 0.0;          ///< wall time of this frame's solve
+  bool stalled = false;          ///< not converged and no gain over the seed: not solved again until the target moves
 };
+
+/// A frame's solve that lowers the residual by less than this fraction of it has stalled.
+inline constexpr double kStallFraction = 1e-3;
 
 /// The target handle and its solve (see the header comment).
 class IkDrag {
@@ -44,7 +53,7 @@ class IkDrag {
   /// Shows a target at the current pose of `frame` (data posed by forwardKinematics at q).
   void start(const Model& model, Data& data, const VecX& q, int frame);
   /// Hides the target.
-  void stop() { frame_ = -1; pending_ = false; }
+  void stop() { frame_ = -1; pending_ = false; stalled_ = false; }
   /// The frame driven (-1 when none).
   int frame() const { return frame_; }
   /// The target pose (ground frame).
@@ -53,22 +62,34 @@ class IkDrag {
   /// the frame a revolute about one direction n) only the part in its plane, δ − n (n·δ).
   void moveTarget(const Vec3& delta) {
     target_.p += delta - plane_normal_ * plane_normal_.dot(delta);
-    pending_ = true;
+    pending_ = target_moved_ = true;
+    stalled_ = false;
   }
   /// The normal of a planar arm's plane of motion (zero when the arm is not planar).
   const Vec3& planeNormal() const { return plane_normal_; }
   /// Sets the target pose.
-  void setTarget(const SE3& target) { target_ = target; pending_ = true; }
-  /// True when the target moved since the solve last converged (solve() has work to do).
+  void setTarget(const SE3& target) {
+    target_ = target;
+    pending_ = target_moved_ = true;
+    stalled_ = false;
+  }
+  /// True when the target moved since the solve last converged or stalled (solve() has work to do).
   bool pending() const { return pending_; }
+  /// True when the last solve stalled short of the target and the target has not moved since.
+  bool stalled() const { return stalled_; }
+  /// True when q is the pose the last solve (or start) left: no slider or playback moved it since.
+  bool atSolvedPose(const VecX& q) const { return solved_q_.size() == q.size() && q == solved_q_; }
   /// One bounded solve warm-started from q (in: the current pose, out: the new one); at most
-  /// `max_iterations` steps and about `budget_seconds` of wall time.
+  /// `max_iterations` steps and about `budget_seconds` of wall time. Solves nothing (and returns
+  /// last()) when nothing is pending, or when q is not the pose the last solve left while the
+  /// target stayed (a slider or playback moved it: pending ends).
   IkDragStatus solve(const Model& model, Data& data, VecX& q, int max_iterations = 40, double budget_seconds = 0.02);
   /// The last solve's outcome.
   const IkDragStatus& last() const { return last_; }
-  /// Worst and total wall time of the solves so far [s], and how many (for the README figures).
+  /// Worst and total wall time of the solves so far [s] (for the README figures).
   double worstSeconds() const { return worst_; }
   double totalSeconds() const { return total_; }
+  /// Solves run so far (calls that solved nothing are not counted).
   int solves() const { return solves_; }
 
  private:
@@ -76,6 +97,9 @@ class IkDrag {
   SE3 target_;
   Vec3 plane_normal_ = Vec3::Zero();
   bool pending_ = false;
+  bool stalled_ = false;
+  bool target_moved_ = false;  // since the last solve
+  VecX solved_q_;              // the pose the last solve left (or start's)
   IkDragStatus last_;
   double worst_ = 0, total_ = 0;
   int solves_ = 0;

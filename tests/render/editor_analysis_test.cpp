@@ -2,8 +2,10 @@
 // target dragged in the viewport (the tool frame follows: FK of the final pose equals the
 // target), a motion played and scrubbed (the pose equals the motion's q(t)), interference at a
 // folded pose (the pair listed and drawn red) and along a motion, the workspace picture, the
-// CSV and plot exports, framing the selection, and a soak run of mixed input in which no edit
-// is lost. Skipped without an OSMesa context.
+// CSV and plot exports, framing the selection, an unreachable IK target solved once (not every
+// frame) and leaving playback and sliders alone, and a soak run of a fixed number of mixed
+// actions in which no edit is lost. No verdict depends on the machine's speed: loops are bound
+// by counts, times are only printed. Skipped without an OSMesa context.
 #include "render_test_util.hpp"
 
 #include "app/editor/analysis_panel.hpp"
@@ -130,7 +132,7 @@ TEST(EditorAnalysis, DraggingTheIkTargetMovesTheToolFrameOntoIt) {
   EXPECT_FALSE(s.doc.dirty());
   std::printf("IK drag (PUMA 560, 6 joints, full pose): %d solves, mean %.3f ms, worst %.3f ms per frame\n", ik.solves(),
               1e3 * ik.totalSeconds() / std::max(1, ik.solves()), 1e3 * ik.worstSeconds());
-  EXPECT_LT(ik.worstSeconds(), 0.1) << "a frame's solve stays within its budget";
+  EXPECT_LE(ik.last().iterations, 40) << "a frame's solve stays within its iteration bound";
   rs::render::writePng(s.target.read(), outDir() + "/ik_drag.png");
 }
 
@@ -148,6 +150,62 @@ TEST(EditorAnalysis, IkOnAPlanarArmFollowsThePositionOnly) {
   EXPECT_EQ(s.model().frame_name[std::size_t(ik.frame())], "L3.tip") << "the default tool frame";
   std::printf("IK drag (3-bar planar arm, position only): %d solves, mean %.3f ms, worst %.3f ms per frame\n",
               ik.solves(), 1e3 * ik.totalSeconds() / std::max(1, ik.solves()), 1e3 * ik.worstSeconds());
+}
+
+/// The distance of the tip's target from the 3-bar arm's base [m] (its reach is 3 m).
+double targetDistance(const rs::app::editor::IkDrag& ik) { return ik.target().p.head<2>().norm(); }
+
+TEST(EditorAnalysis, AnUnreachableIkTargetIsSolvedOnceAndLeavesPlaybackAndSlidersAlone) {
+  RSTATION_REQUIRE_GL();
+  Session s(threeBarScene());
+  ASSERT_EQ(s.run("slide \"Pose/j2\" 40\nslide \"Pose/j3\" 40\nmenu \"Analyse/IK target\"\nmenu \"View/Top\"\nframes 2\n"), "");
+  const rs::app::editor::IkDrag& ik = s.editor->ikTarget();
+  ASSERT_TRUE(ik.active());
+  // Drag the target well beyond the arm's 3 m reach.
+  for (int k = 0; k < 8 && targetDistance(ik) < 4.0; ++k) ASSERT_EQ(s.run("drag \"Viewport\" 150 0 shift\n"), "");
+  ASSERT_GT(targetDistance(ik), 3.5) << "the target is out of reach";
+  const int solves_after_drag = ik.solves();
+  constexpr int kFrames = 60;
+  ASSERT_EQ(s.run("frames " + std::to_string(kFrames) + "\n"
+                  "expect \"Status\" contains \"IK: target out of reach, closest\"\n"
+                  "expect \"Viewport/IK\" contains \"target out of reach\"\n"), "");
+  const int solves = ik.solves() - solves_after_drag;
+  std::printf("unreachable IK target (%.3f m from the base, reach 3 m): %d solves in the %d frames after the drag\n",
+              targetDistance(ik), solves, kFrames);
+  EXPECT_LE(solves, 3) << "a stalled solve is not repeated every frame";
+  EXPECT_TRUE(ik.stalled());
+  // The pose is the closest reached: the arm stretched towards the target, |target| − 3 m short.
+  rs::Data data(s.model());
+  rs::forwardKinematics(s.model(), data, s.editor->pose());
+  const double gap = (rs::framePose(s.model(), data, ik.frame()).p - ik.target().p).norm();
+  EXPECT_NEAR(gap, ik.last().error_position, 1e-9) << "the residual said is the pose's";
+  EXPECT_NEAR(gap, targetDistance(ik) - 3.0, 0.01) << "stretched out towards the target";
+  char said[64];
+  std::snprintf(said, sizeof said, "closest %.1f mm", 1e3 * gap);
+  ASSERT_EQ(s.run(std::string("expect \"Status\" contains \"") + said + "\"\n"), "");
+
+  // Playback afterwards: the pose stays where playback leaves it, the status bar its own.
+  ASSERT_EQ(s.run("menu \"Analyse/Play\"\nwait\nclick \"Play/Play\"\nframes 10\nclick \"Play/Play\"\nframes 1\n"), "");
+  ASSERT_FALSE(s.editor->analysis().playing());
+  const rs::VecX paused = s.editor->pose();
+  const std::string status = s.editor->status();
+  const int solves_before_playback = ik.solves();
+  ASSERT_EQ(s.run("frames " + std::to_string(kFrames) + "\n"), "");
+  EXPECT_EQ(s.editor->pose(), paused) << "the IK target does not pull the pose back";
+  EXPECT_EQ(s.editor->status(), status) << "nor does it overwrite the status bar";
+  EXPECT_EQ(ik.solves(), solves_before_playback);
+  ASSERT_EQ(s.run("expect \"Viewport/IK\" missing\n"), "") << "the closest pose is no longer shown";
+  // A slider the same.
+  ASSERT_EQ(s.run("slide \"Pose/j1\" 30\nframes " + std::to_string(kFrames) + "\n"), "");
+  const int j1 = s.model().findCoordinate("j1");
+  EXPECT_NEAR(s.editor->pose()[j1], 30.0 * M_PI / 180.0, 1e-6);
+  EXPECT_EQ(ik.solves(), solves_before_playback);
+  // Moving the target back within reach solves again, and converges.
+  for (int k = 0; k < 16 && targetDistance(ik) > 2.0; ++k) ASSERT_EQ(s.run("drag \"Viewport\" -150 0 shift\n"), "");
+  ASSERT_LT(targetDistance(ik), 2.9);
+  ASSERT_EQ(s.run("frames 5\nexpect \"Status\" contains \"IK converged\"\n"), "");
+  EXPECT_FALSE(ik.stalled());
+  EXPECT_FALSE(s.doc.dirty()) << "poses are view state";
 }
 
 TEST(EditorAnalysis, PlayingAMotionToHalfTimeShowsItsPoseThere) {
@@ -188,6 +246,7 @@ TEST(EditorAnalysis, InterferenceAtAFoldedPoseListsThePairAndDrawsItRed) {
   ASSERT_EQ(s.run("menu \"Analyse/Interference\"\nwait\nframes 2\n"
                   "expect \"Interference/0\" contains \"L1 – L3: colliding\"\n"
                   "expect \"Status\" contains \"1 colliding\"\n"
+                  "expect \"Interference/margin\" equals \"10\"\n"  // kDefaultDesignMargin, as the CLI's
                   "screenshot " + outDir() + "/interference_folded.png\n"), "");
   const auto& r = s.editor->analysis().interference();
   ASSERT_TRUE(r.has_value());
@@ -242,8 +301,9 @@ TEST(EditorAnalysis, ExportWritesTheDynamicsCsvsAndThePlot) {
   ASSERT_TRUE(in) << csv;
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header.rfind("t,q_j1,qd_j1,qdd_j1,tau_j1,q_j2,", 0), 0u) << header;
-  EXPECT_NE(header.find(",tau_j6"), std::string::npos) << header;
+  // The columns of `rstation dynamics --csv`, each with its unit.
+  EXPECT_EQ(header.rfind("t [s],q_j1 [rad],qd_j1 [rad/s],qdd_j1 [rad/s²],tau_j1 [N·m],q_j2 [rad],", 0), 0u) << header;
+  EXPECT_NE(header.find(",tau_j6 [N·m]"), std::string::npos) << header;
   int rows = 0;
   for (std::string line; std::getline(in, line);) rows += line.empty() ? 0 : 1;
   EXPECT_EQ(rows, 101) << "the samples of the editor's dynamics run";
@@ -264,12 +324,14 @@ TEST(EditorAnalysis, FrameSelectionFitsTheCameraToTheSelectedLink) {
   EXPECT_GT(redPixels(s), 3 * red_before / 2) << "the selected link fills more of the view";
 }
 
-/// A soak run: thousands of frames of orbit, select, slide, edit, undo/redo, play and IK drag.
-/// The document afterwards holds exactly the masses the edits, undos and redos describe.
+/// A soak run: a fixed number of seeded random actions (orbit, select, slide, edit, undo/redo,
+/// play, IK drag, zoom), thousands of frames. The document afterwards holds exactly the masses the
+/// edits, undos and redos describe. Bound by the count of actions, never by the clock.
 TEST(EditorAnalysis, SoakOfMixedInputLosesNoEdit) {
   RSTATION_REQUIRE_GL();
   Session s(threeBarScene(), 800, 500);
-  const auto start = std::chrono::steady_clock::now();
+  constexpr int kSteps = 250;
+  const auto start = std::chrono::steady_clock::now();  // printed only
   using Masses = std::map<std::string, double>;
   std::vector<Masses> history{{{"L1", 1.0}, {"L2", 1.0}, {"L3", 1.0}}};
   std::size_t at = 0;
@@ -279,12 +341,14 @@ TEST(EditorAnalysis, SoakOfMixedInputLosesNoEdit) {
     return int((state >> 33) % std::uint64_t(n));
   };
   int value = 0, steps = 0;
+  int kinds[9] = {};  // how many of each action
   std::string script;
-  while (s.frames < 2500 && std::chrono::steady_clock::now() - start < std::chrono::seconds(22)) {
+  while (steps < kSteps) {
     std::ostringstream cmd;
     const std::string link = "L" + std::to_string(1 + next(3));
     int pick = next(10);
     if (pick == 9) pick = 3;  // edits twice as often
+    ++kinds[pick];
     switch (pick) {
       case 0: cmd << "drag \"Viewport\" " << next(80) - 40 << " " << next(60) - 30 << "\n"; break;
       case 1: cmd << "click \"Tree/arm3/" << link << "\"\n"; break;
@@ -319,10 +383,12 @@ TEST(EditorAnalysis, SoakOfMixedInputLosesNoEdit) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("soak: %d frames, %d scripted steps, %zu edits in the history, %.1f s (%.1f ms per frame)\n", s.frames,
               steps, history.size() - 1, seconds, 1e3 * seconds / s.frames);
-  EXPECT_GT(s.frames, 500);
+  for (int k = 0; k < 9; ++k) EXPECT_GT(kinds[k], 10) << "action " << k << ": the mix covers every action";
   const rs::Module* top = rs::app::editor::findModule(*s.doc.scene(), "");
   for (const rs::Link& l : top->links)
-    if (history[at].count(l.name)) EXPECT_DOUBLE_EQ(l.inertia.mass, history[at].at(l.name)) << l.name;
+    if (history[at].count(l.name)) {
+      EXPECT_DOUBLE_EQ(l.inertia.mass, history[at].at(l.name)) << l.name;
+    }
   EXPECT_EQ(s.doc.dirty(), at > 0 && history[at] != history[0]);
 }
 
