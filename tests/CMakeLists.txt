@@ -49,6 +49,9 @@ endif()
 if(TARGET editor_readonly_test)
   target_link_libraries(editor_readonly_test PRIVATE rstation_editor)
 endif()
+if(TARGET editor_save_test)
+  target_link_libraries(editor_save_test PRIVATE rstation_editor)
+endif()
 
 # The window test: a real GLFW window, run through xvfb-run where it is installed (the
 # setup script installs it); without it the test skips itself with the reason.
