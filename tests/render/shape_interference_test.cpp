@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -63,8 +64,8 @@ TEST(ShapeInterference, EveryVisualOfALinkIsCollidedAtItsOffset) {
   const std::string scene = writeScene("visuals", "");
   const PairClearance apart = clearanceAt(scene, 0.0);
   EXPECT_FALSE(apart.colliding);
-  // Nearest: L1's second box (corner region near (1, 0.1, 0.5)) to L2's sphere at (0, 1, 0.5).
-  EXPECT_GT(apart.distance, 0.9);
+  // Nearest: the edge (0.1, 0.1) of L1's first box to L2's sphere (centre (0, 1), r = 0.15).
+  EXPECT_NEAR(apart.distance, std::hypot(0.1, 0.9) - 0.15, 1e-6);
   const PairClearance hit = clearanceAt(scene, kHalfPi);  // L1's second box now at (0, 1, 0.5)
   EXPECT_TRUE(hit.colliding);
   EXPECT_NEAR(hit.point_a.y(), 1.0, 0.26);  // the contact is at the second box, not the first (y = 0.2)
