@@ -52,13 +52,15 @@ Data::Data(const Model& model)
       constraint_error(VecX::Zero(model.nc)),
       constraint_bias(VecX::Zero(model.nc)),
       gamma(MatX::Zero(model.dependent.size(), model.independent.size())),
-      dependent_pinv(MatX::Zero(model.dependent.size(), model.nc)),
+      gamma_bias(VecX::Zero(model.dependent.size())),
       q_work(VecX::Zero(model.nq)),
       joint_rel(model.nlinks),
       body_twist(model.nlinks, Vec6::Zero()),
       body_accel(model.nlinks, Vec6::Zero()),
       body_wrench(model.nlinks, Vec6::Zero()),
-      tau(VecX::Zero(model.nq)) {}
+      tau(VecX::Zero(model.nq)) {
+  eliminateGearRows(model, *this);  // the constant part of the loop solver for this independent set
+}
 
 namespace {
 

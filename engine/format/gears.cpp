@@ -7,6 +7,8 @@
 // [SECTION] extraction
 #include "engine/format/gears.hpp"
 
+#include <Eigen/SVD>
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -581,6 +583,53 @@ TransmissionExtraction extractTransmission(const FlatGraph& g, const Model& m) {
   }
   if (!errors.empty()) throw SceneError(errors);
   return out;
+}
+
+void eliminateGearRows(const Model& model, Data& data) {
+  const int nu = static_cast<int>(model.independent.size());
+  const int nv = static_cast<int>(model.dependent.size());
+  data.dependent_index.assign(model.nq, -1);
+  data.independent_index.assign(model.nq, -1);
+  for (int r = 0; r < nv; ++r) data.dependent_index[model.dependent[r]] = r;
+  for (int c = 0; c < nu; ++c) data.independent_index[model.independent[c]] = c;
+  // G (ngear × nq): row g holds k_n at the coordinates of gear loop g; these are also the
+  // constant gear rows of the constraint Jacobian Φ_q.
+  MatX Gv = MatX::Zero(model.ngear, nv), Gu = MatX::Zero(model.ngear, nu);
+  for (int g = 0; g < model.ngear; ++g) {
+    const GearLoop& gl = model.gear_loops[g];
+    for (size_t n = 0; n < gl.q.size(); ++n) {
+      const int i = gl.q[n];
+      if (data.constraint_jacobian.size() > 0) data.constraint_jacobian(6 * model.ncut + g, i) += gl.k[n];
+      if (data.dependent_index[i] >= 0) Gv(g, data.dependent_index[i]) += gl.k[n];
+      else if (data.independent_index[i] >= 0) Gu(g, data.independent_index[i]) += gl.k[n];
+    }
+  }
+  if (model.ngear == 0 || nv == 0) {
+    // No gear rows: N = 1, and every dependent coordinate is solved by the joint loops.
+    data.gear_null = MatX::Identity(nv, nv);
+    data.gear_particular = MatX::Zero(nv, model.ngear);
+  } else {
+    // G_v = U Σ Vᵀ: the first r columns of V span the row space, the rest the null space;
+    // G_v⁺ = V_r Σ_r⁻¹ U_rᵀ.
+    Eigen::JacobiSVD<MatX> svd(Gv, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const VecX& s = svd.singularValues();
+    const double cut = 1e-10 * std::max(1.0, s.size() ? s[0] : 0.0);
+    int r = 0;
+    while (r < s.size() && s[r] > cut) ++r;
+    data.gear_null = svd.matrixV().rightCols(nv - r);
+    data.gear_particular = svd.matrixV().leftCols(r) * s.head(r).cwiseInverse().asDiagonal() *
+                           svd.matrixU().leftCols(r).transpose();
+  }
+  data.gear_gamma = -data.gear_particular * Gu;
+  const int nz = static_cast<int>(data.gear_null.cols());
+  const int nj = 6 * model.ncut;
+  data.reduced_jacobian = MatX::Zero(nj, nz);
+  data.reduced_independent = MatX::Zero(nj, nu);
+  data.reduced_solver.resize(nj, nz);
+  data.gear_step = VecX::Zero(nv);
+  data.joint_error = VecX::Zero(nj);
+  data.reduced_step = VecX::Zero(nz);
+  data.dependent_step = VecX::Zero(nv);
 }
 
 }  // namespace rs

@@ -50,4 +50,13 @@ struct TransmissionExtraction {
 /// does not mesh (centre distance, cone apex, rack distance).
 TransmissionExtraction extractTransmission(const FlatGraph& graph, const Model& model);
 
+/// Eliminates the gear rows once for the model's independent set u and dependent set v: the
+/// rows G q = offset (one per gear loop, G_n = k_n) are linear with constant coefficients, so
+///   G_v q_v = offset − G_u q_u   ⇔   q_v = G_v⁺ (offset − G_u q_u) + N z,   G_v N = 0,
+/// with N (nv × nz) an orthonormal basis of G_v's null space (SVD, rank 1e-10 relative).
+/// Writes data.gear_null, data.gear_particular = G_v⁺, data.gear_gamma = −G_v⁺ G_u, the
+/// coordinate index maps and the gear rows of data.constraint_jacobian, and sizes the reduced
+/// joint-loop system (6·ncut × nz). Data(model) calls it.
+void eliminateGearRows(const Model& model, Data& data);
+
 }  // namespace rs

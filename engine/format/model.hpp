@@ -18,6 +18,7 @@
 #include "engine/format/force_elements.hpp"
 #include "engine/lie/se3.hpp"
 #include "engine/model/graph.hpp"
+#include "engine/solve/least_squares.hpp"
 
 #include <Eigen/Core>
 
@@ -238,9 +239,24 @@ struct Data {
   VecX constraint_error;        ///< nc loop-closure errors (spatial twists)
   VecX constraint_bias;         ///< nc: Φ̇_q q̇, the loop's bias acceleration
   MatX gamma;                   ///< nv × nu: q̇_v = Γ q̇_u
-  MatX dependent_pinv;          ///< nv × nc: Φ_v⁺, from loopVelocityMap
   VecX gamma_bias;              ///< nv: q̈_v = Γ q̈_u + γ
   VecX q_work;                  ///< nq scratch
+
+  // ---- the loop solver (engine/solve/loops.hpp). Gear rows G q = offset are linear with
+  //      constant coefficients: eliminated once here, for the model's independent set, by
+  //      q_v = q_v⁰ + N z with G_v N = 0. Only the joint loops' 6·ncut rows need Newton, on z.
+  std::vector<int> dependent_index;   ///< nq: position of each coordinate in model.dependent, or −1
+  std::vector<int> independent_index; ///< nq: position in model.independent, or −1
+  MatX gear_null;               ///< nv × nz: N, orthonormal basis of the null space of G_v (constant)
+  MatX gear_particular;         ///< nv × ngear: G_v⁺, the gear rows' least-norm correction (constant)
+  MatX gear_gamma;              ///< nv × nu: Γ_g = −G_v⁺ G_u, the gear rows' part of Γ (constant)
+  MatX reduced_jacobian;        ///< 6·ncut × nz: Φ_J,v N, the joint loops' Jacobian on z
+  MatX reduced_independent;     ///< 6·ncut × nu: Φ_J,u + Φ_J,v Γ_g
+  MinNormLeastSquares reduced_solver; ///< factors Φ_J,v N once per configuration (Newton step, Γ, γ)
+  VecX gear_step;               ///< nv: G_v⁺ e_g
+  VecX joint_error;             ///< 6·ncut: right-hand side on the joint rows
+  VecX reduced_step;            ///< nz
+  VecX dependent_step;          ///< nv
 
   // ---- dynamics (engine/solve/rnea): body quantities per link in its joint frame
   //      (model.link_joint_frame[k]), [0] the ground

@@ -45,9 +45,20 @@ DynamicsRun inverseDynamicsAlong(const Model& model, const Motion& motion, int s
   return inverseDynamicsAt(model, motion, times);
 }
 
-DynamicsRun inverseDynamicsAt(const Model& model, const Motion& motion, const std::vector<double>& times) {
-  const int samples = static_cast<int>(times.size());
-  // The motion's joints become the independent set of a copy of the model; the rest follow.
+namespace {
+
+/// The model with `prescribed` as its independent set and every other coordinate dependent.
+Model drivenCopy(const Model& model, const std::vector<int>& prescribed) {
+  Model driven = model;
+  driven.independent = prescribed;
+  driven.dependent.clear();
+  for (int i = 0; i < model.nq; ++i)
+    if (!contains(prescribed, i)) driven.dependent.push_back(i);
+  return driven;
+}
+
+/// The motion's joints as coordinates of the model; throws naming a joint that is not one.
+std::vector<int> prescribedCoordinates(const Model& model, const Motion& motion) {
   std::vector<int> prescribed;
   for (size_t c = 0; c < motion.joints().size(); ++c) {
     const std::string& name = motion.joints()[c];
@@ -63,143 +74,185 @@ DynamicsRun inverseDynamicsAt(const Model& model, const Motion& motion, const st
     }
     prescribed.push_back(i);
   }
-  Model driven = model;
-  driven.independent = prescribed;
-  driven.dependent.clear();
-  for (int i = 0; i < model.nq; ++i)
-    if (!contains(prescribed, i)) driven.dependent.push_back(i);
-  Data ddata(driven), data(model);
+  return prescribed;
+}
 
-  DynamicsRun run;
-  std::vector<int> D;  // driven main joints, reported at every level
+std::vector<int> drivenMainJoints(const Model& model) {
+  std::vector<int> D;
   for (int i = 0; i < model.nq; ++i)
     if (model.q_role[i] == Role::Main &&
         (model.q_actuation[i] == Actuation::Direct || model.q_actuation[i] == Actuation::Transmission))
       D.push_back(i);
+  return D;
+}
+
+}  // namespace
+
+DynamicsSampler::DynamicsSampler(const Model& m, const Motion& motion)
+    : model(m),
+      prescribed(prescribedCoordinates(m, motion)),
+      main_driven(drivenMainJoints(m)),
+      q(m.q_init),
+      qd(VecX::Zero(m.nq)),
+      qdd(VecX::Zero(m.nq)),
+      tau_u(VecX::Zero(m.independent.size())),
+      tau_main(VecX::Zero(main_driven.size())),
+      gateway_wrench(m.gateway_joints.size(), Vec6::Zero()),
+      driven_(drivenCopy(m, prescribed)),
+      shares_independent_(prescribed == m.independent && driven_.dependent == m.dependent),
+      ddata_(driven_),
+      data_(shares_independent_ ? Model() : m),
+      in_joint_loop_(m.nq, false),
+      motion_(&motion),
+      f_ext_(m.nlinks, Vec6::Zero()),
+      q_force_(VecX::Zero(m.nq)),
+      gamma_main_t_(MatX::Zero(m.independent.size(), main_driven.size())),
+      main_solver_(m.independent.size(), main_driven.size()) {
+  for (const LoopMap& loop : m.loops)
+    for (int i : loop.q) in_joint_loop_[i] = true;
+  const Eigen::Index np = static_cast<Eigen::Index>(prescribed.size());
+  for (VecX* v : {&qp_, &qdp_, &qddp_, &qs_, &qds_, &qdds_}) v->setZero(np);
+  q_last_.setZero(m.nq);
+  step_.setZero(m.nq);
+  qdd_v_.setZero(driven_.dependent.size());
+}
+
+void DynamicsSampler::sample(double t) {
+  const Motion& motion = *motion_;
+  const int np = static_cast<int>(prescribed.size());
+  const bool first = samples == 0;
+  motion.sample(t, qp_, qdp_, qddp_);
+  const auto start = std::chrono::steady_clock::now();
+  // Positions, rates and accelerations of every coordinate from the prescribed ones.
+  q_last_ = q;
+  // Predictor for the dependent coordinates: q(t) ≈ q + q̇ Δt + ½ q̈ Δt² from the last sample,
+  // so that Newton starts next to the solution (on the HR120's pick motion at the low level: 1.0
+  // step per sample instead of 1.44).
+  // Coordinates of joint loops only over short steps (≤ 0.05 rad or m): a long extrapolation
+  // could lead Newton to another assembly branch; gear rows are linear, so no such risk.
+  if (!first && driven_.nc > 0) {
+    const double dt = t - t_last_;
+    step_ = dt * qd + (0.5 * dt * dt) * qdd;
+    bool short_in_loops = true;
+    for (int i = 0; i < model.nq; ++i) short_in_loops &= !in_joint_loop_[i] || std::abs(step_[i]) <= 0.05;
+    if (short_in_loops) q += step_;
+  }
+  for (int c = 0; c < np; ++c) q[prescribed[c]] = qp_[c];
+  if (driven_.nc > 0) {
+    LoopSolveResult closed = solveLoops(driven_, ddata_, q, 1e-12, 50);
+    if (!closed.converged && !first) {
+      // Far from the last sample: follow the motion there in small steps (continuation).
+      q = q_last_;
+      const int steps = 32;
+      for (int n = 1; n <= steps; ++n) {
+        motion.sample(t_last_ + (t - t_last_) * n / steps, qs_, qds_, qdds_);
+        for (int c = 0; c < np; ++c) q[prescribed[c]] = qs_[c];
+        closed = solveLoops(driven_, ddata_, q, 1e-12, 50);
+        if (!closed.converged) break;
+      }
+    }
+    if (!closed.converged) {
+      std::ostringstream msg;
+      msg << "at t = " << t << " s the constraints do not close for the motion's joints (residual " << closed.residual
+          << "); the motion leaves the mechanism's reach or the joints do not determine it";
+      throw std::runtime_error(msg.str());
+    }
+    if (first) {
+      // Once: the motion's joints must fix every other coordinate (Φ_v of full column rank).
+      MatX phi_v(driven_.nc, driven_.dependent.size());
+      const MatX& phi = ddata_.constraint_jacobian;
+      loopJacobian(driven_, ddata_, q);
+      for (size_t c = 0; c < driven_.dependent.size(); ++c) phi_v.col(c) = phi.col(driven_.dependent[c]);
+      if (numericalRank(phi_v) < static_cast<int>(driven_.dependent.size()))
+        throw std::runtime_error("the motion's joints (" + names(model, prescribed) +
+                                 ") do not determine the motion: some of " + names(model, driven_.dependent) +
+                                 " are free");
+    }
+  }
+  for (int c = 0; c < np; ++c) {
+    qd[prescribed[c]] = qdp_[c];
+    qdd[prescribed[c]] = qddp_[c];
+  }
+  if (driven_.nc > 0) {
+    // The poses at q are those of the last residual: no forward kinematics from here on.
+    loopVelocityMapAtPoses(driven_, ddata_, q);
+    completeVelocity(driven_, ddata_, qd);
+    loopAccelerationBiasAtPoses(driven_, ddata_, q, qd);
+    qdd_v_ = ddata_.gamma_bias;
+    qdd_v_.noalias() += ddata_.gamma * qddp_;
+    for (size_t r = 0; r < driven_.dependent.size(); ++r) qdd[driven_.dependent[r]] = qdd_v_[r];
+  } else if (!driven_.dependent.empty()) {
+    throw std::runtime_error("the motion does not move " + names(model, driven_.dependent) +
+                             ", and no constraint determines them");
+  }
+  // Actuator forces by RNEA and d'Alembert, then the main-joint torques of equal power.
+  // Springs and dampers: link wrenches enter RNEA; torsional ones act on their coordinates.
+  // The model's Γ (actuators u) is the driven copy's when both have the same independent set;
+  // otherwise it is factored at the same poses.
+  Data& data = shares_independent_ ? ddata_ : data_;
+  if (!shares_independent_ && model.nc > 0) {
+    data.link_pose = ddata_.link_pose;
+    loopVelocityMapAtPoses(model, data, q);
+  }
+  std::fill(f_ext_.begin(), f_ext_.end(), Vec6::Zero());
+  q_force_.setZero();
+  // With loops, ddata_ holds the poses and twists at (q, q̇) already (the bias's velocity pass).
+  if (driven_.nc > 0) springDamperForcesAtVelocities(model, ddata_, q, qd, f_ext_, q_force_);
+  else springDamperForces(model, data, q, qd, f_ext_, q_force_);
+  rnea(model, data, q, qd, qdd, &f_ext_);
+  data.tau -= q_force_;  // the actuators must overcome the torsional elements
+  projectTreeForces(model, data, tau_u);
+  // Bearing loads between modules: the wrench each gateway joint passes on, in its port frame.
+  for (size_t g = 0; g < model.gateway_joints.size(); ++g) {
+    const GatewayJoint& gj = model.gateway_joints[g];
+    gateway_wrench[g] = dAd(model.link_joint_frame[gj.link].X.inverseTimes(gj.port), data.body_wrench[gj.link]);
+  }
+  // Γ_D: rows of the driven main joints in q̇ = [q̇_u; Γ q̇_u]; τ_D = (Γ_Dᵀ)⁺ τ_u, least norm.
+  const int nu = static_cast<int>(model.independent.size());
+  for (size_t r = 0; r < main_driven.size(); ++r) {
+    const int i = main_driven[r];
+    for (int c = 0; c < nu; ++c) {
+      const int v = data.dependent_index[i];
+      gamma_main_t_(c, r) = data.independent_index[i] == c ? 1.0 : v >= 0 && model.nc > 0 ? data.gamma(v, c) : 0.0;
+    }
+  }
+  main_solver_.factor(gamma_main_t_);
+  main_solver_.solve(tau_u, tau_main);
+  seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  t_last_ = t;
+  ++samples;
+}
+
+DynamicsRun inverseDynamicsAt(const Model& model, const Motion& motion, const std::vector<double>& times) {
+  DynamicsSampler sampler(model, motion);
+  DynamicsRun run;
+  const std::vector<int>& D = sampler.main_driven;
   for (int i : D) run.main_joints.push_back(model.q_name[i]);
   for (int i : model.independent) run.actuators.push_back(model.q_name[i]);
   for (const GatewayJoint& gj : model.gateway_joints) run.gateways.push_back(gj.name);
-
   const int nu = static_cast<int>(model.independent.size());
-  const int np = static_cast<int>(prescribed.size());
-  VecX q = model.q_init, qd = VecX::Zero(model.nq), qdd = VecX::Zero(model.nq);
-  VecX qp, qdp, qddp, tau_u(nu);
-  MatX GammaD(D.size(), nu);
-  std::vector<Vec6> f_ext(model.nlinks, Vec6::Zero());
-  VecX q_force = VecX::Zero(model.nq);
-  double seconds = 0.0;
-  std::vector<bool> in_joint_loop(model.nq, false);
-  for (const LoopMap& loop : model.loops)
-    for (int i : loop.q) in_joint_loop[i] = true;
-  for (int k = 0; k < samples; ++k) {
-    const double t = times[k];
-    const double t_last = k > 0 ? times[k - 1] : t;
-    motion.sample(t, qp, qdp, qddp);
-    const auto start = std::chrono::steady_clock::now();
-    // Positions, rates and accelerations of every coordinate from the prescribed ones.
-    const VecX q_last = q;
-    // Predictor for the dependent coordinates: q(t) ≈ q + q̇ Δt + ½ q̈ Δt² from the last sample,
-    // so that Newton starts next to the solution (on the HR120's pick motion at the low level: 1.0
-    // step per sample instead of 1.44).
-    // Coordinates of joint loops only over short steps (≤ 0.05 rad or m): a long extrapolation
-    // could lead Newton to another assembly branch; gear rows are linear, so no such risk.
-    if (k > 0 && driven.nc > 0) {
-      const double dt = t - t_last;
-      const VecX step = dt * qd + (0.5 * dt * dt) * qdd;
-      bool short_in_loops = true;
-      for (int i = 0; i < model.nq; ++i) short_in_loops &= !in_joint_loop[i] || std::abs(step[i]) <= 0.05;
-      if (short_in_loops) q += step;
-    }
-    for (int c = 0; c < np; ++c) q[prescribed[c]] = qp[c];
-    if (driven.nc > 0) {
-      LoopSolveResult closed = solveLoops(driven, ddata, q, 1e-12, 50);
-      if (!closed.converged && k > 0) {
-        // Far from the last sample: follow the motion there in small steps (continuation).
-        q = q_last;
-        VecX qs, qds, qdds;
-        const int steps = 32;
-        for (int n = 1; n <= steps; ++n) {
-          motion.sample(t_last + (t - t_last) * n / steps, qs, qds, qdds);
-          for (int c = 0; c < np; ++c) q[prescribed[c]] = qs[c];
-          closed = solveLoops(driven, ddata, q, 1e-12, 50);
-          if (!closed.converged) break;
-        }
-      }
-      if (!closed.converged) {
-        std::ostringstream msg;
-        msg << "at t = " << t << " s the constraints do not close for the motion's joints (residual " << closed.residual
-            << "); the motion leaves the mechanism's reach or the joints do not determine it";
-        throw std::runtime_error(msg.str());
-      }
-      if (k == 0) {
-        loopJacobian(driven, ddata, q);
-        MatX phi_v(driven.nc, driven.dependent.size());
-        for (size_t c = 0; c < driven.dependent.size(); ++c) phi_v.col(c) = ddata.constraint_jacobian.col(driven.dependent[c]);
-        if (numericalRank(phi_v) < static_cast<int>(driven.dependent.size()))
-          throw std::runtime_error("the motion's joints (" + names(model, prescribed) +
-                                   ") do not determine the motion: some of " + names(model, driven.dependent) +
-                                   " are free");
-      }
-    }
-    for (int c = 0; c < np; ++c) {
-      qd[prescribed[c]] = qdp[c];
-      qdd[prescribed[c]] = qddp[c];
-    }
-    if (driven.nc > 0) {
-      loopVelocityMap(driven, ddata, q);
-      completeVelocity(driven, ddata, qd);
-      loopAccelerationBias(driven, ddata, q, qd);
-      const VecX qdd_v = ddata.gamma * qddp + ddata.gamma_bias;
-      for (size_t r = 0; r < driven.dependent.size(); ++r) qdd[driven.dependent[r]] = qdd_v[r];
-    } else if (!driven.dependent.empty()) {
-      throw std::runtime_error("the motion does not move " + names(model, driven.dependent) +
-                               ", and no constraint determines them");
-    }
-    // Actuator forces by RNEA and d'Alembert, then the main-joint torques of equal power.
-    // Springs and dampers: link wrenches enter RNEA; torsional ones act on their coordinates.
-    std::fill(f_ext.begin(), f_ext.end(), Vec6::Zero());
-    q_force.setZero();
-    springDamperForces(model, data, q, qd, f_ext, q_force);
-    if (model.nc > 0) loopVelocityMap(model, data, q);
-    rnea(model, data, q, qd, qdd, &f_ext);
-    data.tau -= q_force;  // the actuators must overcome the torsional elements
-    projectTreeForces(model, data, tau_u);
-    // Bearing loads between modules: the wrench each gateway joint passes on, in its port frame.
-    std::vector<Vec6> through;
-    for (const GatewayJoint& gj : model.gateway_joints) through.push_back(dAd(model.link_joint_frame[gj.link].X.inverseTimes(gj.port), data.body_wrench[gj.link]));
-    run.gateway_wrench.push_back(through);
-    for (size_t r = 0; r < D.size(); ++r) {
-      for (int c = 0; c < nu; ++c) {
-        if (D[r] == model.independent[c]) {
-          GammaD(r, c) = 1.0;
-          continue;
-        }
-        const auto it = std::find(model.dependent.begin(), model.dependent.end(), D[r]);
-        GammaD(r, c) = it == model.dependent.end() ? 0.0 : data.gamma(it - model.dependent.begin(), c);
-      }
-    }
-    const VecX tau_D = GammaD.transpose().completeOrthogonalDecomposition().solve(tau_u);
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
+  for (double t : times) {
+    sampler.sample(t);
     run.t.push_back(t);
     VecX qD(D.size()), qdD(D.size()), qddD(D.size());
     for (size_t r = 0; r < D.size(); ++r) {
-      qD[r] = q[D[r]];
-      qdD[r] = qd[D[r]];
-      qddD[r] = qdd[D[r]];
+      qD[r] = sampler.q[D[r]];
+      qdD[r] = sampler.qd[D[r]];
+      qddD[r] = sampler.qdd[D[r]];
     }
     run.q.push_back(qD);
     run.qd.push_back(qdD);
     run.qdd.push_back(qddD);
-    run.tau.push_back(tau_D);
-    run.tau_actuator.push_back(tau_u);
+    run.tau.push_back(sampler.tau_main);
+    run.tau_actuator.push_back(sampler.tau_u);
     VecX qd_u(nu);
-    for (int c = 0; c < nu; ++c) qd_u[c] = qd[model.independent[c]];
+    for (int c = 0; c < nu; ++c) qd_u[c] = sampler.qd[model.independent[c]];
     run.qd_actuator.push_back(qd_u);
-    run.q_all.push_back(q);
-    run.qd_all.push_back(qd);
+    run.q_all.push_back(sampler.q);
+    run.qd_all.push_back(sampler.qd);
+    run.gateway_wrench.push_back(sampler.gateway_wrench);
   }
-  run.seconds_per_sample = samples > 0 ? seconds / samples : 0.0;
+  run.seconds_per_sample = sampler.samples > 0 ? sampler.seconds / sampler.samples : 0.0;
   return run;
 }
 

@@ -42,6 +42,45 @@ struct PeakRms {
 /// Peak and RMS of column `column` over the samples.
 PeakRms peakAndRms(const std::vector<VecX>& series, size_t column);
 
+/// Inverse dynamics one sample at a time along a motion, every buffer allocated by the
+/// constructor: sample() allocates nothing after the first sample (a sample that needs the
+/// continuation, far from the last one, may). Per sample: one forward kinematics pass per
+/// Newton step, shared by the residual, Γ, γ (velocity pass only) and the model's own Γ.
+class DynamicsSampler {
+ public:
+  /// Prepares the driven copy of the model (the motion's joints independent). Throws
+  /// SceneError or std::runtime_error naming a motion joint that is not a coordinate.
+  DynamicsSampler(const Model& model, const Motion& motion);
+
+  /// Solves the sample at time t, warm-started from the previous sample. Throws
+  /// std::runtime_error naming the time when the constraints do not close, or when the motion's
+  /// joints do not determine the motion (checked at the first sample).
+  void sample(double t);
+
+  const Model& model;                   ///< the model, its independent set the actuators
+  std::vector<int> prescribed;          ///< coordinates the motion moves, in its column order
+  std::vector<int> main_driven;         ///< D: driven main joints, reported at every level
+  VecX q, qd, qdd;                      ///< every coordinate at the last sample (nq)
+  VecX tau_u;                           ///< actuator forces τ_u (model.independent)
+  VecX tau_main;                        ///< τ_D on the driven main joints
+  std::vector<Vec6> gateway_wrench;     ///< per model.gateway_joints: (m, f) on the outboard side, port frame
+  double seconds = 0.0;                 ///< wall time of the dynamics so far (motion evaluation excluded)
+  int samples = 0;                      ///< samples solved so far
+
+ private:
+  Model driven_;                        // the model with the motion's joints independent
+  bool shares_independent_;             // driven_.independent == model.independent: one Γ serves both
+  Data ddata_, data_;                   // for driven_ and for model
+  std::vector<bool> in_joint_loop_;     // coordinate on a joint loop
+  const Motion* motion_;
+  double t_last_ = 0.0;
+  VecX qp_, qdp_, qddp_, qs_, qds_, qdds_, q_last_, step_, qdd_v_;
+  std::vector<Vec6> f_ext_;
+  VecX q_force_;
+  MatX gamma_main_t_;                   // Γ_Dᵀ (nu × nD)
+  MinNormLeastSquares main_solver_;     // τ_D = (Γ_Dᵀ)⁺ τ_u
+};
+
 /// Runs inverse dynamics at `samples` evenly spaced times over the motion (at least 2).
 /// The motion's joints must be coordinates of the model and must determine its motion.
 /// Throws std::runtime_error naming the joint or time when they do not.

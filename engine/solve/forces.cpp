@@ -67,6 +67,11 @@ void springDamperForces(const Model& model, Data& data, const VecX& q, const Vec
                         VecX& q_force) {
   if (model.springs.empty()) return;
   forwardVelocity(model, data, q, qd);
+  springDamperForcesAtVelocities(model, data, q, qd, f_ext, q_force);
+}
+
+void springDamperForcesAtVelocities(const Model& model, const Data& data, const VecX& q, const VecX& qd,
+                                    std::vector<Vec6>& f_ext, VecX& q_force) {
   for (const SpringDamper& s : model.springs) {
     if (s.torsional) {
       // Q = −(k (q − q₀) + τ₀ + c q̇)

@@ -14,6 +14,10 @@ namespace rs {
 void springDamperForces(const Model& model, Data& data, const VecX& q, const VecX& qd, std::vector<Vec6>& f_ext,
                         VecX& q_force);
 
+/// The same at the poses and twists already in data (forwardVelocity at (q, q̇) run before).
+void springDamperForcesAtVelocities(const Model& model, const Data& data, const VecX& q, const VecX& qd,
+                                    std::vector<Vec6>& f_ext, VecX& q_force);
+
 /// Potential energy stored in every spring at q [J]. Runs forwardKinematics.
 double springEnergy(const Model& model, Data& data, const VecX& q);
 

@@ -40,6 +40,10 @@ void frameJacobianSpace(const Model& model, const Data& data, int frame, Mat6X& 
 
 void forwardVelocity(const Model& model, Data& data, const VecX& q, const VecX& qd) {
   forwardKinematics(model, data, q);
+  linkVelocities(model, data, qd);
+}
+
+void linkVelocities(const Model& model, Data& data, const VecX& qd) {
   data.link_twist[0].setZero();
   data.link_bias[0].setZero();
   for (int k = 1; k < model.nlinks; ++k) {

@@ -31,4 +31,8 @@ void frameJacobianSpace(const Model& model, const Data& data, int frame, Mat6X& 
 /// Writes data.link_pose, data.link_twist and data.link_bias.
 void forwardVelocity(const Model& model, Data& data, const VecX& q, const VecX& qd);
 
+/// The same velocity pass at the poses already in data.link_pose (forwardKinematics at q run
+/// before): writes data.link_twist and data.link_bias only.
+void linkVelocities(const Model& model, Data& data, const VecX& qd);
+
 }  // namespace rs

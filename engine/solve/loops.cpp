@@ -21,18 +21,44 @@ SE3 parentSide(const CutJoint& c, const Data& data, const VecX& q) {
 /// X_b = T_b · P_b: the child-side frame.
 SE3 childSide(const CutJoint& c, const Data& data) { return data.link_pose[c.link_b] * c.port_b; }
 
-/// Rank-revealing least-squares, minimum-norm solver for the dependent columns.
-Eigen::CompleteOrthogonalDecomposition<MatX> decompose(const MatX& A) {
-  Eigen::CompleteOrthogonalDecomposition<MatX> cod;
-  cod.setThreshold(1e-10);
-  cod.compute(A);
-  return cod;
+/// The joint-loop blocks of Φ_q at the poses in data.link_pose: column i of loop c's six rows
+/// is ±ξ_i. Every other entry of those rows is zero and stays so (Data, loopJacobian), and the
+/// gear rows are constant (eliminateGearRows), so Φ_q is complete afterwards.
+void writeJointLoopColumns(const Model& model, Data& data, const VecX& q) {
+  for (int c = 0; c < model.ncut; ++c) {
+    const CutJoint& cut = model.cuts[c];
+    const LoopMap& loop = model.loops[c];
+    for (size_t n = 0; n < loop.q.size(); ++n) {
+      const int i = loop.q[n];
+      // ξ of a tree joint: Ad_{T_0k} S_k; of the cut joint: Ad_{X_a} S_c.
+      const Vec6 xi = model.q_link[i] >= 0 ? Ad(data.link_pose[model.q_link[i]], model.link_S[model.q_link[i]])
+                                           : Ad(parentSide(cut, data, q), cut.S);
+      data.constraint_jacobian.block<6, 1>(6 * c, i) = loop.sign[n] * xi;
+    }
+  }
 }
 
-MatX columns(const MatX& A, const std::vector<int>& cols) {
-  MatX out(A.rows(), cols.size());
-  for (size_t i = 0; i < cols.size(); ++i) out.col(i) = A.col(cols[i]);
-  return out;
+/// Φ_J,v N, the joint rows' Jacobian on the reduced coordinates z (q̇_v = N ż), factored.
+void factorReducedJacobian(const Model& model, Data& data) {
+  data.reduced_jacobian.setZero();
+  for (int c = 0; c < model.ncut; ++c)
+    for (int i : model.loops[c].q) {
+      const int r = data.dependent_index[i];
+      if (r < 0) continue;
+      data.reduced_jacobian.middleRows<6>(6 * c).noalias() +=
+          data.constraint_jacobian.block<6, 1>(6 * c, i) * data.gear_null.row(r);
+    }
+  data.reduced_solver.factor(data.reduced_jacobian);
+}
+
+/// Σ over joint-loop coordinates of v: Φ_J,v w, for w indexed like model.dependent; into out (6·ncut).
+void jointRowsTimesDependent(const Model& model, const Data& data, const VecX& w, VecX& out) {
+  out.setZero();
+  for (int c = 0; c < model.ncut; ++c)
+    for (int i : model.loops[c].q) {
+      const int r = data.dependent_index[i];
+      if (r >= 0) out.segment<6>(6 * c) += data.constraint_jacobian.block<6, 1>(6 * c, i) * w[r];
+    }
 }
 
 }  // namespace
@@ -67,17 +93,7 @@ double loopResidual(const Model& model, Data& data, const VecX& q) {
 
 void loopJacobian(const Model& model, Data& data, const VecX& q) {
   data.constraint_jacobian.setZero();
-  for (int c = 0; c < model.ncut; ++c) {
-    const CutJoint& cut = model.cuts[c];
-    const LoopMap& loop = model.loops[c];
-    for (size_t n = 0; n < loop.q.size(); ++n) {
-      const int i = loop.q[n];
-      // ξ of a tree joint: Ad_{T_0k} S_k; of the cut joint: Ad_{X_a} S_c.
-      const Vec6 xi = model.q_link[i] >= 0 ? Ad(data.link_pose[model.q_link[i]], model.link_S[model.q_link[i]])
-                                           : Ad(parentSide(cut, data, q), cut.S);
-      data.constraint_jacobian.block<6, 1>(6 * c, i) = loop.sign[n] * xi;
-    }
-  }
+  writeJointLoopColumns(model, data, q);
   for (int g = 0; g < model.ngear; ++g) {
     const GearLoop& gl = model.gear_loops[g];
     for (size_t n = 0; n < gl.q.size(); ++n) data.constraint_jacobian(6 * model.ncut + g, gl.q[n]) += gl.k[n];
@@ -90,21 +106,33 @@ LoopSolveResult solveLoops(const Model& model, Data& data, VecX& q, double tol, 
     result.converged = true;
     return result;
   }
+  const int nj = 6 * model.ncut;
   result.residual = loopResidual(model, data, q);
   while (result.residual > tol && result.iterations < max_iterations) {
-    loopJacobian(model, data, q);
-    // Φ_v Δq_v = e  (least squares, minimum norm); q_u held.
-    const MatX phi_v = columns(data.constraint_jacobian, model.dependent);
-    VecX step = decompose(phi_v).solve(data.constraint_error);
+    // Newton on Φ_v Δq_v = e with the gear rows eliminated (Data::gear_null):
+    //   Δq_v = G_v⁺ e_g + N Δz,   (Φ_J,v N) Δz = e_J − Φ_J,v G_v⁺ e_g   (least squares, least norm),
+    // so the gear rows close exactly in one step and only the joint loops iterate, on z.
+    if (model.ngear > 0) data.gear_step.noalias() = data.gear_particular * data.constraint_error.tail(model.ngear);
+    else data.gear_step.setZero();
+    if (nj > 0) {
+      writeJointLoopColumns(model, data, q);
+      factorReducedJacobian(model, data);
+      jointRowsTimesDependent(model, data, data.gear_step, data.joint_error);
+      data.joint_error = data.constraint_error.head(nj) - data.joint_error;
+      data.reduced_solver.solve(data.joint_error, data.reduced_step);
+      data.dependent_step = data.gear_step;
+      data.dependent_step.noalias() += data.gear_null * data.reduced_step;
+    } else {
+      data.dependent_step = data.gear_step;
+    }
     // Far from the solution, keep each step within a quarter turn (or 0.25 m) per coordinate of
     // a joint loop; gear rows are linear and need no such care.
     double biggest = 0.0;
     for (const LoopMap& loop : model.loops)
       for (int i : loop.q)
-        for (size_t n = 0; n < model.dependent.size(); ++n)
-          if (model.dependent[n] == i) biggest = std::max(biggest, std::abs(step[n]));
-    if (biggest > 0.5) step *= 0.5 / biggest;
-    for (size_t n = 0; n < model.dependent.size(); ++n) q[model.dependent[n]] += step[n];
+        if (data.dependent_index[i] >= 0) biggest = std::max(biggest, std::abs(data.dependent_step[data.dependent_index[i]]));
+    if (biggest > 0.5) data.dependent_step *= 0.5 / biggest;
+    for (size_t n = 0; n < model.dependent.size(); ++n) q[model.dependent[n]] += data.dependent_step[n];
     result.residual = loopResidual(model, data, q);
     ++result.iterations;
   }
@@ -115,11 +143,31 @@ LoopSolveResult solveLoops(const Model& model, Data& data, VecX& q, double tol, 
 void loopVelocityMap(const Model& model, Data& data, const VecX& q) {
   if (model.nc == 0) return;
   forwardKinematics(model, data, q);
-  loopJacobian(model, data, q);
-  // Φ_u q̇_u + Φ_v q̇_v = 0  ⇒  q̇_v = −Φ_v⁺ Φ_u q̇_u.
-  const MatX phi_v = columns(data.constraint_jacobian, model.dependent);
-  data.dependent_pinv = decompose(phi_v).pseudoInverse();
-  data.gamma = -data.dependent_pinv * columns(data.constraint_jacobian, model.independent);
+  loopVelocityMapAtPoses(model, data, q);
+}
+
+void loopVelocityMapAtPoses(const Model& model, Data& data, const VecX& q) {
+  if (model.nc == 0) return;
+  // Φ_u q̇_u + Φ_v q̇_v = 0. The gear rows give q̇_v = Γ_g q̇_u + N ż (Γ_g = −G_v⁺ G_u); the joint rows
+  //   (Φ_J,v N) ż = −(Φ_J,u + Φ_J,v Γ_g) q̇_u,   so   Γ = Γ_g − N (Φ_J,v N)⁺ (Φ_J,u + Φ_J,v Γ_g),
+  // one factorization and nu solves, no pseudo-inverse formed.
+  writeJointLoopColumns(model, data, q);
+  factorReducedJacobian(model, data);
+  data.gamma = data.gear_gamma;
+  if (model.ncut == 0) return;
+  data.reduced_independent.setZero();
+  for (int c = 0; c < model.ncut; ++c)
+    for (int i : model.loops[c].q) {
+      const auto xi = data.constraint_jacobian.block<6, 1>(6 * c, i);
+      if (data.independent_index[i] >= 0)
+        data.reduced_independent.block<6, 1>(6 * c, data.independent_index[i]) += xi;
+      else
+        data.reduced_independent.middleRows<6>(6 * c).noalias() += xi * data.gear_gamma.row(data.dependent_index[i]);
+    }
+  for (Eigen::Index c = 0; c < data.gamma.cols(); ++c) {
+    data.reduced_solver.solve(data.reduced_independent.col(c), data.reduced_step);
+    data.gamma.col(c).noalias() -= data.gear_null * data.reduced_step;
+  }
 }
 
 void completeVelocity(const Model& model, const Data& data, VecX& qd) {
@@ -133,7 +181,13 @@ void completeVelocity(const Model& model, const Data& data, VecX& qd) {
 
 void loopAccelerationBias(const Model& model, Data& data, const VecX& q, const VecX& qd) {
   if (model.nc == 0) return;
-  forwardVelocity(model, data, q, qd);
+  forwardKinematics(model, data, q);
+  loopAccelerationBiasAtPoses(model, data, q, qd);
+}
+
+void loopAccelerationBiasAtPoses(const Model& model, Data& data, const VecX& q, const VecX& qd) {
+  if (model.nc == 0) return;
+  linkVelocities(model, data, qd);
   for (int c = 0; c < model.ncut; ++c) {
     const CutJoint& cut = model.cuts[c];
     // Spatial acceleration of X_a minus that of X_b with q̈ = 0:
@@ -144,8 +198,14 @@ void loopAccelerationBias(const Model& model, Data& data, const VecX& q, const V
   }
   // Gear rows are linear in q: d²(k·q)/dt² = k·q̈, no bias.
   for (int g = 0; g < model.ngear; ++g) data.constraint_bias[6 * model.ncut + g] = 0.0;
-  // Φ_v q̈_v = −Φ_u q̈_u − b  ⇒  γ = −Φ_v⁺ b.
-  data.gamma_bias = -data.dependent_pinv * data.constraint_bias;
+  // Φ_v q̈_v = −Φ_u q̈_u − b: the gear rows have no bias, so γ = −N (Φ_J,v N)⁺ b_J, with the
+  // factorization loopVelocityMap left.
+  if (model.ncut == 0) {
+    data.gamma_bias.setZero();
+    return;
+  }
+  data.reduced_solver.solve(data.constraint_bias.head(6 * model.ncut), data.reduced_step);
+  data.gamma_bias.noalias() = -data.gear_null * data.reduced_step;
 }
 
 MatX mainCoupling(const Model& model, Data& data, const VecX& q, std::vector<int>* rows) {

@@ -10,6 +10,10 @@
 // Velocities: q̇_v = Γ q̇_u, Γ = −Φ_v⁺ Φ_u. Accelerations: q̈_v = Γ q̈_u + γ, γ = −Φ_v⁺ b with
 // b = Φ̇_q q̇ the loop's bias acceleration from a forward pass with q̈ = 0. Φ, Γ and γ cover
 // both kinds of rows, so at the low level motor rates drive the main joints through the gears.
+// The gear rows are constant and eliminated once per Data (eliminateGearRows: q̇_v = Γ_g q̇_u + N ż),
+// so Newton, Γ and γ factor only the joint rows on z, Φ_J,v N (6·ncut × nz; the HR120's low
+// level: 6 × 3 instead of 23 × 20), once per configuration, into storage kept in Data: after
+// Data(model) none of these functions allocates.
 #pragma once
 
 #include "engine/format/model.hpp"
@@ -35,15 +39,23 @@ void loopJacobian(const Model& model, Data& data, const VecX& q);
 /// starting from q (warm start); the independent coordinates are not changed.
 LoopSolveResult solveLoops(const Model& model, Data& data, VecX& q, double tol = 1e-12, int max_iterations = 50);
 
-/// Γ (data.gamma, nv × nu) at a closed configuration q: q̇_v = Γ q̇_u.
+/// Γ (data.gamma, nv × nu) at a closed configuration q: q̇_v = Γ q̇_u. Runs forward kinematics.
 void loopVelocityMap(const Model& model, Data& data, const VecX& q);
+
+/// The same at the poses already in data.link_pose for q (after solveLoops, loopResidual or
+/// forwardKinematics at q): no forward kinematics. Leaves Φ_J,v N factored for the bias.
+void loopVelocityMapAtPoses(const Model& model, Data& data, const VecX& q);
 
 /// Full q̇ from q̇_u at a closed q: writes the dependent rates; needs loopVelocityMap first.
 void completeVelocity(const Model& model, const Data& data, VecX& qd);
 
 /// γ (data.gamma_bias, nv) at (q, q̇) with q̇ satisfying the loops: q̈_v = Γ q̈_u + γ.
-/// Needs loopVelocityMap at q first (it reuses Φ_v⁺ from data.dependent_pinv).
+/// Needs loopVelocityMap at q first (it reuses the factorization of Φ_J,v N). Runs forwardVelocity.
 void loopAccelerationBias(const Model& model, Data& data, const VecX& q, const VecX& qd);
+
+/// The same at the poses already in data.link_pose for q: runs only the velocity pass
+/// (linkVelocities: data.link_twist, data.link_bias). Needs loopVelocityMap(AtPoses) at q first.
+void loopAccelerationBiasAtPoses(const Model& model, Data& data, const VecX& q, const VecX& qd);
 
 /// The coupling of the main joints to the independent (actuated) coordinates at a closed q:
 /// q̇_main = C q̇_u, one row per main coordinate (in coordinate order, written to `rows` when

@@ -95,7 +95,9 @@ void Motion::sample(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::Ve
     for (int j = 0; j < n; ++j) splines_[j].evaluate(t, q[j], qd[j], qdd[j]);
     return;
   }
-  Eigen::VectorXd from = start_;
+  // Allocation-free (inverse dynamics samples a motion at every step): `from` refers to the
+  // segment's start, q, q̇, q̈ are written in place.
+  const Eigen::VectorXd* from = &start_;
   double t0 = begin_;
   for (const MotionSegment& s : segments_) {
     if (t <= t0 + s.duration || &s == &segments_.back()) {
@@ -105,13 +107,15 @@ void Motion::sample(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::Ve
       const double pos = tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
       const double vel = 30 * tau * tau * (1 - tau) * (1 - tau) / T;
       const double acc = 60 * tau * (1 - 3 * tau + 2 * tau * tau) / (T * T);
-      const Eigen::VectorXd delta = s.target - from;
-      q = from + pos * delta;
-      qd = vel * delta;
-      qdd = acc * delta;
+      for (int j = 0; j < n; ++j) {
+        const double delta = s.target[j] - (*from)[j];
+        q[j] = (*from)[j] + pos * delta;
+        qd[j] = vel * delta;
+        qdd[j] = acc * delta;
+      }
       return;
     }
-    from = s.target;
+    from = &s.target;
     t0 += s.duration;
   }
   q = start_;

@@ -8,6 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -91,6 +92,24 @@ void BM_Hr120PickMotion1000Samples(benchmark::State& state) {
   state.SetLabel(names[state.range(0)]);
 }
 BENCHMARK(BM_Hr120PickMotion1000Samples)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+
+/// `rstation dynamics scenes/hr120.yaml --motion pick --level low --samples N`: the time of the whole
+/// inverseDynamicsAlong (driven copy and Data included) divided by N, so that a call is one sample.
+/// Fewer samples mean longer steps (more Newton steps, no predictor) and less to share the setup
+/// over: the cost per sample should not grow from 1,000 samples to the default 101.
+void BM_Hr120LowLevelPerSample(benchmark::State& state) {
+  static const Scene scene = loadScene(std::string(RSTATION_SOURCE_DIR) + "/scenes/hr120.yaml");
+  const Model m = hr120At(2);
+  const Motion motion = loadSceneMotion(scene, "pick");
+  const int samples = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(inverseDynamicsAlong(m, motion, samples).tau.back().data());
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / samples);
+  }
+  state.SetLabel("low, " + std::to_string(samples) + " samples: time per sample");
+}
+BENCHMARK(BM_Hr120LowLevelPerSample)->Arg(101)->Arg(1000)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
