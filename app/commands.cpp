@@ -23,6 +23,9 @@ using nlohmann::json;
 
 constexpr double kDeg = M_PI / 180.0;
 
+/// Significant digits of the poses `fk` prints (and of the coordinates fk and ik print).
+constexpr int kPastedDigits = 12;
+
 /// Runs a command body; every failure, bad input or not, exits 2 for these commands.
 int guarded(std::ostream& err, const std::function<int()>& body) { return runReportingErrors(err, body, kBadInput); }
 
@@ -89,45 +92,6 @@ std::string joinNames(const std::vector<std::string>& names) {
 /// Degrees for revolute and screw coordinates, unchanged for prismatic ones.
 double angleScale(const Model& m, int i, bool deg) { return deg && m.q_type[i] != JointType::Prismatic ? kDeg : 1.0; }
 
-/// Coordinates from the command line: all nq of them, or the independent ones (then the
-/// dependent coordinates start from the assembly configuration); loops are closed.
-VecX coordinatesFrom(const Model& m, Data& data, const std::string& text, bool deg, const std::string& option) {
-  VecX q = m.q_init;
-  if (!text.empty()) {
-    const std::vector<double> v = parseNumbers(text, option);
-    const int nu = static_cast<int>(m.independent.size());
-    if (static_cast<int>(v.size()) == m.nq) {
-      for (int i = 0; i < m.nq; ++i) q[i] = v[i] * angleScale(m, i, deg);
-    } else if (static_cast<int>(v.size()) == nu) {
-      for (int c = 0; c < nu; ++c) q[m.independent[c]] = v[c] * angleScale(m, m.independent[c], deg);
-    } else {
-      throw UsageError(option + " has " + std::to_string(v.size()) + " values; expected " + std::to_string(m.nq) +
-                       " (" + joinNames(coordinateNames(m, [&] {
-                         std::vector<int> all(m.nq);
-                         for (int i = 0; i < m.nq; ++i) all[i] = i;
-                         return all;
-                       }())) +
-                       ") or the " + std::to_string(nu) + " independent (" +
-                       joinNames(coordinateNames(m, m.independent)) + ")");
-    }
-  }
-  if (m.nc > 0) {  // joint loops and gear loops
-    const LoopSolveResult r = solveLoops(m, data, q);
-    if (!r.converged)
-      throw std::runtime_error("the loops do not close for these coordinates (residual " + number(r.residual) + ")");
-  }
-  return q;
-}
-
-int frameIndex(const Model& m, const std::string& name) {
-  const int f = m.findFrame(name);
-  if (f < 0) {
-    const std::string hint = didYouMean(name, m.frame_name);
-    throw UsageError("no frame '" + name + "' in the model" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
-  }
-  return f;
-}
-
 json poseJson(const SE3& T, bool deg) {
   const Vec3 rpy = rpyFromRotation(T.R) / (deg ? kDeg : 1.0);
   json mat = json::array();
@@ -145,7 +109,7 @@ json coordinatesJson(const Model& m, const VecX& q, bool deg) {
 std::string coordinatesText(const Model& m, const VecX& q, bool deg) {
   std::vector<std::vector<std::string>> rows{{"joint", deg ? "value [deg or m]" : "value [rad or m]", "role"}};
   for (int i = 0; i < m.nq; ++i)
-    rows.push_back({m.q_name[i], number(q[i] / angleScale(m, i, deg), 10),
+    rows.push_back({m.q_name[i], number(q[i] / angleScale(m, i, deg), kPastedDigits),
                     std::find(m.independent.begin(), m.independent.end(), i) != m.independent.end() ? "independent"
                                                                                                     : "dependent"});
   return table(rows);
@@ -313,6 +277,7 @@ int runInfo(const SceneOptions& o, std::ostream& out, std::ostream& err) {
                 {"independent", coordinateNames(m, m.independent)},
                 {"dependent", coordinateNames(m, m.dependent)},
                 {"actuation", toString(m.actuated)},
+                {"q_order", {{"all", positionalOrder(m).all}, {"independent", positionalOrder(m).independent}}},
                 {"warnings", warningsJson(s)}};
       out << j.dump(2) << "\n";
       return kDone;
@@ -337,6 +302,10 @@ int runInfo(const SceneOptions& o, std::ostream& out, std::ostream& err) {
     out << "\nindependent coordinates: " << joinNames(coordinateNames(m, m.independent)) << "\n";
     out << "dependent coordinates: " << joinNames(coordinateNames(m, m.dependent)) << "\n";
     out << "actuation: " << toString(m.actuated) << "\n";
+    const PositionalOrder order = positionalOrder(m);
+    out << "--q by position: every coordinate (" << order.all.size() << "): " << joinNames(order.all)
+        << "\n                 or the independent ones (" << order.independent.size()
+        << "): " << joinNames(order.independent) << "\n--q by name: \"NAME=VALUE ...\" (full names as above, or their last part), the rest at the assembly pose\n";
     return kDone;
   });
 }
@@ -373,11 +342,11 @@ int runFk(const FkOptions& o, std::ostream& out, std::ostream& err) {
     const LoadedScene s = loadCompiled(o.scene, parseLevelSets(o.sets));
     const Model& m = s.model;
     Data data(m);
-    const VecX q = coordinatesFrom(m, data, o.q, o.deg, "--q");
+    const VecX q = parseConfiguration(m, data, o.q, o.deg, "--q");
     forwardKinematics(m, data, q);
     std::vector<int> frames;
     if (!o.frame.empty()) {
-      frames.push_back(frameIndex(m, o.frame));
+      frames.push_back(resolveFrame(s, o.frame));
     } else {
       for (int f = 0; f < static_cast<int>(m.frame_name.size()); ++f) frames.push_back(f);
     }
@@ -398,8 +367,11 @@ int runFk(const FkOptions& o, std::ostream& out, std::ostream& err) {
     for (int f : frames) {
       const SE3 T = framePose(m, data, f);
       const Vec3 rpy = rpyFromRotation(T.R) / (o.deg ? kDeg : 1.0);
-      rows.push_back({m.frame_name[f], number(T.p.x(), 9), number(T.p.y(), 9), number(T.p.z(), 9), number(rpy.x(), 9),
-                      number(rpy.y(), 9), number(rpy.z(), 9)});
+      // 12 significant digits: a pose pasted into `ik --target` is within 1e-12 (relative) of
+      // the computed one, well inside ik's 1e-10 m / 1e-10 rad tolerance for a reach of metres.
+      rows.push_back({m.frame_name[f], number(T.p.x(), kPastedDigits), number(T.p.y(), kPastedDigits),
+                      number(T.p.z(), kPastedDigits), number(rpy.x(), kPastedDigits), number(rpy.y(), kPastedDigits),
+                      number(rpy.z(), kPastedDigits)});
     }
     out << table(rows);
     return kDone;
@@ -412,36 +384,70 @@ int runIk(const IkCommandOptions& o, std::ostream& out, std::ostream& err) {
     const Model& m = s.model;
     Data data(m);
     if (o.frame.empty()) throw UsageError("ik needs --frame");
-    const int frame = frameIndex(m, o.frame);
+    if (o.position_only && o.full_pose) throw UsageError("give --position-only or --full-pose, not both");
+    const int frame = resolveFrame(s, o.frame);
     const std::vector<double> t = parseNumbers(o.target, "--target");
-    if (t.size() != 6) throw UsageError("--target expects 6 numbers \"x y z roll pitch yaw\", got " + std::to_string(t.size()));
+    const int chain_dof = chainDegreesOfFreedom(m, data, frame);
+    const bool position_only = o.position_only || (!o.full_pose && chain_dof < 6);
+    // A position-only target may give the position alone.
+    if (t.size() != 6 && !(position_only && t.size() == 3))
+      throw UsageError("--target expects 6 numbers \"x y z roll pitch yaw\"" +
+                       std::string(position_only ? " (or 3, \"x y z\", with the position only)" : "") + ", got " +
+                       std::to_string(t.size()));
     const double a = o.deg ? kDeg : 1.0;
-    const SE3 target = poseFromXyzRpy(Vec3(t[0], t[1], t[2]), Vec3(t[3], t[4], t[5]) * a);
-    VecX q = coordinatesFrom(m, data, o.seed, o.deg, "--seed");
+    const Vec3 rpy = t.size() == 6 ? Vec3(Vec3(t[3], t[4], t[5]) * a) : Vec3(Vec3::Zero());
+    const SE3 target = poseFromXyzRpy(Vec3(t[0], t[1], t[2]), rpy);
+    VecX q = parseConfiguration(m, data, o.seed, o.deg, "--seed");
     IkOptions options;
     options.restarts = o.restarts;
     options.record_history = true;
-    const IkResult r = solveIk(m, data, frame, target, q, options);
+    IkResult r;
+    // Position only by default on a short chain; when the target gives an orientation, the
+    // full pose is tried first, so that a pose pasted from fk comes back as that pose (a SCARA
+    // reaches one point with either elbow, and only one of them has fk's yaw).
+    bool orientation_reached = false;
+    if (position_only && !o.position_only && t.size() == 6) {
+      VecX q_full = q;
+      const IkResult full = solveIk(m, data, frame, target, q_full, options);
+      if (full.converged) r = full, q = q_full, orientation_reached = true;
+    }
+    if (!orientation_reached) {
+      options.position_only = position_only;
+      r = solveIk(m, data, frame, target, q, options);
+    }
+    std::string mode_note;
+    if (position_only)
+      mode_note = "position only: " + (o.position_only ? std::string("--position-only; ") : std::string()) +
+                  "the chain to " + o.frame + " has " + std::to_string(chain_dof) + " degree" +
+                  (chain_dof == 1 ? "" : "s") + " of freedom" +
+                  (o.position_only        ? std::string()
+                   : orientation_reached ? std::string(" (fewer than 6); the orientation given is reachable too, and reached")
+                                         : std::string(" (fewer than 6): the orientation is left free; --full-pose asks for both"));
+    if (!mode_note.empty() && !o.json) err << "rstation: note: " << mode_note << "\n";
     if (o.json) {
-      out << json{{"converged", r.converged},
-                  {"iterations", r.iterations},
-                  {"attempts", r.attempts},
-                  {"error_position", r.error_position},
-                  {"error_rotation", r.error_rotation},
-                  {"angles", o.deg ? "deg" : "rad"},
-                  {"q", coordinatesJson(m, q, o.deg)}}
-                 .dump(2)
-          << "\n";
+      json j{{"converged", r.converged},
+             {"iterations", r.iterations},
+             {"attempts", r.attempts},
+             {"mode", position_only ? "position" : "pose"},
+             {"chain_dof", chain_dof},
+             {"error_position", r.error_position},
+             {"error_rotation", r.error_rotation},
+             {"angles", o.deg ? "deg" : "rad"},
+             {"q", coordinatesJson(m, q, o.deg)}};
+      if (!mode_note.empty()) j["note"] = mode_note;
+      out << j.dump(2) << "\n";
     } else {
       out << (r.converged ? "converged" : "did not converge") << " in " << r.iterations << " iterations ("
           << r.attempts << " attempt" << (r.attempts == 1 ? "" : "s") << "), position error "
-          << number(r.error_position, 3) << " m, rotation error " << number(r.error_rotation, 3) << " rad\n";
+          << number(r.error_position, 3) << " m, rotation error " << number(r.error_rotation, 3) << " rad"
+          << (position_only ? " (orientation left free)" : "") << "\n";
       out << coordinatesText(m, q, o.deg);
     }
     if (!r.converged) {
       err << "rstation: error: inverse kinematics of '" << o.frame << "' did not converge (position error "
-          << number(r.error_position, 3) << " m, rotation error " << number(r.error_rotation, 3)
-          << " rad); the target may be out of reach or outside the joint limits\n";
+          << number(r.error_position, 3) << " m"
+          << (position_only ? std::string() : ", rotation error " + number(r.error_rotation, 3) + " rad")
+          << "); the target may be out of reach or outside the joint limits\n";
       return kAnalysisFailed;
     }
     return kDone;

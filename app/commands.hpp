@@ -23,16 +23,18 @@ struct SceneOptions {
 struct FkOptions : SceneOptions {
   std::string q;       ///< coordinates: all nq, or the independent ones
   bool deg = false;    ///< angles in degrees (input and output)
-  std::string frame;   ///< one frame, or every link and port when empty
+  std::string frame;   ///< one frame or gateway, or every link and port when empty
 };
 
 /// `rstation ik`: coordinates that bring a frame to a target pose.
 struct IkCommandOptions : SceneOptions {
-  std::string frame;   ///< the frame to move
+  std::string frame;   ///< the frame to move (a frame, or a gateway: "tool", "wrist.flange")
   std::string target;  ///< "x y z roll pitch yaw"
   std::string seed;    ///< starting coordinates (default: the assembly configuration)
   bool deg = false;    ///< angles in degrees (target, seed and output)
   int restarts = 50;   ///< random restarts allowed
+  bool position_only = false;  ///< reach the position only (the default for a chain of fewer than 6 DoF)
+  bool full_pose = false;      ///< reach the full pose even on a chain of fewer than 6 DoF
 };
 
 /// `rstation info`: modules, counts per level, loops, degrees of freedom.

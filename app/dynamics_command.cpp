@@ -20,21 +20,48 @@ namespace {
 
 using nlohmann::json;
 
+/// Peak and RMS of a coordinate's generalised force, named by what it is: {"quantity":
+/// "torque", "unit": "N·m", "peak_torque", "rms_torque"} or the same with "force", "N".
+json effortJson(const Model& model, const std::string& name, double peak, double rms) {
+  const CoordinateUnits u = coordinateUnits(model, name);
+  const std::string q = u.effort_name;
+  return {{"quantity", q}, {"unit", u.effort}, {"peak_" + q, peak}, {"rms_" + q, rms}};
+}
+
 }  // namespace
+
+CoordinateUnits coordinateUnits(JointType type) {
+  if (type == JointType::Prismatic) return {"m", "m/s", "m/s²", "N", "force"};
+  return {"rad", "rad/s", "rad/s²", "N·m", "torque"};
+}
+
+CoordinateUnits coordinateUnits(const Model& model, const std::string& name) {
+  const int i = model.findCoordinate(name);
+  return coordinateUnits(i >= 0 ? model.q_type[i] : JointType::Revolute);
+}
+
+std::string effortLabel(const Model& model, const std::string& name) {
+  const CoordinateUnits u = coordinateUnits(model, name);
+  return std::string(u.effort_name) + " [" + u.effort + "]";
+}
 
 std::string dynamicsCsv(const DynamicsRun& run, const Model& model) {
   std::ostringstream s;
   s.precision(12);
-  s << "t";
-  for (const auto& j : run.main_joints) s << ",q_" << j << ",qd_" << j << ",qdd_" << j << ",tau_" << j;
+  s << "t [s]";
+  for (const auto& j : run.main_joints) {
+    const CoordinateUnits u = coordinateUnits(model, j);
+    s << ",q_" << j << " [" << u.position << "],qd_" << j << " [" << u.velocity << "],qdd_" << j << " ["
+      << u.acceleration << "],tau_" << j << " [" << u.effort << "]";
+  }
   std::vector<int> motors;
   for (size_t c = 0; c < run.actuators.size(); ++c)
     if (model.q_actuation[model.independent[c]] == Actuation::Motor) {
       motors.push_back(static_cast<int>(c));
-      s << ",tau_motor_" << run.actuators[c];
+      s << ",tau_motor_" << run.actuators[c] << " [" << coordinateUnits(model, run.actuators[c]).effort << "]";
     }
   for (const auto& g : run.gateways)
-    for (const char* c : {"mx", "my", "mz", "fx", "fy", "fz"}) s << ",F_" << g << "_" << c;
+    for (const char* c : {"mx", "my", "mz", "fx", "fy", "fz"}) s << ",F_" << g << "_" << c << (c[0] == 'm' ? " [N·m]" : " [N]");
   s << "\n";
   for (size_t k = 0; k < run.t.size(); ++k) {
     s << run.t[k];
@@ -85,12 +112,12 @@ int runDynamics(const DynamicsOptions& o, std::ostream& out, std::ostream& err) 
       for (size_t j = 0; j < run.main_joints.size(); ++j) {
         double peak, rms;
         stats(run.tau, j, peak, rms);
-        joints[run.main_joints[j]] = {{"peak_torque", peak}, {"rms_torque", rms}};
+        joints[run.main_joints[j]] = effortJson(model, run.main_joints[j], peak, rms);
       }
       for (size_t c = 0; c < run.actuators.size(); ++c) {
         double peak, rms;
         stats(run.tau_actuator, c, peak, rms);
-        actuators[run.actuators[c]] = {{"peak_torque", peak}, {"rms_torque", rms}};
+        actuators[run.actuators[c]] = effortJson(model, run.actuators[c], peak, rms);
       }
       json gateways = json::object();
       for (size_t g = 0; g < run.gateways.size(); ++g) {
@@ -123,19 +150,20 @@ int runDynamics(const DynamicsOptions& o, std::ostream& out, std::ostream& err) 
           << " degrees of freedom): the minimum-norm actuator torques, through the pseudo-inverse";
     out << "\n" << run.t.size() << " samples over " << number(motion.duration()) << " s, "
         << number(run.seconds_per_sample * 1e6, 3) << " µs of dynamics per sample\n\n";
-    std::vector<std::vector<std::string>> rows{{"main joint", "peak torque [N·m]", "RMS torque [N·m]"}};
+    // Each row's quantity by its joint type: torque [N·m], or force [N] for a prismatic joint.
+    std::vector<std::vector<std::string>> rows{{"main joint", "quantity", "peak", "RMS"}};
     for (size_t j = 0; j < run.main_joints.size(); ++j) {
       double peak, rms;
       stats(run.tau, j, peak, rms);
-      rows.push_back({run.main_joints[j], number(peak, 6), number(rms, 6)});
+      rows.push_back({run.main_joints[j], effortLabel(model, run.main_joints[j]), number(peak, 6), number(rms, 6)});
     }
     out << table(rows);
     if (run.actuators != run.main_joints) {
-      std::vector<std::vector<std::string>> arows{{"actuator", "peak torque [N·m]", "RMS torque [N·m]"}};
+      std::vector<std::vector<std::string>> arows{{"actuator", "quantity", "peak", "RMS"}};
       for (size_t c = 0; c < run.actuators.size(); ++c) {
         double peak, rms;
         stats(run.tau_actuator, c, peak, rms);
-        arows.push_back({run.actuators[c], number(peak, 6), number(rms, 6)});
+        arows.push_back({run.actuators[c], effortLabel(model, run.actuators[c]), number(peak, 6), number(rms, 6)});
       }
       out << "\n" << table(arows);
     }

@@ -19,8 +19,29 @@ struct DynamicsOptions : SceneOptions {
   std::string csv;      ///< where to write the samples
 };
 
-/// The samples as CSV: t, then q_, qd_, qdd_, tau_ per main joint, then tau_motor_ per motor,
-/// then the gateway wrenches F_GATEWAY_{mx,..,fz} (what `--csv` writes).
+/// Units of one coordinate's values, and what its generalised force is called.
+struct CoordinateUnits {
+  const char* position;      ///< "rad" or "m"
+  const char* velocity;      ///< "rad/s" or "m/s"
+  const char* acceleration;  ///< "rad/s²" or "m/s²"
+  const char* effort;        ///< "N·m" or "N"
+  const char* effort_name;   ///< "torque" or "force"
+};
+
+/// Revolute and screw coordinates: rad, N·m, torque; prismatic: m, N, force.
+CoordinateUnits coordinateUnits(JointType type);
+
+/// The units of the coordinate `name` (full joint name) of the model; a revolute's when none.
+CoordinateUnits coordinateUnits(const Model& model, const std::string& name);
+
+/// "torque [N·m]" or "force [N]": the generalised force of a coordinate, labelled.
+std::string effortLabel(const Model& model, const std::string& name);
+
+/// The samples as CSV, every header cell "NAME [UNIT]": "t [s]", then per main joint J
+/// "q_J [rad]", "qd_J [rad/s]", "qdd_J [rad/s²]", "tau_J [N·m]" (m, m/s, m/s², N for a
+/// prismatic J), then "tau_motor_M [N·m]" per motor, then the gateway wrenches
+/// "F_GATEWAY_mx [N·m]" … "F_GATEWAY_fz [N]" (what `--csv` writes; `rstation plot --y`
+/// takes a column with or without its unit).
 std::string dynamicsCsv(const DynamicsRun& run, const Model& model);
 
 /// Runs inverse dynamics and prints peak and RMS torques (or JSON); writes the CSV.

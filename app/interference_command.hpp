@@ -3,6 +3,7 @@
 #pragma once
 
 #include "app/commands.hpp"
+#include "engine/collide/interference.hpp"
 
 #include <iosfwd>
 #include <string>
@@ -15,7 +16,7 @@ struct InterferenceOptions : SceneOptions {
   std::string q;                    ///< a pose: all or the independent coordinates ("" = assembly)
   bool deg = false;                 ///< --q in degrees
   std::string motion;               ///< a motion the scene names (instead of --q)
-  double margin = 0.0;              ///< design margin [m]
+  double margin = kDefaultDesignMargin;  ///< design margin [m]
   std::vector<std::string> allow;   ///< "LINK_A:LINK_B" pairs the designer allows to touch
   std::string output;               ///< PNG of the pose (or the motion's worst moment), offending pairs red
   std::string size = "800x600";     ///< its size

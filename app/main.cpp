@@ -40,15 +40,20 @@ int main(int argc, char** argv) {
 
   auto* fk = cli.add_subcommand("fk", "forward kinematics: poses of frames for given joint coordinates");
   addSceneOptions(fk, fk_opts);
-  fk->add_option("--q", fk_opts.q, "joint coordinates, all or the independent ones (rad, m)");
+  fk->add_option("--q", fk_opts.q, "joint coordinates: all or the independent ones in the order `info` lists (rad, m), or \"NAME=VALUE ...\" by joint name (the rest at the assembly pose)");
   fk->add_flag("--deg", fk_opts.deg, "angles in degrees");
-  fk->add_option("--frame", fk_opts.frame, "one frame (link or link.port); default every frame");
+  fk->add_option("--frame", fk_opts.frame, "one frame (link, link.port, gateway or module.gateway); default every frame");
 
   auto* ik = cli.add_subcommand("ik", "inverse kinematics of a frame to a target pose");
   addSceneOptions(ik, ik_opts);
-  ik->add_option("--frame", ik_opts.frame, "frame to move (link or link.port)")->required();
-  ik->add_option("--target", ik_opts.target, "\"x y z roll pitch yaw\" (m, rad; deg with --deg)")->required();
-  ik->add_option("--seed", ik_opts.seed, "starting coordinates (default: the assembly configuration)");
+  ik->add_option("--frame", ik_opts.frame, "frame to move (link, link.port, gateway or module.gateway)")->required();
+  ik->add_option("--target", ik_opts.target,
+                 "\"x y z roll pitch yaw\" (m, rad; deg with --deg), as fk prints it; \"x y z\" with the position only")
+      ->required();
+  ik->add_option("--seed", ik_opts.seed, "starting coordinates, as --q (default: the assembly configuration)");
+  ik->add_flag("--position-only", ik_opts.position_only,
+               "reach the position, leave the orientation free (the default when the chain to the frame has fewer than 6 DoF)");
+  ik->add_flag("--full-pose", ik_opts.full_pose, "reach position and orientation even on a chain of fewer than 6 DoF");
   ik->add_flag("--deg", ik_opts.deg, "angles in degrees");
   ik->add_option("--restarts", ik_opts.restarts, "random restarts allowed (default 50)");
 
@@ -60,13 +65,14 @@ int main(int argc, char** argv) {
   dyn->add_option("--profile", dyn_opts.profile, "YAML: point-to-point segments with quintic time scaling");
   dyn->add_option("--level", dyn_opts.level, "every module at this level (then --set)");
   dyn->add_option("--samples", dyn_opts.samples, "evenly spaced samples (default 101)");
-  dyn->add_option("--csv", dyn_opts.csv, "write t, q_, qd_, qdd_, tau_ per main joint (tau_motor_ per motor)");
+  dyn->add_option("--csv", dyn_opts.csv,
+                 "write \"t [s]\", then q_, qd_, qdd_, tau_ per main joint (tau_motor_ per motor), each header \"NAME [UNIT]\"");
 
   rs::app::RenderCommandOptions render_opts;
   auto* render = cli.add_subcommand("render", "draw the scene at a pose (or a sequence of poses) to PNG");
   addSceneOptions(render, render_opts);
   render->add_option("--q", render_opts.q,
-                     "joint coordinates, all or the independent ones (rad, m); \"a b c; d e f\" for a numbered sequence");
+                     "joint coordinates as fk's --q (by position or NAME=VALUE); \"a b c; d e f\" for a numbered sequence");
   render->add_flag("--deg", render_opts.deg, "angles in degrees");
   render->add_option("--camera", render_opts.camera,
                      "iso, front, side, top (fitted to the scene) or \"ex ey ez tx ty tz [ux uy uz]\" (default iso)");
@@ -101,10 +107,13 @@ int main(int argc, char** argv) {
   auto* interference =
       cli.add_subcommand("interference", "clearance of every pair of bodies that may not touch, at a pose or along a motion");
   addSceneOptions(interference, interference_opts);
-  interference->add_option("--q", interference_opts.q, "pose: all or the independent coordinates (default: assembly)");
+  interference->add_option("--q", interference_opts.q, "pose as fk's --q: by position or NAME=VALUE (default: assembly)");
   interference->add_flag("--deg", interference_opts.deg, "--q angles in degrees");
   interference->add_option("--motion", interference_opts.motion, "a motion the scene names, checked densely");
-  interference->add_option("--margin", interference_opts.margin, "design margin [m]: closer pairs are reported");
+  interference->add_option("--margin", interference_opts.margin,
+                           "design margin [m]: closer pairs are reported (default " +
+                               std::to_string(static_cast<int>(rs::kDefaultDesignMargin * 1000 + 0.5)) +
+                               " mm, as the editor and the report)");
   interference->add_option("--allow", interference_opts.allow, "LINK_A:LINK_B may touch (repeatable)");
   interference->add_option("-o,--output", interference_opts.output, "PNG of the pose, offending links red");
   interference->add_option("--size", interference_opts.size, "image size WxH (default 800x600)");

@@ -124,8 +124,16 @@ void parseSize(const std::string& text, const std::string& option, int& width, i
 }
 
 int CsvTable::find(const std::string& name) const {
+  // "tau_J1" or "tau_J1 [N·m]" (spaces before the bracket optional): the name, and the unit
+  // when one is given.
+  std::string bare = trim(name), unit;
+  const auto open = bare.rfind('[');
+  if (open != std::string::npos && !bare.empty() && bare.back() == ']') {
+    unit = trim(bare.substr(open + 1, bare.size() - open - 2));
+    bare = trim(bare.substr(0, open));
+  }
   for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name || (!units[i].empty() && names[i] + " [" + units[i] + "]" == name)) return static_cast<int>(i);
+    if (names[i] == name || (names[i] == bare && (unit.empty() || units[i] == unit))) return static_cast<int>(i);
   return -1;
 }
 

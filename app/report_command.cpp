@@ -12,6 +12,7 @@
 #include "app/atomic_file.hpp"
 #include "app/collision_shapes.hpp"
 #include "app/report_folder.hpp"
+#include "app/dynamics_command.hpp"
 #include "app/render_scene.hpp"
 #include "app/scene_loading.hpp"
 #include "app/text_format.hpp"
@@ -29,6 +30,7 @@
 #include "render/renderer.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -89,17 +91,23 @@ struct LevelRun {
   std::optional<DynamicsRun> run;
   std::string error;
   std::string csv;                 ///< file name of its samples
+  std::vector<CoordinateUnits> main_units;  ///< per main joint: rad and N·m, or m and N (prismatic)
   double us_per_sample = 0.0;      ///< timing over a 1,000-sample motion
   double ms_per_motion = 0.0;
   int nlinks = 0, nq = 0, nc = 0;  ///< size of the compiled model
 };
 
-std::string csvOf(const DynamicsRun& run) {
+/// The report's samples: "t [s]", "q_J [rad or m]" and "tau_J [N·m or N]" per main joint,
+/// "tau_actuator_A [N·m or N]" per actuator (units by joint type, as `rstation dynamics --csv`).
+std::string csvOf(const DynamicsRun& run, const Model& model) {
   std::ostringstream s;
   s.precision(12);
   s << "t [s]";
-  for (const auto& j : run.main_joints) s << ",q_" << j << " [rad],tau_" << j << " [N m]";
-  for (const auto& a : run.actuators) s << ",tau_actuator_" << a << " [N m]";
+  for (const auto& j : run.main_joints) {
+    const CoordinateUnits u = coordinateUnits(model, j);
+    s << ",q_" << j << " [" << u.position << "],tau_" << j << " [" << u.effort << "]";
+  }
+  for (const auto& a : run.actuators) s << ",tau_actuator_" << a << " [" << coordinateUnits(model, a).effort << "]";
   s << "\n";
   for (size_t k = 0; k < run.t.size(); ++k) {
     s << run.t[k];
@@ -253,11 +261,14 @@ std::vector<Picture> renderTorquePlots(const std::vector<LevelRun>& runs, const 
   po.height = 420;
   for (size_t j = 0; j < first->run->main_joints.size(); ++j) {
     const std::string joint = first->run->main_joints[j];
+    const CoordinateUnits& u = first->main_units[j];  // torque [N·m], or force [N] for a prismatic joint
+    const std::string quantity = u.effort_name;
     render::Plot plot;
-    plot.title = "Torque of joint " + joint + " along the motion";
+    plot.title = std::string(1, static_cast<char>(std::toupper(quantity[0]))) + quantity.substr(1) + " of joint " + joint +
+                 " along the motion";
     render::Panel panel;
     panel.x = {"t", "s", {}, {}};
-    panel.y = {"torque", "N·m", {}, {}};
+    panel.y = {quantity, u.effort, {}, {}};
     for (const LevelRun& r : runs) {
       if (!r.run) continue;
       const auto it = std::find(r.run->main_joints.begin(), r.run->main_joints.end(), joint);
@@ -272,7 +283,7 @@ std::vector<Picture> renderTorquePlots(const std::vector<LevelRun>& runs, const 
     plot.panels.push_back(panel);
     const std::string file = "torque_" + fileKey(joint) + ".png";
     writePngAtomically(renderer.renderPlot(plot, po), dir / file);
-    plots.push_back({file, "Joint " + joint + ": torque at each level (and focused), the paper's Figs. 16–20."});
+    plots.push_back({file, "Joint " + joint + ": " + quantity + " at each level (and focused), the paper's Figs. 16–20."});
   }
   return plots;
 }
@@ -308,7 +319,8 @@ LevelRun runLevelSet(const Scene& scene, const LevelSet& set, const Motion& moti
     r.nc = model.nc;
     r.run = inverseDynamicsAlong(model, motion, samples);
     r.csv = "dynamics_" + set.key + ".csv";
-    writeFileAtomically((dir / r.csv).string(), csvOf(*r.run));
+    writeFileAtomically((dir / r.csv).string(), csvOf(*r.run, model));
+    for (const std::string& j : r.run->main_joints) r.main_units.push_back(coordinateUnits(model, j));
     // The paper's Tables I and II: a 1,000-sample motion, timed.
     const DynamicsRun timing = inverseDynamicsAlong(model, motion, 1000);
     r.us_per_sample = timing.seconds_per_sample * 1e6;
@@ -513,7 +525,7 @@ std::string workspaceSection(const Scene& scene, const fs::path& dir, std::vecto
 /// pairs that came within the margin red (interference.png).
 std::string interferenceSection(const Scene& scene, const Motion& motion, const fs::path& dir,
                                 std::vector<Diagnostic>& warnings) {
-  constexpr double kMargin = 0.02;  // [m]
+  constexpr double kMargin = kDefaultDesignMargin;  // [m], as rstation interference and the editor
   std::ostringstream md;
   try {
     const FlatGraph graph = flatten(scene, {});
@@ -712,13 +724,14 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
           "of equal power to the motor torques through the transmission.\n\n";
     for (const LevelRun& r : runs)
       if (!r.error.empty()) md << "Not computed for " << r.set.name << ": " << r.error << "\n\n";
-    md << "| levels | joint | peak torque [N·m] | RMS torque [N·m] |\n|---|---|---|---|\n";
+    md << "| levels | joint | quantity | peak | RMS |\n|---|---|---|---|---|\n";
     for (const LevelRun& r : runs) {
       if (!r.run) continue;
       for (size_t j = 0; j < r.run->main_joints.size(); ++j) {
         const PeakRms s = peakAndRms(r.run->tau, j);
-        md << "| " << r.set.name << " | " << r.run->main_joints[j] << " | " << number(s.peak, 5) << " | "
-           << number(s.rms, 5) << " |\n";
+        const CoordinateUnits& u = r.main_units[j];
+        md << "| " << r.set.name << " | " << r.run->main_joints[j] << " | " << u.effort_name << " [" << u.effort
+           << "] | " << number(s.peak, 5) << " | " << number(s.rms, 5) << " |\n";
       }
     }
     md << "\n";

@@ -40,11 +40,37 @@ std::vector<double> parseNumbers(const std::string& text, const std::string& opt
 /// (SceneError) or bad usage gives 2, any other failure `otherwise` (1: the analysis failed).
 int runReportingErrors(std::ostream& err, const std::function<int()>& body, int otherwise);
 
-/// Coordinates from one "--q" configuration: all nq values, or the independent ones (the
-/// dependent ones then start from the assembly configuration), angles in degrees when `deg`;
-/// empty text gives q_init. Loops are closed. Throws UsageError for a wrong count and
-/// std::runtime_error when the loops do not close.
-VecX parseConfiguration(const Model& model, Data& data, const std::string& text, bool deg);
+/// Coordinates from one "--q" configuration, angles in degrees when `deg` (prismatic values
+/// stay in metres); empty text gives q_init. Two forms:
+///   positional  all nq values in Model order, or the independent ones (the dependent ones
+///               then start from the assembly configuration): see positionalOrder
+///   named       "NAME=VALUE ..." with NAME a coordinate's full joint name ("base/S"), or its
+///               last part when no other coordinate ends so ("S"); the coordinates not named
+///               stay at the assembly configuration. A named dependent coordinate (a main
+///               joint driven through its gears at the low level) is reached by moving the
+///               independent ones not named while the other driven main joints keep their
+///               assembly values: Newton on q_v,rows(q_u,free) = target with
+///               Δq_u,free = Γ_rows,free⁺ r (Γ = ∂q_v/∂q_u, data.gamma; least squares).
+/// Loops are closed. Throws UsageError (naming `option`) for a wrong count, an unknown or
+/// repeated name (with a did-you-mean) or names mixed with bare numbers, and
+/// std::runtime_error when the loops do not close or named values cannot all be reached.
+VecX parseConfiguration(const Model& model, Data& data, const std::string& text, bool deg,
+                        const std::string& option = "--q");
+
+/// The order positional "--q" values take, at the levels in force.
+struct PositionalOrder {
+  std::vector<std::string> all;          ///< the nq coordinates, Model order
+  std::vector<std::string> independent;  ///< the independent ones, Model::independent order
+};
+
+/// The coordinates' full names in the orders "--q" takes positionally.
+PositionalOrder positionalOrder(const Model& model);
+
+/// The frame `name` stands for: a frame of the model ("link", "link.port"), a gateway of the
+/// top module ("tool"), or "module.gateway" with the module's path ("wrist.flange",
+/// "base/gearbox.out"), a gateway resolved down to the port it names. Throws UsageError
+/// naming `option`, with a did-you-mean over frames and gateways, when it is none of these.
+int resolveFrame(const LoadedScene& scene, const std::string& name, const std::string& option = "--frame");
 
 /// All modules of a flat graph set to one level (for per-level counts).
 LevelOverrides uniformLevel(const FlatGraph& graph, Level level);

@@ -16,6 +16,7 @@
 #pragma once
 
 #include "app/editor/document.hpp"
+#include "engine/collide/interference.hpp"
 #include "engine/solve/dynamics.hpp"
 #include "render/image.hpp"
 
@@ -153,7 +154,7 @@ class AnalysisPanel {
   std::chrono::steady_clock::time_point report_started_;
   bool report_unsaved_ = false;
   const CompiledScene* track_for_ = nullptr;   ///< the compiled scene the track was sampled on
-  double margin_mm_ = 10;                      ///< interference margin [mm]
+  double margin_mm_ = kDefaultDesignMargin * 1e3;  ///< interference margin [mm]
   long long workspace_samples_ = 20000;        ///< workspace samples (moderate: a few seconds)
 };
 

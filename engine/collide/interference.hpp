@@ -67,6 +67,16 @@ struct PairClearance {
   Vec3 point_b = Vec3::Zero(); ///< nearest point on b, ground frame
 };
 
+/// The design margin every interference check starts from unless told otherwise [m]:
+/// `rstation interference --margin`, the editor's Interference panel and the report's
+/// interference section. 10 mm, because the shapes checked are the meshes as drawn (and
+/// capsule stand-ins), not the parts as built: tessellation of curved surfaces, machining and
+/// assembly tolerances (tenths of a millimetre), the deflection of a metre-scale arm under its
+/// payload (millimetres at the wrist), and cables and covers not modelled. Two bodies closer
+/// than this are reported; along a motion the samples are then dense enough that no point
+/// moves more than half of it (5 mm) between two.
+inline constexpr double kDefaultDesignMargin = 0.010;
+
 /// How densely a motion is checked.
 struct MotionCheckOptions {
   double margin = 0.0;      ///< design margin [m]: pairs closer than this are reported

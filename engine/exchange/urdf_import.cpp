@@ -306,7 +306,7 @@ class UrdfReader {
           l.inertia_check_warn = true;  // kept as written, as the scene's `inertia_check: warn`
           warn(in, element, "inertia is not physical: " + problem + " (accepted as published)");
         } else if (!problem.empty()) {
-          error(in, element, "inertia is not physical: " + problem);
+          error(in, element, "inertia is not physical: " + problem + " (--accept-unphysical-inertia imports it as published, with a warning)");
         }
       }
     }

@@ -35,6 +35,11 @@ void poseErrors(const SE3& T, const SE3& target, IkResult& r) {
   r.error_rotation = logSO3(T.R.transpose() * target.R).norm();
 }
 
+/// Whether the errors are within the tolerances asked for.
+bool withinTolerance(const IkResult& r, const IkOptions& o) {
+  return r.error_position <= o.tolerance_position && (o.position_only || r.error_rotation <= o.tolerance_rotation);
+}
+
 /// Brings a coordinate within its limits: a revolute angle first by whole turns (the same
 /// pose), then by clamping.
 double intoLimits(const Model& model, int i, double value) {
@@ -48,6 +53,33 @@ double intoLimits(const Model& model, int i, double value) {
 }
 
 }  // namespace
+
+int chainDegreesOfFreedom(const Model& model, Data& data, int frame, int samples) {
+  const int nu = static_cast<int>(model.independent.size());
+  std::uint64_t rng = 1;
+  VecX q = model.q_init;
+  int best = 0;
+  for (int s = 0; s <= samples && best < 6; ++s) {
+    if (s > 0) {
+      VecX fresh = q;
+      randomConfiguration(model, rng, fresh);
+      for (int i : model.independent) q[i] = fresh[i];
+      if (model.nc > 0 && !solveLoops(model, data, q).converged) continue;
+    }
+    forwardKinematics(model, data, q);
+    frameJacobianBody(model, data, frame, data.jacobian);
+    MatX Ju(6, nu);
+    if (model.nc > 0) loopVelocityMap(model, data, q);
+    for (int c = 0; c < nu; ++c) {
+      Ju.col(c) = data.jacobian.col(model.independent[c]);
+      if (model.nc > 0)
+        for (size_t r = 0; r < model.dependent.size(); ++r)
+          Ju.col(c) += data.jacobian.col(model.dependent[r]) * data.gamma(r, c);
+    }
+    best = std::max(best, numericalRank(Ju));
+  }
+  return best;
+}
 
 void randomConfiguration(const Model& model, std::uint64_t& state, VecX& q) {
   for (int i = 0; i < model.nq; ++i) {
@@ -79,13 +111,15 @@ IkResult solveIk(const Model& model, Data& data, int frame, const SE3& target, V
       forwardKinematics(model, data, q);
       const SE3 T = framePose(model, data, frame);
       poseErrors(T, target, result);
-      if (result.error_position <= options.tolerance_position && result.error_rotation <= options.tolerance_rotation) {
+      if (withinTolerance(result, options)) {
         result.converged = true;
         return result;
       }
-      // e = log(T⁻¹ T_target), body twist of the remaining motion.
+      // e = log(T⁻¹ T_target), body twist of the remaining motion; position only, its
+      // translational part e_p = Rᵀ (p_target − p) in the same body axes.
       const Vec6 e = logSE3(T.inverseTimes(target));
-      const double e_norm = e.norm();
+      const Vec3 e_p = T.R.transpose() * (target.p - T.p);
+      const double e_norm = options.position_only ? e_p.norm() : e.norm();
       if (options.record_history) result.history.push_back(e_norm);
       // Stalled (against a limit, or circling a singularity): less than 10% gained in four
       // steps; a fresh start is cheaper than waiting.
@@ -103,9 +137,17 @@ IkResult solveIk(const Model& model, Data& data, int frame, const SE3& target, V
         }
       }
       // Δq_u = Jᵀ (J Jᵀ + λ² 1)⁻¹ e with λ² = μ |e|²: damped far away, pure Newton at the solution.
-      Mat6 A = J * J.transpose();
-      A.diagonal().array() += options.damping * e.squaredNorm() + 1e-14;
-      const Vec6 y = A.llt().solve(e);
+      // Position only: the same with the linear rows J_p (the body twist's last three) and e_p.
+      Vec6 y = Vec6::Zero();
+      if (options.position_only) {
+        Mat3 A = J.bottomRows<3>() * J.bottomRows<3>().transpose();
+        A.diagonal().array() += options.damping * e_p.squaredNorm() + 1e-14;
+        y.tail<3>() = A.llt().solve(e_p);
+      } else {
+        Mat6 A = J * J.transpose();
+        A.diagonal().array() += options.damping * e.squaredNorm() + 1e-14;
+        y = A.llt().solve(e);
+      }
       double biggest = 0.0;
       if (open) {
         step.noalias() = J.transpose() * y;
@@ -123,7 +165,7 @@ IkResult solveIk(const Model& model, Data& data, int frame, const SE3& target, V
     }
     forwardKinematics(model, data, q);
     poseErrors(framePose(model, data, frame), target, result);
-    if (result.error_position <= options.tolerance_position && result.error_rotation <= options.tolerance_rotation) {
+    if (withinTolerance(result, options)) {
       result.converged = true;
       return result;
     }

@@ -6,6 +6,11 @@
 // with λ² = μ |e|² (Yamashita–Fukushima), so damping vanishes at the solution and the
 // convergence stays quadratic there while steps stay bounded near singularities. With loops,
 // J_u = J_u + J_v Γ and the dependent coordinates are re-closed after every step.
+// Position only (a chain of fewer than 6 degrees of freedom, whose orientation follows from
+// its position): the translational rows alone,
+//   e_p = R(q)ᵀ (p_target − p(q)),  J_p = the body Jacobian's linear rows,
+//   Δq_u = J_pᵀ (J_p J_pᵀ + λ² 1)⁻¹ e_p,  λ² = μ |e_p|²,
+// and the orientation is left free (error_rotation reported, not required).
 #pragma once
 
 #include "engine/format/model.hpp"
@@ -25,11 +30,12 @@ struct IkOptions {
   double max_step = 1.0;            ///< largest change of one coordinate per step [rad or m]
   std::uint64_t seed = 1;           ///< random restarts are repeatable for a given seed
   bool record_history = false;      ///< keep |e| after every step
+  bool position_only = false;       ///< reach the target's position; leave the orientation free
 };
 
 /// Outcome of an IK solve.
 struct IkResult {
-  bool converged = false;           ///< within both tolerances and within joint limits
+  bool converged = false;           ///< within both tolerances (position only: the position one) and within joint limits
   int iterations = 0;               ///< Newton steps taken, all attempts together
   int attempts = 0;                 ///< 1 + restarts used
   double error_position = 0.0;      ///< |p − p_target| [m]
@@ -41,6 +47,11 @@ struct IkResult {
 /// coordinates are free; dependent ones follow the loops. Allocation-free unless record_history
 /// or loops are present.
 IkResult solveIk(const Model& model, Data& data, int frame, const SE3& target, VecX& q, const IkOptions& options = {});
+
+/// Degrees of freedom of the chain to a frame: the largest rank of its 6 × nu Jacobian in the
+/// independent coordinates (J_u + J_v Γ with loops) over q_init and `samples` random
+/// configurations within limits (a singular pose can lower the rank, a generic one does not).
+int chainDegreesOfFreedom(const Model& model, Data& data, int frame, int samples = 8);
 
 /// A uniformly random configuration within the limits (±π for an unlimited revolute,
 /// ±1 m for an unlimited prismatic); state advances a splitmix64 generator.
