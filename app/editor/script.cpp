@@ -16,8 +16,10 @@ namespace {
 
 /// Frames a missing or hidden widget is waited for before the step fails.
 constexpr int kWidgetRetries = 8;
-/// Frames `wait` allows a background analysis (with a 2 ms pause each: about 20 s).
-constexpr int kWaitFrames = 10000;
+/// Frames `wait` allows a background analysis, with a 2 ms pause each (at least 10 min): a
+/// count, not a clock, so a slow machine only waits longer; past it the script fails, naming
+/// the line, instead of going on to a confusing failure at the next `expect`.
+constexpr int kWaitFrames = 300000;
 
 /// Number of words each verb takes: {fewest, most}.
 const std::map<std::string, std::pair<std::size_t, std::size_t>>& verbs() {
@@ -365,7 +367,9 @@ bool ScriptRunner::execute(Editor& editor, const ScriptCommand& c, const ScriptH
   }
   if (c.verb == "wait") {
     steps_.push_back({[](FrameInput&, FrameInput&) { std::this_thread::sleep_for(std::chrono::milliseconds(2)); },
-                      [&editor] { return !editor.busy(); }, kWaitFrames});
+                      [&editor] { return !editor.busy(); }, kWaitFrames,
+                      c.where() + ": wait: the background analysis did not finish within " +
+                          std::to_string(kWaitFrames) + " frames"});
     steps_.push_back({[](FrameInput&, FrameInput&) {}, nullptr, 0});  // one frame to show the result
     return true;
   }
@@ -419,7 +423,15 @@ bool ScriptRunner::next(Editor& editor, FrameInput& input, const ScriptHost& hos
       input = held_;
       input.wheel = now.wheel;
       input.text = now.text;
-      if (s.until && !s.until() && --s.limit > 0) return true;  // repeat this step next frame
+      if (s.until && !s.until()) {
+        if (--s.limit > 0) return true;  // repeat this step next frame
+        if (!s.on_limit.empty()) {
+          failure_ = s.on_limit;
+          commands_.clear();
+          steps_.clear();
+          return false;
+        }
+      }
       steps_.pop_front();
       return true;
     }

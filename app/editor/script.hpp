@@ -81,6 +81,7 @@ class ScriptRunner {
     std::function<void(FrameInput& held, FrameInput& now)> apply;
     std::function<bool()> until;  ///< repeat this step until it returns true (null: once)
     int limit = 0;                ///< at most this many repeats
+    std::string on_limit;         ///< when set: the script fails with this if `until` is still false after `limit`
   };
   bool execute(Editor& editor, const ScriptCommand& c, const ScriptHost& host);
   void fail(const ScriptCommand& c, const std::string& message);

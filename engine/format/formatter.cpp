@@ -19,7 +19,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <map>
 #include <sstream>
 
@@ -110,25 +109,41 @@ Spanning spanningTree(const FlatGraph& g, const std::vector<bool>& link_on, cons
   s.reversed.assign(nl, false);
   s.parent.assign(nl, -1);
   std::vector<bool> visited(nl, false), used(g.joints.size(), false);
-  std::function<void(int)> visit = [&](int link) {
+  // Iterative DFS (a chain of 100,000 links must not overflow the call stack): each frame is
+  // a link and the position in its incidence list, so the preorder and the cut joints come out
+  // exactly as the recursive walk would give them.
+  struct Frame {
+    int link;
+    size_t next;
+  };
+  std::vector<Frame> stack;
+  auto enter = [&](int link) {
     visited[link] = true;
     s.order.push_back(link);
-    for (int j : incident[link]) {
-      if (used[j]) continue;
-      used[j] = true;
-      const FlatJoint& fj = g.joints[j];
-      const int other = fj.parent_link == link ? fj.child_link : fj.parent_link;
-      if (visited[other]) {
-        s.cuts.push_back(j);
-        continue;
-      }
-      s.tree_joint[other] = j;
-      s.reversed[other] = fj.child_link == link;
-      s.parent[other] = link;
-      visit(other);
-    }
+    stack.push_back({link, 0});
   };
-  visit(g.ground);
+  enter(g.ground);
+  while (!stack.empty()) {
+    Frame& top = stack.back();
+    if (top.next == incident[top.link].size()) {
+      stack.pop_back();
+      continue;
+    }
+    const int link = top.link;
+    const int j = incident[link][top.next++];
+    if (used[j]) continue;
+    used[j] = true;
+    const FlatJoint& fj = g.joints[j];
+    const int other = fj.parent_link == link ? fj.child_link : fj.parent_link;
+    if (visited[other]) {
+      s.cuts.push_back(j);
+      continue;
+    }
+    s.tree_joint[other] = j;
+    s.reversed[other] = fj.child_link == link;
+    s.parent[other] = link;
+    enter(other);  // invalidates `top`; the loop re-reads the stack's back
+  }
   (void)link_on;
   return s;
 }
