@@ -130,10 +130,6 @@ if(TARGET urdf_export_test)
   endif()
 endif()
 
-if(RSTATION_BUILD_BENCH)
-  add_subdirectory(bench)
-endif()
-
 # The fuzz regression corpus (tests/fuzz/TARGET/: every input that ever crashed, and a
 # minimised sample): each tests/fuzz/TARGET_fuzz.cpp fed every file there by a plain driver, no
 # fuzzing (tools/fuzz fuzzes with clang's libFuzzer). The script parser links the editor; the
@@ -154,4 +150,8 @@ foreach(src ${RSTATION_FUZZ_SOURCES})
     COMMAND fuzz_replay_${corpus} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${corpus})
   set_tests_properties(Fuzz.Replay.${corpus} PROPERTIES LABELS "${labels}")
 endforeach()
+
+if(RSTATION_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 
