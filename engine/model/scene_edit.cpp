@@ -878,8 +878,9 @@ std::vector<ElementRef> removeWithDependents(Scene& scene, const ElementRef& ele
   // Removed all at once per module (contacts are named by their index).
   std::map<std::string, std::vector<ElementRef>> by_module;
   for (const ElementRef& e : all) by_module[e.module].push_back(e);
-  for (auto& [path, elems] : by_module) {
+  for (auto& [path, module_elems] : by_module) {
     Module& M = requireModule(s, path);
+    const std::vector<ElementRef>& elems = module_elems;  // a plain name: lambdas may not capture a structured binding before C++20's P1091 (clang 14)
     auto gone = [&](ElementKind kind, const std::string& name) {
       return std::any_of(elems.begin(), elems.end(), [&](const ElementRef& e) { return e.kind == kind && e.name == name; });
     };
