@@ -109,7 +109,9 @@ void BM_Hr120LowLevelPerSample(benchmark::State& state) {
   }
   state.SetLabel("low, " + std::to_string(samples) + " samples: time per sample");
 }
-BENCHMARK(BM_Hr120LowLevelPerSample)->Arg(101)->Arg(1000)->UseManualTime()->Unit(benchmark::kMicrosecond);
+// A fixed count of whole runs: with the manual time per sample, the library would otherwise
+// size the count to the per-sample time and run the motion for minutes.
+BENCHMARK(BM_Hr120LowLevelPerSample)->Arg(101)->Arg(1000)->UseManualTime()->Iterations(40)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
