@@ -5,38 +5,21 @@
 #include "app/commands.hpp"
 #include "app/dynamics_command.hpp"
 
+#include "../test_util.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <unistd.h>
-
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 
 namespace {
 
-namespace fs = std::filesystem;
-
 /// A directory of its own per test (CTest may run this file's tests at the same time).
-class SceneDir {
+class SceneDir : public rs::test::TempDir {
  public:
-  SceneDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("rstation_check_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~SceneDir() {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
-  }
+  SceneDir() : TempDir("rstation_check_") {}
 
   /// A scene of one arm (module `arm`, joint `arm/j`: ±90°, 1 rad/s) whose motion `move`
   /// (move.yaml) is `profile`.
@@ -63,10 +46,6 @@ motions:
   - {name: move, file: move.yaml}
 )");
   }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
- private:
-  fs::path dir_;
 };
 
 struct CheckRun {

@@ -6,7 +6,7 @@
 // frame) and leaving playback and sliders alone, and a soak run of a fixed number of mixed
 // actions in which no edit is lost. No verdict depends on the machine's speed: loops are bound
 // by counts, times are only printed. Skipped without an OSMesa context.
-#include "render_test_util.hpp"
+#include "editor_test_util.hpp"
 
 #include "app/editor/analysis_panel.hpp"
 #include "app/editor/document.hpp"
@@ -15,7 +15,6 @@
 #include "app/editor/script.hpp"
 #include "engine/model/motion_io.hpp"
 #include "engine/solve/kinematics.hpp"
-#include "render/texture_target.hpp"
 
 #include <gtest/gtest.h>
 
@@ -29,16 +28,11 @@
 namespace {
 
 namespace fs = std::filesystem;
-using rs::app::editor::Document;
-using rs::app::editor::Editor;
+using rs::test::scenePath;
+using rs::test::Session;
 
-std::string scenePath(const std::string& name) { return std::string(RSTATION_SOURCE_DIR) + "/scenes/" + name; }
-
-std::string outDir() {
-  const std::string d = std::string(RSTATION_BINARY_DIR) + "/editor_analysis_test";
-  fs::create_directories(d);
-  return d;
-}
+/// Where the tests leave their files (looked at by a person, not compared).
+std::string outDir() { return rs::test::outputDir("editor_analysis_test"); }
 
 /// A planar arm of three 1 m bars about z (capsules of radius 5 cm), limits ±175°, with a
 /// motion that folds it to 170°/170°, where L3 crosses L1.
@@ -64,40 +58,8 @@ std::string threeBarScene() {
   return (dir / "arm3.yaml").string();
 }
 
-/// An editor over a document drawing width × height frames into an offscreen target.
-struct Session {
-  Document doc;
-  std::unique_ptr<Editor> editor;
-  rs::render::TextureTarget target;
-  int width, height;
-  int frames = 0;
-
-  explicit Session(const std::string& scene, int w = 1280, int h = 720) : width(w), height(h) {
-    EXPECT_TRUE(doc.open(scene)) << (doc.loadErrors().empty() ? "" : doc.loadErrors()[0].str());
-    rs::app::editor::EditorOptions o;
-    o.show_frame_time = false;
-    o.autosave_seconds = 0;
-    editor = std::make_unique<Editor>(doc, *rs::test::GlFixture::get().renderer, o);
-    target.resize(w, h, 0);
-    frame({});
-    frame({});
-  }
-  void frame(const rs::app::editor::FrameInput& input) {
-    editor->frame(width, height, 1.0 / 60.0, &input);
-    target.bind();
-    editor->draw();
-    ++frames;
-  }
-  std::string run(const std::string& text) {
-    rs::app::editor::ScriptRunner runner(rs::app::editor::parseScript(text));
-    rs::app::editor::ScriptHost host;
-    host.screenshot = [this](const std::string& path) { rs::render::writePng(target.read(), path); };
-    rs::app::editor::FrameInput input;
-    while (runner.next(*editor, input, host)) frame(input);
-    return runner.failure();
-  }
-  const rs::Model& model() const { return doc.compiled()->model; }
-};
+/// The scene is expected to open in every test here.
+constexpr rs::test::SessionOptions kLoads{.expect_loads = true};
 
 /// Pixels close to the highlight red inside the viewport (red text elsewhere not counted).
 int redPixels(Session& s) {
@@ -115,7 +77,7 @@ int redPixels(Session& s) {
 
 TEST(EditorAnalysis, DraggingTheIkTargetMovesTheToolFrameOntoIt) {
   RSTATION_REQUIRE_GL();
-  Session s(scenePath("puma560.yaml"));
+  Session s(scenePath("puma560.yaml"), kLoads);
   ASSERT_EQ(s.run("menu \"Analyse/IK target\"\nexpect \"Status\" contains \"IK target on\"\n"), "");
   const rs::app::editor::IkDrag& ik = s.editor->ikTarget();
   ASSERT_TRUE(ik.active());
@@ -138,7 +100,7 @@ TEST(EditorAnalysis, DraggingTheIkTargetMovesTheToolFrameOntoIt) {
 
 TEST(EditorAnalysis, IkOnAPlanarArmFollowsThePositionOnly) {
   RSTATION_REQUIRE_GL();
-  Session s(threeBarScene());
+  Session s(threeBarScene(), kLoads);
   ASSERT_EQ(s.run("slide \"Pose/j2\" 40\nslide \"Pose/j3\" 40\nmenu \"Analyse/IK target\"\nmenu \"View/Top\"\nframes 2\n"
                   "drag \"Viewport\" -40 -25 shift\nframes 5\n"), "");
   const rs::app::editor::IkDrag& ik = s.editor->ikTarget();
@@ -157,7 +119,7 @@ double targetDistance(const rs::app::editor::IkDrag& ik) { return ik.target().p.
 
 TEST(EditorAnalysis, AnUnreachableIkTargetIsSolvedOnceAndLeavesPlaybackAndSlidersAlone) {
   RSTATION_REQUIRE_GL();
-  Session s(threeBarScene());
+  Session s(threeBarScene(), kLoads);
   ASSERT_EQ(s.run("slide \"Pose/j2\" 40\nslide \"Pose/j3\" 40\nmenu \"Analyse/IK target\"\nmenu \"View/Top\"\nframes 2\n"), "");
   const rs::app::editor::IkDrag& ik = s.editor->ikTarget();
   ASSERT_TRUE(ik.active());
@@ -210,7 +172,7 @@ TEST(EditorAnalysis, AnUnreachableIkTargetIsSolvedOnceAndLeavesPlaybackAndSlider
 
 TEST(EditorAnalysis, PlayingAMotionToHalfTimeShowsItsPoseThere) {
   RSTATION_REQUIRE_GL();
-  Session s(scenePath("puma560.yaml"));
+  Session s(scenePath("puma560.yaml"), kLoads);
   ASSERT_EQ(s.run("menu \"Analyse/Play\"\nwait\nexpect \"Play/time\" exists\n"), "");
   const auto& track = s.editor->analysis().track();
   ASSERT_TRUE(track.has_value());
@@ -240,7 +202,7 @@ TEST(EditorAnalysis, PlayingAMotionToHalfTimeShowsItsPoseThere) {
 
 TEST(EditorAnalysis, InterferenceAtAFoldedPoseListsThePairAndDrawsItRed) {
   RSTATION_REQUIRE_GL();
-  Session s(threeBarScene());
+  Session s(threeBarScene(), kLoads);
   ASSERT_EQ(s.run("slide \"Pose/j2\" 170\nslide \"Pose/j3\" 170\nmenu \"View/Top\"\nframes 2\n"), "");
   const int red_before = redPixels(s);
   ASSERT_EQ(s.run("menu \"Analyse/Interference\"\nwait\nframes 2\n"
@@ -262,7 +224,7 @@ TEST(EditorAnalysis, InterferenceAtAFoldedPoseListsThePairAndDrawsItRed) {
 
 TEST(EditorAnalysis, InterferenceAlongTheMotionSaysWhichPairsAndWhen) {
   RSTATION_REQUIRE_GL();
-  Session s(threeBarScene());
+  Session s(threeBarScene(), kLoads);
   ASSERT_EQ(s.run("menu \"Analyse/Interference along motion\"\nwait\nframes 1\n"
                   "expect \"Interference/0\" contains \"collides\"\n"), "");
   const auto& r = s.editor->analysis().interference();
@@ -281,7 +243,7 @@ TEST(EditorAnalysis, InterferenceAlongTheMotionSaysWhichPairsAndWhen) {
 
 TEST(EditorAnalysis, WorkspaceIsDrawnInThePanel) {
   RSTATION_REQUIRE_GL();
-  Session s(threeBarScene());
+  Session s(threeBarScene(), kLoads);
   ASSERT_EQ(s.run("menu \"Analyse/Workspace\"\nwait\nframes 2\nexpect \"Workspace/image\" exists\n"
                   "expect \"Status\" contains \"area\"\nscreenshot " + outDir() + "/workspace.png\n"), "");
   EXPECT_GT(s.editor->analysis().workspaceVoxels(), 100);
@@ -290,7 +252,7 @@ TEST(EditorAnalysis, WorkspaceIsDrawnInThePanel) {
 
 TEST(EditorAnalysis, ExportWritesTheDynamicsCsvsAndThePlot) {
   RSTATION_REQUIRE_GL();
-  Session s(scenePath("puma560.yaml"));
+  Session s(scenePath("puma560.yaml"), kLoads);
   const std::string csv = outDir() + "/puma_dynamics.csv", png = outDir() + "/puma_torques.png";
   fs::remove(csv);
   fs::remove(png);
@@ -315,7 +277,7 @@ TEST(EditorAnalysis, ExportWritesTheDynamicsCsvsAndThePlot) {
 
 TEST(EditorAnalysis, FrameSelectionFitsTheCameraToTheSelectedLink) {
   RSTATION_REQUIRE_GL();
-  Session s(scenePath("puma560.yaml"));
+  Session s(scenePath("puma560.yaml"), kLoads);
   ASSERT_EQ(s.run("click \"Tree/puma560/L2\"\nframes 2\n"), "");
   const int red_before = redPixels(s);  // the selected link is drawn red
   ASSERT_GT(red_before, 0);
@@ -329,7 +291,7 @@ TEST(EditorAnalysis, FrameSelectionFitsTheCameraToTheSelectedLink) {
 /// edits, undos and redos describe. Bound by the count of actions, never by the clock.
 TEST(EditorAnalysis, SoakOfMixedInputLosesNoEdit) {
   RSTATION_REQUIRE_GL();
-  Session s(threeBarScene(), 800, 500);
+  Session s(threeBarScene(), {.width = 800, .height = 500, .expect_loads = true});
   constexpr int kSteps = 250;
   const auto start = std::chrono::steady_clock::now();  // printed only
   using Masses = std::map<std::string, double>;

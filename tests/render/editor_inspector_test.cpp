@@ -3,106 +3,34 @@
 // compiled frame, inertia computed from a link's mesh is applied as the engine computes it, and
 // a spring added from the tree's context menu is in the compiled model until undone.
 // Skipped without an OSMesa context.
-#include "render_test_util.hpp"
+#include "editor_test_util.hpp"
 
 #include "app/editor/document.hpp"
-#include "app/editor/editor.hpp"
-#include "app/editor/script.hpp"
 #include "engine/model/mesh_inertia.hpp"
 #include "render/mesh_loader.hpp"
-#include "render/texture_target.hpp"
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <string>
 
 namespace {
 
-namespace fs = std::filesystem;
-using rs::app::editor::Document;
-using rs::app::editor::Editor;
+using rs::test::Session;
 
-std::string outDir(const std::string& test) {
-  const fs::path d = fs::path(RSTATION_BINARY_DIR) / "editor_inspector_test" / test;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
+/// This file's frames: 1280 × 900 (taller than the default 720).
+constexpr rs::test::SessionOptions kTall{.height = 900};
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+/// A fresh directory for one test's files.
+std::string outDir(const std::string& test) { return rs::test::freshDir("editor_inspector_test", test); }
 
-/// A chain world -j1-> a -j2-> b -j3-> c at the low level (springs act there), in `dir`.
-std::string writeChain(const std::string& dir) {
-  const std::string path = dir + "/chain.yaml";
-  std::ofstream(path) << R"(module: chain
-ground: world
-level: low
-links:
-  - {name: world}
-  - {name: a, mass: 2, com: [0, 0, 0.2], inertia: [0.02, 0.02, 0.01, 0, 0, 0], ports: [{name: top, xyz: [0, 0, 0.4]}]}
-  - {name: b, mass: 1, com: [0.15, 0, 0], inertia: [0.01, 0.01, 0.01, 0, 0, 0], ports: [{name: tip, xyz: [0.3, 0, 0]}]}
-  - {name: c, mass: 0.5, com: [0.1, 0, 0], inertia: [0.005, 0.005, 0.005, 0, 0, 0]}
-joints:
-  - {name: j1, type: revolute, parent: world, child: a, axis: [0, 0, 1]}
-  - {name: j2, type: revolute, parent: a.top, child: b, axis: [0, 1, 0]}
-  - {name: j3, type: revolute, parent: b.tip, child: c, axis: [0, 1, 0]}
-)";
-  return path;
-}
-
-struct Session {
-  Document doc;
-  std::unique_ptr<Editor> editor;
-  rs::render::TextureTarget target;
-  int width, height;
-
-  explicit Session(const std::string& scene, int w = 1280, int h = 900) : width(w), height(h) {
-    doc.open(scene);
-    rs::app::editor::EditorOptions o;
-    o.show_frame_time = false;
-    o.autosave_seconds = 0;
-    editor = std::make_unique<Editor>(doc, *rs::test::GlFixture::get().renderer, o);
-    target.resize(w, h, 0);
-    frame({});
-    frame({});
-  }
-  void frame(const rs::app::editor::FrameInput& input) {
-    editor->frame(width, height, 1.0 / 60.0, &input);
-    target.bind();
-    editor->draw();
-  }
-  std::string run(const std::string& text) {
-    rs::app::editor::ScriptRunner runner(rs::app::editor::parseScript(text));
-    rs::app::editor::ScriptHost host;
-    host.screenshot = [this](const std::string& path) { rs::render::writePng(target.read(), path); };
-    rs::app::editor::FrameInput input;
-    while (runner.next(*editor, input, host)) frame(input);
-    return runner.failure();
-  }
-  const rs::Joint& joint(const std::string& name) const {
-    for (const rs::Joint& j : doc.scene()->top.joints)
-      if (j.name == name) return j;
-    throw std::runtime_error("no joint " + name);
-  }
-  const rs::Link& link(const std::string& name) const {
-    for (const rs::Link& l : doc.scene()->top.links)
-      if (l.name == name) return l;
-    throw std::runtime_error("no link " + name);
-  }
-};
+/// The chain world -j1-> a -j2-> b -j3-> c at the low level (springs act there), in `dir`.
+std::string writeChain(const std::string& dir) { return rs::test::writeChain(dir, "low"); }
 
 TEST(EditorInspector, ZeroJointAxisIsRefusedWithTheReasonAndNothingChanges) {
   RSTATION_REQUIRE_GL();
   const std::string path = writeChain(outDir("zero_axis"));
-  const std::string before = slurp(path);
-  Session s(path);
+  const std::string before = rs::test::readText(path);
+  Session s(path, kTall);
   ASSERT_EQ(s.run(R"(
 click "Tree/chain/joints"
 click "Tree/chain/joints/j2"
@@ -111,34 +39,34 @@ set "Inspector/axis" "0, 0, 0"
 expect "Inspector/axis/error" contains "the axis must not be zero"
 expect "Status" contains "the axis must not be zero"
 )"), "");
-  EXPECT_TRUE(s.joint("j2").axis.isApprox(rs::Vec3::UnitY()));
+  EXPECT_TRUE(s.joint("", "j2").axis.isApprox(rs::Vec3::UnitY()));
   EXPECT_FALSE(s.doc.dirty());
   EXPECT_FALSE(s.doc.canUndo());
-  EXPECT_EQ(slurp(path), before);
+  EXPECT_EQ(rs::test::readText(path), before);
 
   // A non-unit axis is normalised, as one undoable edit.
   ASSERT_EQ(s.run("set \"Inspector/axis\" \"0, 0, 2\"\nexpect \"Inspector/axis\" equals \"0, 0, 1\"\n"), "");
-  EXPECT_TRUE(s.joint("j2").axis.isApprox(rs::Vec3::UnitZ()));
+  EXPECT_TRUE(s.joint("", "j2").axis.isApprox(rs::Vec3::UnitZ()));
   EXPECT_TRUE(s.doc.canUndo());
   ASSERT_EQ(s.run("key ctrl+z\n"), "");
-  EXPECT_TRUE(s.joint("j2").axis.isApprox(rs::Vec3::UnitY()));
+  EXPECT_TRUE(s.joint("", "j2").axis.isApprox(rs::Vec3::UnitY()));
 }
 
 TEST(EditorInspector, NegativeMassIsRefusedBesideTheField) {
   RSTATION_REQUIRE_GL();
-  Session s(writeChain(outDir("negative_mass")));
+  Session s(writeChain(outDir("negative_mass")), kTall);
   ASSERT_EQ(s.run(R"(
 click "Tree/chain/b"
 set "Inspector/mass" -1
 expect "Inspector/mass/error" contains "mass must be positive"
 )"), "");
-  EXPECT_DOUBLE_EQ(s.link("b").inertia.mass, 1.0);
+  EXPECT_DOUBLE_EQ(s.link("", "b").inertia.mass, 1.0);
   EXPECT_FALSE(s.doc.canUndo());
 }
 
 TEST(EditorInspector, SettingAPortsXyzMovesTheCompiledFrame) {
   RSTATION_REQUIRE_GL();
-  Session s(writeChain(outDir("port_xyz")));
+  Session s(writeChain(outDir("port_xyz")), kTall);
   ASSERT_EQ(s.run(R"(
 click "Tree/chain/b"
 click "Inspector/ports/tip"
@@ -159,15 +87,15 @@ expect "Status" contains "move port b.tip"
   EXPECT_TRUE(found);
   // Undo: back where it was.
   ASSERT_EQ(s.run("key ctrl+z\n"), "");
-  EXPECT_TRUE(s.link("b").ports[0].pose.p.isApprox(rs::Vec3(0.3, 0, 0)));
+  EXPECT_TRUE(s.link("", "b").ports[0].pose.p.isApprox(rs::Vec3(0.3, 0, 0)));
 }
 
 TEST(EditorInspector, InertiaFromMeshIsAppliedAsTheEngineComputesIt) {
   RSTATION_REQUIRE_GL();
   const std::string scene = std::string(RSTATION_SOURCE_DIR) + "/tests/render/data/mesh_arm.yaml";
-  Session s(scene);
+  Session s(scene, kTall);
   ASSERT_TRUE(s.doc.hasScene());
-  const rs::Link hand = s.link("hand");
+  const rs::Link hand = s.link("", "hand");
   ASSERT_EQ(hand.visuals.size(), 1u);
   const rs::MeshRef& hand_mesh = hand.visuals[0];
   ASSERT_EQ(s.run(R"(
@@ -184,18 +112,18 @@ expect "Status" contains "set the inertia of hand from its mesh"
   std::vector<std::array<std::uint32_t, 3>> t;
   for (std::size_t k = 0; k < mesh.triangles(); ++k) t.push_back({mesh.indices[3 * k], mesh.indices[3 * k + 1], mesh.indices[3 * k + 2]});
   const rs::RigidInertia expected = rs::meshVolumeProperties(v, t).withMass(0.5);
-  const rs::Link& after = s.link("hand");
+  const rs::Link& after = s.link("", "hand");
   EXPECT_DOUBLE_EQ(after.inertia.mass, 0.5);
   EXPECT_TRUE(after.inertia.com.isApprox(expected.com, 1e-12));
   EXPECT_TRUE(after.inertia.I_com.isApprox(expected.I_com, 1e-12)) << after.inertia.I_com;
   EXPECT_TRUE(s.doc.compileErrors().empty());
   ASSERT_EQ(s.run("key ctrl+z\n"), "");
-  EXPECT_TRUE(s.link("hand").inertia.com.isApprox(hand.inertia.com));
+  EXPECT_TRUE(s.link("", "hand").inertia.com.isApprox(hand.inertia.com));
 }
 
 TEST(EditorInspector, LinearSpringAddedBetweenTwoPortsIsCompiledUntilUndone) {
   RSTATION_REQUIRE_GL();
-  Session s(writeChain(outDir("spring")));
+  Session s(writeChain(outDir("spring")), kTall);
   ASSERT_TRUE(s.doc.compiled());
   const std::size_t before = s.doc.compiled()->model.springs.size();
   ASSERT_EQ(s.run(R"(
@@ -221,7 +149,7 @@ expect "Status" contains "add spring 'balancer'"
 
 TEST(EditorInspector, SpringToAnUnknownPortIsRefusedNamingIt) {
   RSTATION_REQUIRE_GL();
-  Session s(writeChain(outDir("spring_refused")));
+  Session s(writeChain(outDir("spring_refused")), kTall);
   ASSERT_EQ(s.run(R"(
 click "Tree/chain" right
 click "Tree/chain/context/AddSpring"
@@ -236,7 +164,7 @@ expect "Dialog/AddSpring/error" contains "nowhere"
 
 TEST(EditorInspector, GearAddedToALinkSetsItsGearSpec) {
   RSTATION_REQUIRE_GL();
-  Session s(writeChain(outDir("gear")));
+  Session s(writeChain(outDir("gear")), kTall);
   ASSERT_EQ(s.run(R"(
 click "Tree/chain/c" right
 click "Tree/chain/c/context/AddGear"
@@ -245,9 +173,9 @@ set "Dialog/AddGear/module" 0.001
 click "Dialog/AddGear/OK"
 expect "Status" contains "a gear of 40 teeth"
 )"), "");
-  ASSERT_TRUE(s.link("c").gear);
-  EXPECT_EQ(s.link("c").gear->teeth, 40);
-  EXPECT_DOUBLE_EQ(s.link("c").gear->radius(), 0.02);
+  ASSERT_TRUE(s.link("", "c").gear);
+  EXPECT_EQ(s.link("", "c").gear->teeth, 40);
+  EXPECT_DOUBLE_EQ(s.link("", "c").gear->radius(), 0.02);
 }
 
 }  // namespace

@@ -3,59 +3,20 @@
 // port or joint) refuses alike, saying in the status bar which module holds the element, the
 // file it comes from and how to open it, and changes nothing (the document stays clean). Headless
 // and scripted; skipped without an OSMesa context.
-#include "render_test_util.hpp"
+#include "editor_test_util.hpp"
 
 #include "app/editor/document.hpp"
 #include "app/editor/editor.hpp"
-#include "app/editor/script.hpp"
-#include "render/texture_target.hpp"
 
 #include <gtest/gtest.h>
 
 namespace {
 
-using rs::app::editor::Document;
-using rs::app::editor::Editor;
+using rs::test::scenePath;
+using rs::test::Session;
 
-std::string scenePath(const std::string& name) { return std::string(RSTATION_SOURCE_DIR) + "/scenes/" + name; }
-
-/// An editor over a document drawing width × height frames into an offscreen target.
-struct Session {
-  Document doc;
-  std::unique_ptr<Editor> editor;
-  rs::render::TextureTarget target;
-  int width, height;
-
-  explicit Session(const std::string& scene, int w = 1280, int h = 720) : width(w), height(h) {
-    EXPECT_TRUE(doc.open(scene)) << (doc.loadErrors().empty() ? "" : doc.loadErrors()[0].str());
-    rs::app::editor::EditorOptions o;
-    o.show_frame_time = false;
-    o.autosave_seconds = 0;
-    editor = std::make_unique<Editor>(doc, *rs::test::GlFixture::get().renderer, o);
-    target.resize(w, h, 0);
-    frame({});
-    frame({});
-  }
-  void frame(const rs::app::editor::FrameInput& input) {
-    editor->frame(width, height, 1.0 / 60.0, &input);
-    target.bind();
-    editor->draw();
-  }
-  /// Runs script text to its end; returns the failure ("" when none).
-  std::string run(const std::string& text) {
-    rs::app::editor::ScriptRunner runner(rs::app::editor::parseScript(text));
-    rs::app::editor::ScriptHost host;
-    rs::app::editor::FrameInput input;
-    while (runner.next(*editor, input, host)) frame(input);
-    return runner.failure();
-  }
-  /// The mass of link `name` in module `module` of the document's scene.
-  double mass(const std::string& module, const std::string& name) const {
-    for (const rs::Link& l : rs::app::editor::findModule(*doc.scene(), module)->links)
-      if (l.name == name) return l.inertia.mass;
-    return -1.0;
-  }
-};
+/// The scene is expected to open in every test here.
+constexpr rs::test::SessionOptions kLoads{.expect_loads = true};
 
 /// The status bar says the element, its module, the file and how to open the module.
 constexpr const char* kSaysReadOnly = R"(
@@ -66,15 +27,15 @@ expect "Status" contains "right-click base › Open module for editing"
 
 TEST(EditorReadOnly, AnInspectorEditOfAFileModuleSaysHowToOpenItAndChangesNothing) {
   RSTATION_REQUIRE_GL();
-  Session s(scenePath("hr120.yaml"));
-  const double before = s.mass("base", "lower_arm");
+  Session s(scenePath("hr120.yaml"), kLoads);
+  const double before = s.link("base", "lower_arm").inertia.mass;
   ASSERT_EQ(s.run(R"(
 click "Tree/base/lower_arm"
 expect "Inspector/readonly" contains "read-only"
 set "Inspector/mass" 152.5
 expect "Status" contains "base/lower_arm is in module 'base', read-only"
 )" + std::string(kSaysReadOnly)), "");
-  EXPECT_DOUBLE_EQ(s.mass("base", "lower_arm"), before) << "the mass is unchanged";
+  EXPECT_DOUBLE_EQ(s.link("base", "lower_arm").inertia.mass, before) << "the mass is unchanged";
   EXPECT_FALSE(s.doc.dirty());
   EXPECT_FALSE(s.doc.canUndo());
   // The hint beside the fields is wrapped inside the inspector, not cut off at its edge.
@@ -87,7 +48,7 @@ expect "Status" contains "base/lower_arm is in module 'base', read-only"
 
 TEST(EditorReadOnly, StructureActionsInAFileModuleRefuseTheSameWay) {
   RSTATION_REQUIRE_GL();
-  Session s(scenePath("hr120.yaml"));
+  Session s(scenePath("hr120.yaml"), kLoads);
   const std::size_t links = rs::app::editor::findModule(*s.doc.scene(), "base")->links.size();
   // Add link… into the module itself.
   ASSERT_EQ(s.run(R"(
@@ -115,7 +76,7 @@ expect "Status" contains "base/lower_arm is in module 'base', read-only"
 
 TEST(EditorReadOnly, OpenedForEditingTheSameEditsApply) {
   RSTATION_REQUIRE_GL();
-  Session s(scenePath("hr120.yaml"));
+  Session s(scenePath("hr120.yaml"), kLoads);
   ASSERT_EQ(s.run(R"(
 click "Tree/base" right
 click "Tree/base/context/Open"
@@ -124,7 +85,7 @@ expect "Inspector/readonly" missing
 set "Inspector/mass" 152.5
 expect "Status" contains "mass"
 )"), "");
-  EXPECT_DOUBLE_EQ(s.mass("base", "lower_arm"), 152.5);
+  EXPECT_DOUBLE_EQ(s.link("base", "lower_arm").inertia.mass, 152.5);
   EXPECT_TRUE(s.doc.dirty());
   ASSERT_EQ(s.run(R"(
 click "Tree/base" right

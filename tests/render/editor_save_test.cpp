@@ -2,46 +2,33 @@
 // save dialog lists the files a save writes, and Save As after editing an included module
 // writes the module to a new file unless told to overwrite it, so the scene that was opened
 // stays as it was. Skipped without an OSMesa context.
-#include "render_test_util.hpp"
+#include "editor_test_util.hpp"
 
 #include "app/editor/document.hpp"
-#include "app/editor/editor.hpp"
-#include "app/editor/script.hpp"
 #include "engine/model/scene_io.hpp"
-#include "render/texture_target.hpp"
 
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
 
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
+#include <string>
 
 namespace {
 
 namespace fs = std::filesystem;
-using rs::app::editor::Document;
-using rs::app::editor::Editor;
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rs::test::readText;
+using rs::test::Session;
 
 /// A fresh copy of scenes/hr120*.yaml and scenes/motions/ for one test, with each file's
 /// bytes, inode and modification time as copied.
 struct Hr120Copy {
   explicit Hr120Copy(const std::string& test) {
-    dir = (fs::path(RSTATION_BINARY_DIR) / "editor_save_test" / test).string();
-    fs::remove_all(dir);
+    dir = rs::test::freshDir("editor_save_test", test);
     fs::create_directories(dir + "/motions");
-    const fs::path src = fs::path(RSTATION_SOURCE_DIR) / "scenes";
-    for (const char* f : {"hr120.yaml", "hr120_base.yaml", "hr120_wrist.yaml"}) fs::copy_file(src / f, path(f));
-    for (const auto& e : fs::directory_iterator(src / "motions")) fs::copy_file(e.path(), path("motions/" + e.path().filename().string()));
+    rs::test::copyScenes(dir, {"hr120.yaml", "hr120_base.yaml", "hr120_wrist.yaml"});
+    for (const auto& e : fs::directory_iterator(rs::test::scenePath("motions"))) fs::copy_file(e.path(), path("motions/" + e.path().filename().string()));
     for (const char* f : {"hr120.yaml", "hr120_base.yaml", "hr120_wrist.yaml", "motions/hr120_pick.yaml"}) {
       struct stat st {};
       ::stat(path(f).c_str(), &st);
@@ -61,41 +48,8 @@ struct Hr120Copy {
   std::map<std::string, std::pair<std::string, struct stat>> before;
 };
 
-/// An editor over a document drawing frames into an offscreen target.
-struct Session {
-  Document doc;
-  std::unique_ptr<Editor> editor;
-  rs::render::TextureTarget target;
-
-  explicit Session(const std::string& scene) {
-    doc.open(scene);
-    rs::app::editor::EditorOptions o;
-    o.show_frame_time = false;
-    o.autosave_seconds = 0;
-    editor = std::make_unique<Editor>(doc, *rs::test::GlFixture::get().renderer, o);
-    target.resize(1280, 720, 0);
-    frame({});
-    frame({});
-  }
-  void frame(const rs::app::editor::FrameInput& input) {
-    editor->frame(1280, 720, 1.0 / 60.0, &input);
-    target.bind();
-    editor->draw();
-  }
-  std::string run(const std::string& text) {
-    rs::app::editor::ScriptRunner runner(rs::app::editor::parseScript(text));
-    rs::app::editor::ScriptHost host;
-    rs::app::editor::FrameInput input;
-    while (runner.next(*editor, input, host)) frame(input);
-    return runner.failure();
-  }
-};
-
-double lowerArmMass(const rs::Scene& s) {
-  for (const rs::Link& l : rs::app::editor::findModule(s, "base")->links)
-    if (l.name == "lower_arm") return l.inertia.mass;
-  return -1;
-}
+/// The mass of the link base/lower_arm in `s`.
+double lowerArmMass(const rs::Scene& s) { return rs::test::findLink(s, "base", "lower_arm").inertia.mass; }
 
 // The reported case: open the module base for editing, set the lower arm's mass, Save As.
 const char* const kEditMass =

@@ -1,89 +1,23 @@
 // Structural editing in the editor as a designer does it, headless: ctrl+click to select,
 // right-click for the context menu, the dialogs, undo; the document and the saved file are
 // checked after each step. Skipped without an OSMesa context.
-#include "render_test_util.hpp"
+#include "editor_test_util.hpp"
 
 #include "app/editor/document.hpp"
-#include "app/editor/editor.hpp"
-#include "app/editor/script.hpp"
 #include "engine/model/scene_io.hpp"
-#include "render/texture_target.hpp"
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
+#include <string>
 
 namespace {
 
-namespace fs = std::filesystem;
-using rs::app::editor::Document;
-using rs::app::editor::Editor;
-
-std::string scenePath(const std::string& name) { return std::string(RSTATION_SOURCE_DIR) + "/scenes/" + name; }
+using rs::test::scenePath;
+using rs::test::Session;
+using rs::test::writeChain;
 
 /// A fresh directory for one test's files (looked at by a person, not compared).
-std::string outDir(const std::string& test) {
-  const fs::path d = fs::path(RSTATION_BINARY_DIR) / "editor_structure_test" / test;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
-
-/// A chain world -j1-> a -j2-> b -j3-> c, written to `dir`/chain.yaml.
-std::string writeChain(const std::string& dir) {
-  const std::string path = dir + "/chain.yaml";
-  std::ofstream(path) << R"(module: chain
-ground: world
-links:
-  - {name: world}
-  - {name: a, mass: 2, com: [0, 0, 0.2], inertia: [0.02, 0.02, 0.01, 0, 0, 0], ports: [{name: top, xyz: [0, 0, 0.4]}]}
-  - {name: b, mass: 1, com: [0.15, 0, 0], inertia: [0.01, 0.01, 0.01, 0, 0, 0], ports: [{name: tip, xyz: [0.3, 0, 0]}]}
-  - {name: c, mass: 0.5, com: [0.1, 0, 0], inertia: [0.005, 0.005, 0.005, 0, 0, 0]}
-joints:
-  - {name: j1, type: revolute, parent: world, child: a, axis: [0, 0, 1]}
-  - {name: j2, type: revolute, parent: a.top, child: b, axis: [0, 1, 0]}
-  - {name: j3, type: revolute, parent: b.tip, child: c, axis: [0, 1, 0]}
-)";
-  return path;
-}
-
-/// An editor over a document drawing width × height frames into an offscreen target.
-struct Session {
-  Document doc;
-  std::unique_ptr<Editor> editor;
-  rs::render::TextureTarget target;
-  int width, height;
-
-  explicit Session(const std::string& scene, int w = 1280, int h = 720) : width(w), height(h) {
-    doc.open(scene);
-    rs::app::editor::EditorOptions o;
-    o.show_frame_time = false;
-    o.autosave_seconds = 0;
-    editor = std::make_unique<Editor>(doc, *rs::test::GlFixture::get().renderer, o);
-    target.resize(w, h, 0);
-    frame({});
-    frame({});
-  }
-  void frame(const rs::app::editor::FrameInput& input) {
-    editor->frame(width, height, 1.0 / 60.0, &input);
-    target.bind();
-    editor->draw();
-  }
-  std::string run(const std::string& text) {
-    rs::app::editor::ScriptRunner runner(rs::app::editor::parseScript(text));
-    rs::app::editor::ScriptHost host;
-    host.screenshot = [this](const std::string& path) { rs::render::writePng(target.read(), path); };
-    rs::app::editor::FrameInput input;
-    while (runner.next(*editor, input, host)) frame(input);
-    return runner.failure();
-  }
-  const rs::Joint& joint(const std::string& module, const std::string& name) const {
-    for (const rs::Joint& j : rs::app::editor::findModule(*doc.scene(), module)->joints)
-      if (j.name == name) return j;
-    throw std::runtime_error("no joint " + name);
-  }
-};
+std::string outDir(const std::string& test) { return rs::test::freshDir("editor_structure_test", test); }
 
 TEST(EditorStructure, GroupThreeElementsWithOneGatewaySaveReloadAndUndo) {
   RSTATION_REQUIRE_GL();

@@ -1,13 +1,12 @@
 // The editor as a designer uses it, headless: scripted clicks, typing, combos and menus run
 // frame by frame against an OSMesa context, with the document's state checked after each step
 // and frames written to PNG (and one compared with a golden). Skipped without an OSMesa context.
-#include "render_test_util.hpp"
+#include "editor_test_util.hpp"
 
 #include "app/editor/document.hpp"
 #include "app/editor/editor.hpp"
 #include "app/editor/script.hpp"
 #include "engine/model/scene_io.hpp"
-#include "render/texture_target.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,56 +20,11 @@ namespace {
 
 namespace fs = std::filesystem;
 using rs::app::editor::Document;
-using rs::app::editor::Editor;
-
-std::string scenePath(const std::string& name) { return std::string(RSTATION_SOURCE_DIR) + "/scenes/" + name; }
+using rs::test::scenePath;
+using rs::test::Session;
 
 /// Where the tests leave their frames (looked at by a person, not compared).
-std::string outDir() {
-  const std::string d = std::string(RSTATION_BINARY_DIR) + "/editor_test";
-  fs::create_directories(d);
-  return d;
-}
-
-/// An editor over a document drawing width × height frames into an offscreen target.
-struct Session {
-  Document doc;
-  std::unique_ptr<Editor> editor;
-  rs::render::TextureTarget target;
-  int width, height;
-
-  explicit Session(const std::string& scene, int w = 1280, int h = 720) : width(w), height(h) {
-    if (!scene.empty()) doc.open(scene);
-    rs::app::editor::EditorOptions o;
-    o.show_frame_time = false;
-    o.autosave_seconds = 0;
-    editor = std::make_unique<Editor>(doc, *rs::test::GlFixture::get().renderer, o);
-    target.resize(w, h, 0);
-    frame({});
-    frame({});
-  }
-  void frame(const rs::app::editor::FrameInput& input) {
-    editor->frame(width, height, 1.0 / 60.0, &input);
-    target.bind();
-    editor->draw();
-  }
-  /// Runs script text to its end; returns the failure ("" when none).
-  std::string run(const std::string& text) {
-    rs::app::editor::ScriptRunner runner(rs::app::editor::parseScript(text));
-    rs::app::editor::ScriptHost host;
-    host.screenshot = [this](const std::string& path) { rs::render::writePng(target.read(), path); };
-    rs::app::editor::FrameInput input;
-    while (runner.next(*editor, input, host)) frame(input);
-    return runner.failure();
-  }
-  /// The scene's link `name` in module `module`.
-  const rs::Link& link(const std::string& module, const std::string& name) const {
-    const rs::Module* m = rs::app::editor::findModule(*doc.scene(), module);
-    for (const rs::Link& l : m->links)
-      if (l.name == name) return l;
-    throw std::runtime_error("no link " + name);
-  }
-};
+std::string outDir() { return rs::test::outputDir("editor_test"); }
 
 TEST(EditorScript, ParsesCommandsAndRejectsUnknownOnesWithTheLine) {
   const auto cmds = rs::app::editor::parseScript("# c\nclick \"Tree/a b\"\n\nset \"Inspector/mass\" 1.5\n");
@@ -104,9 +58,7 @@ TEST(EditorDocument, UndoRedoRestoreTheSceneAndTheCleanState) {
 }
 
 TEST(EditorDocument, SaveAsWritesAFileThatLoadsWithTheEdit) {
-  const fs::path dir = fs::path(outDir()) / "save_as";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = rs::test::freshDir("editor_test", "save_as");
   Document doc;
   ASSERT_TRUE(doc.open(scenePath("hr120.yaml")));
   doc.edit("mass", [](rs::Scene& s) {
@@ -129,10 +81,8 @@ TEST(EditorDocument, SaveAsWritesAFileThatLoadsWithTheEdit) {
 }
 
 TEST(EditorDocument, AutosaveIsOfferedForRecoveryAndDiscarded) {
-  const fs::path dir = fs::path(outDir()) / "autosave";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  fs::copy_file(scenePath("fourbar.yaml"), dir / "fourbar.yaml");
+  const fs::path dir = rs::test::freshDir("editor_test", "autosave");
+  rs::test::copyScenes(dir.string(), {"fourbar.yaml"});
   Document doc;
   ASSERT_TRUE(doc.open((dir / "fourbar.yaml").string())) << (doc.loadErrors().empty() ? "" : doc.loadErrors()[0].str());
   EXPECT_FALSE(doc.hasRecoverableAutosave());
@@ -190,7 +140,7 @@ expect "Status" contains "not applied"
 
 TEST(Editor, WristAtTheLowLevelShowsItsGearTrainColouredByLevel) {
   RSTATION_REQUIRE_LLVMPIPE();
-  Session s(scenePath("hr120.yaml"), 960, 600);
+  Session s(scenePath("hr120.yaml"), {.width = 960, .height = 600});
   ASSERT_EQ(s.doc.compiled()->model.ngear, 0);
   ASSERT_EQ(s.run("combo \"Tree/wrist/level\" low\nexpect \"Tree/wrist/level\" equals \"low\"\n"), "");
   EXPECT_EQ(rs::app::editor::findModule(*s.doc.scene(), "wrist")->level, rs::Level::Low);

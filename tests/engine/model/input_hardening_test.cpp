@@ -6,40 +6,18 @@
 #include "engine/model/scene_io.hpp"
 #include "engine/model/text_check.hpp"
 
+#include "../../test_util.hpp"
+
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 namespace rs {
 namespace {
 
-namespace fs = std::filesystem;
-
 // A fresh directory of this test's own, removed at the end.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("rstation_hardening_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-
- private:
-  fs::path dir_;
+struct TempDir : test::TempDir {
+  TempDir() : test::TempDir("rstation_hardening_") {}
 };
 
 // The first diagnostic of loading `path` (a scene), or an empty one when it loads.

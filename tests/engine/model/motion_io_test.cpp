@@ -5,39 +5,18 @@
 
 #include "engine/model/scene_io.hpp"
 
+#include "../../test_util.hpp"
+
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 namespace rs {
 namespace {
 
-namespace fs = std::filesystem;
-
 /// A fresh directory for one test, removed at its end.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("rstation_motion_io_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-    return (dir_ / name).string();
-  }
-
- private:
-  fs::path dir_;
+struct TempDir : test::TempDir {
+  TempDir() : test::TempDir("rstation_motion_io_") {}
 };
 
 const std::map<std::string, std::string> kUIntoArm{{"base/U", "base/arm/U"}};

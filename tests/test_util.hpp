@@ -1,0 +1,47 @@
+// Shared by the tests that write their own input files: a fresh temporary directory per test.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <system_error>
+
+namespace rs::test {
+
+/// A fresh directory of the running test's own under the system's temp directory, named
+/// `prefix` + pid + the test's name (CTest may run one file's tests at the same time), removed
+/// at the end.
+class TempDir {
+ public:
+  /// Makes (empty) the directory temp/<prefix><pid>_<test name>.
+  explicit TempDir(const std::string& prefix) {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = std::filesystem::temp_directory_path() / (prefix + std::to_string(::getpid()) + "_" + info->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  /// Removes the directory and all in it.
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  /// Writes `text` byte for byte to the file `name` in the directory; returns its path.
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+    return path(name);
+  }
+  /// The path of the file `name` in the directory.
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+ private:
+  std::filesystem::path dir_;
+};
+
+}  // namespace rs::test
