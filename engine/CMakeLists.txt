@@ -21,6 +21,10 @@ add_library(rstation_engine STATIC
   solve/limits.cpp
   solve/losses.cpp
   solve/workspace.cpp
+  solve/forward_dynamics.cpp
+  solve/plant.cpp
+  solve/simulate.cpp
+  solve/modes.cpp
   collide/interference.cpp
   model/motion_io.cpp
   exchange/export_tree.cpp

@@ -1,0 +1,195 @@
+// Forward dynamics: composite rigid body mass matrix, bias by RNEA, the reduced system of the
+// closed chain, Cholesky.
+#include "engine/solve/forward_dynamics.hpp"
+
+#include "engine/solve/forces.hpp"
+#include "engine/solve/kinematics.hpp"
+#include "engine/solve/loops.hpp"
+#include "engine/solve/losses.hpp"
+#include "engine/solve/rnea.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace rs {
+
+namespace {
+
+/// T_pk = M' exp([S'] q) between joint frames, as the RNEA's forward pass forms it.
+void jointTransforms(const Model& model, Data& data, const VecX& q) {
+  for (int k = 1; k < model.nlinks; ++k) {
+    const int i = model.link_q[k];
+    const JointFrame& f = model.link_joint_frame[k];
+    SE3& T = data.joint_rel[k];
+    if (i < 0) {
+      T = f.M;
+      continue;
+    }
+    // R = R_M Rz(w q), p = p_M + v q · (R_M ẑ)
+    if (f.w != 0.0) {
+      const double s = std::sin(f.w * q[i]), c = std::cos(f.w * q[i]);
+      T.R.col(0) = c * f.M.R.col(0) + s * f.M.R.col(1);
+      T.R.col(1) = c * f.M.R.col(1) - s * f.M.R.col(0);
+      T.R.col(2) = f.M.R.col(2);
+    } else {
+      T.R = f.M.R;
+    }
+    T.p = f.M.p + (f.v * q[i]) * f.M.R.col(2);
+  }
+}
+
+}  // namespace
+
+void massMatrix(const Model& model, Data& data, const VecX& q, MatX& M, std::vector<Mat6>& composite) {
+  jointTransforms(model, data, q);
+  M.setZero(model.nq, model.nq);
+  if (model.armature.size() > 0) M = model.armature;
+  composite.resize(model.nlinks);
+  for (int k = 1; k < model.nlinks; ++k) composite[k] = model.link_joint_frame[k].inertia;
+  if (data.payload >= 0) composite[model.payloads[data.payload].link] += model.payloads[data.payload].joint_inertia;
+  // Children come after their parents: from the tips inwards each composite is whole when used.
+  for (int k = model.nlinks - 1; k > 0; --k) {
+    const int i = model.link_q[k];
+    const JointFrame& f = model.link_joint_frame[k];
+    if (i >= 0) {
+      // F = I_k^c S'_k, the wrench of a unit rate of joint i on everything outboard of it;
+      // M_ii = S'_kᵀ F; carried inwards, F gives M_ji = S'_jᵀ F at each joint j on the path.
+      Vec6 F = f.w * composite[k].col(2) + f.v * composite[k].col(5);
+      M(i, i) += f.w * F[2] + f.v * F[5];
+      for (int j = k; model.link_parent[j] > 0;) {
+        F = dAdInv(data.joint_rel[j], F);
+        j = model.link_parent[j];
+        const int n = model.link_q[j];
+        if (n < 0) continue;
+        const JointFrame& fj = model.link_joint_frame[j];
+        const double m = fj.w * F[2] + fj.v * F[5];
+        M(n, i) += m;
+        M(i, n) += m;
+      }
+    }
+    const int p = model.link_parent[k];
+    // I_p^c += Ad_{T_pk⁻¹}ᵀ I_k^c Ad_{T_pk⁻¹}
+    if (p > 0) composite[p] += transformInertia(data.joint_rel[k], composite[k]);
+  }
+}
+
+void massMatrix(const Model& model, Data& data, const VecX& q, MatX& M) {
+  std::vector<Mat6> composite;
+  massMatrix(model, data, q, M, composite);
+}
+
+Model withDeterminingCoordinates(const Model& model) {
+  if (model.actuated == Actuated::Exact) return model;
+  if (model.actuated == Actuated::Redundant)
+    throw std::runtime_error("forward dynamics: the model has more actuators than degrees of freedom");
+  Data data(model);
+  VecX q = model.q_init;
+  loopResidual(model, data, q);
+  loopJacobian(model, data, q);
+  const MatX& phi = data.constraint_jacobian;
+  const int rank = numericalRank(phi);
+  std::vector<bool> actuated(model.nq, false);
+  for (int i : model.independent) actuated[i] = true;
+  // Dependent coordinates: in order, each that raises the rank of Φ_v, until rank(Φ) of them.
+  std::vector<int> dependent;
+  MatX phi_v(phi.rows(), 0);
+  for (int i = 0; i < model.nq && static_cast<int>(dependent.size()) < rank; ++i) {
+    if (actuated[i]) continue;
+    MatX trial(phi.rows(), phi_v.cols() + 1);
+    trial << phi_v, phi.col(i);
+    if (numericalRank(trial) == trial.cols()) {
+      phi_v = trial;
+      dependent.push_back(i);
+    }
+  }
+  if (static_cast<int>(dependent.size()) < rank)
+    throw std::runtime_error("forward dynamics: the unactuated coordinates cannot satisfy the constraints");
+  Model out = model;
+  out.dependent = dependent;
+  for (int i = 0; i < model.nq; ++i)
+    if (!actuated[i] && std::find(dependent.begin(), dependent.end(), i) == dependent.end()) out.independent.push_back(i);
+  out.actuated = Actuated::Exact;
+  return out;
+}
+
+ForwardDynamics::ForwardDynamics(const Model& m)
+    : model(m),
+      data(m),
+      M(MatX::Zero(m.nq, m.nq)),
+      gamma_full(MatX::Zero(m.nq, m.independent.size())),
+      gamma_bias_full(VecX::Zero(m.nq)),
+      M_r(MatX::Zero(m.independent.size(), m.independent.size())),
+      h_r(VecX::Zero(m.independent.size())),
+      q_force(VecX::Zero(m.nq)),
+      f_ext_(m.nlinks, Vec6::Zero()),
+      zero_(VecX::Zero(m.nq)),
+      h_(VecX::Zero(m.nq)),
+      work_(VecX::Zero(m.nq)),
+      qdd_u_(VecX::Zero(m.independent.size())),
+      rhs_(VecX::Zero(m.independent.size())),
+      llt_(m.independent.size()) {
+  if (m.actuated != Actuated::Exact || static_cast<int>(m.independent.size()) != m.dof)
+    throw std::runtime_error("forward dynamics: the model's independent coordinates do not determine its motion (" +
+                             std::to_string(m.independent.size()) + " for " + std::to_string(m.dof) +
+                             " degrees of freedom)");
+  composite_.resize(m.nlinks, Mat6::Zero());
+  mg_.setZero(m.nq, m.independent.size());
+  // Independent rows of Γ̃ are unit rows, constant.
+  for (size_t c = 0; c < m.independent.size(); ++c) gamma_full(m.independent[c], c) = 1.0;
+}
+
+double ForwardDynamics::closeLoops(VecX& q, VecX& qd) {
+  if (model.nc == 0) return 0.0;
+  const LoopSolveResult r = solveLoops(model, data, q, 1e-12, 50);
+  if (!r.converged) {
+    std::ostringstream msg;
+    msg << "the loops do not close (residual " << r.residual << " after " << r.iterations << " Newton steps)";
+    throw std::runtime_error(msg.str());
+  }
+  loopVelocityMap(model, data, q);
+  completeVelocity(model, data, qd);
+  return r.residual;
+}
+
+void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& tau_u, const VecX* q_extra, VecX& qdd) {
+  // Γ̃ and γ̃: q̇ = Γ̃ q̇_u, q̈ = Γ̃ q̈_u + γ̃.
+  if (model.nc > 0) {
+    loopVelocityMap(model, data, q);
+    loopAccelerationBiasAtPoses(model, data, q, qd);
+    for (size_t r = 0; r < model.dependent.size(); ++r) {
+      gamma_full.row(model.dependent[r]) = data.gamma.row(r);
+      gamma_bias_full[model.dependent[r]] = data.gamma_bias[r];
+    }
+  }
+  // Q: springs, dampers and friction, as the inverse dynamics applies them.
+  std::fill(f_ext_.begin(), f_ext_.end(), Vec6::Zero());
+  q_force.setZero();
+  springDamperForces(model, data, q, qd, f_ext_, q_force);
+  addFrictionForces(model, qd, q_force);
+  if (q_extra) q_force += *q_extra;
+  // h = RNEA(q, q̇, 0), springs' wrenches on the links included; then M.
+  data.payload = payload;
+  rnea(model, data, q, qd, zero_, &f_ext_);
+  h_ = data.tau;
+  massMatrix(model, data, q, M, composite_);
+  // M_r = Γ̃ᵀ M Γ̃, h_r = Γ̃ᵀ (h − Q + M γ̃)
+  mg_.noalias() = M * gamma_full;
+  M_r.noalias() = gamma_full.transpose() * mg_;
+  work_ = h_ - q_force;
+  if (model.nc > 0) work_.noalias() += M * gamma_bias_full;
+  h_r.noalias() = gamma_full.transpose() * work_;
+  // M_r q̈_u = τ_u − h_r
+  llt_.compute(M_r);
+  if (llt_.info() != Eigen::Success)
+    throw std::runtime_error("forward dynamics: the reduced mass matrix is not positive definite (a coordinate moves no mass)");
+  rhs_ = tau_u - h_r;
+  qdd_u_ = llt_.solve(rhs_);
+  qdd.noalias() = gamma_full * qdd_u_;
+  qdd += gamma_bias_full;
+}
+
+double ForwardDynamics::kineticEnergy(const VecX& qd) const { return 0.5 * qd.dot(M * qd); }
+
+}  // namespace rs

@@ -1,0 +1,82 @@
+// Forward dynamics: the accelerations a set of actuator forces gives, at every level.
+//
+// Tree: the joint-space equation of motion M(q) q̈ + h(q, q̇) = τ + Q, with M by the composite
+// rigid body algorithm (Featherstone 2008, §6.2) in each link's joint frame,
+//   I_k^c = J_k + Σ_{c child of k} Ad_{T_kc⁻¹}ᵀ I_c^c Ad_{T_kc⁻¹},
+//   M_jk = S_jᵀ (the wrench I_k^c S_k carried to joint j's frame), j = k and every joint inboard,
+// plus the reflected rotor inertia (Model::armature), and h = RNEA(q, q̇, 0) (gravity, Coriolis,
+// the payload carried). Q: the spring-dampers' and the friction's generalized forces.
+// Closed chains and gear rows (DESIGN.md §4): the coordinates u (Model::independent) determine
+// the motion, q̇ = Γ̃ q̇_u and q̈ = Γ̃ q̈_u + γ̃ (Γ̃ = [1; Γ], γ̃ = [0; γ] in u, v order), and
+// d'Alembert's principle removes the constraint forces:
+//   M_r q̈_u = τ_u − h_r,   M_r = Γ̃ᵀ M Γ̃,   h_r = Γ̃ᵀ (h − Q + M γ̃),
+// solved by Cholesky (M_r is symmetric positive definite when the model's bodies have mass).
+// It is the inverse of closedChainInverseDynamics: τ_u = Γ̃ᵀ (M q̈ + h − Q). The transmissions'
+// efficiencies (the meshes', a lumped train's) are not part of it: friction is.
+#pragma once
+
+#include "engine/format/model.hpp"
+
+#include <Eigen/Cholesky>
+
+#include <vector>
+
+namespace rs {
+
+/// The joint-space mass matrix M(q) (nq × nq) of the spanning tree, reflected rotor inertia
+/// included, by the composite rigid body algorithm; zero rows and columns for cut joints. The
+/// payload data.payload names rides on its link. Writes data.joint_rel; `composite` is scratch
+/// (one 6×6 per link), allocation-free once it and M are sized.
+void massMatrix(const Model& model, Data& data, const VecX& q, MatX& M, std::vector<Mat6>& composite);
+
+/// The same with its own scratch (allocates).
+void massMatrix(const Model& model, Data& data, const VecX& q, MatX& M);
+
+/// The model with an independent set that determines its motion: the model itself when its
+/// actuated coordinates do (Actuated::Exact); otherwise its actuated coordinates and, for the
+/// degrees of freedom they leave free, the first coordinates in order that keep the dependent
+/// ones determined (rank of Φ_v at q_init). Throws std::runtime_error when the constraints leave
+/// fewer degrees of freedom than actuators (Actuated::Redundant).
+Model withDeterminingCoordinates(const Model& model);
+
+/// Forward dynamics of one model, every buffer allocated by the constructor: accelerations()
+/// allocates nothing. The model's independent set must determine its motion (Actuated::Exact;
+/// see withDeterminingCoordinates).
+class ForwardDynamics {
+ public:
+  /// Keeps a reference to `model`, which must outlive it. Throws std::runtime_error when the
+  /// model's independent coordinates do not determine its motion.
+  explicit ForwardDynamics(const Model& model);
+
+  /// Closes the loops at q for the independent coordinates it has (the dependent ones solved
+  /// from a warm start) and completes q̇ from its independent rates. Returns the loop residual;
+  /// throws std::runtime_error naming the residual when the loops do not close.
+  double closeLoops(VecX& q, VecX& qd);
+
+  /// q̈ (nq, every coordinate) for (q, q̇) that satisfy the loops, actuator forces tau_u
+  /// (model.independent order) and further generalized forces q_extra (nq, may be null) acting
+  /// beside the springs, dampers and friction of the model. Fills M, M_r, h_r.
+  void accelerations(const VecX& q, const VecX& qd, const VecX& tau_u, const VecX* q_extra, VecX& qdd);
+
+  /// Kinetic energy ½ q̇ᵀ M q̇ at the last accelerations() call [J].
+  double kineticEnergy(const VecX& qd) const;
+
+  const Model& model;   ///< the model, its independent set the state's coordinates
+  Data data;            ///< solver scratch for model
+  MatX M;               ///< nq × nq mass matrix at the last call
+  MatX gamma_full;      ///< nq × nu: Γ̃, q̇ = Γ̃ q̇_u
+  VecX gamma_bias_full; ///< nq: γ̃, q̈ = Γ̃ q̈_u + γ̃
+  MatX M_r;             ///< nu × nu reduced mass matrix Γ̃ᵀ M Γ̃
+  VecX h_r;             ///< nu: reduced bias forces Γ̃ᵀ (h − Q + M γ̃)
+  VecX q_force;         ///< nq: the springs', dampers' and friction's generalized forces Q at the last call
+  int payload = -1;     ///< payload carried (index into model.payloads), −1 none
+
+ private:
+  std::vector<Vec6> f_ext_;
+  std::vector<Mat6> composite_;
+  MatX mg_;
+  VecX zero_, h_, work_, qdd_u_, rhs_;
+  Eigen::LLT<MatX> llt_;
+};
+
+}  // namespace rs

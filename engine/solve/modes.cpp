@@ -1,0 +1,78 @@
+// Modal analysis about a pose: finite-difference stiffness and damping, generalized eigenproblem.
+#include "engine/solve/modes.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rs {
+
+ModalAnalysis modalAnalysis(Plant& plant, const VecX& q0, const VecX& tau, bool hold_actuators) {
+  ModalAnalysis out;
+  const int ny = plant.ny();
+  std::vector<bool> held(ny, false);
+  if (hold_actuators)
+    for (int a : plant.actuator) held[a] = true;
+  for (int i = 0; i < ny; ++i) {
+    if (held[i]) continue;
+    out.free.push_back(i);
+    out.coordinates.push_back(i < plant.nu ? plant.model.q_name[plant.model.independent[i]]
+                                           : plant.joints[i - plant.nu].name + " (motor)");
+  }
+  const int nf = static_cast<int>(out.free.size());
+  if (nf == 0) return out;
+  VecX q = q0, qd = VecX::Zero(plant.model.nq);
+  const VecX y0 = plant.stateOf(q0), yd0 = VecX::Zero(ny);
+  // F = diag(M_r, A) ÿ = τ − h at (y, ẏ).
+  VecX a(ny);
+  auto force = [&](const VecX& y, const VecX& yd) {
+    plant.accelerations(y, yd, tau, q, qd, a);
+    VecX F(ny);
+    F.head(plant.nu).noalias() = plant.dynamics.M_r * a.head(plant.nu);
+    if (plant.ne > 0) F.tail(plant.ne).noalias() = plant.motor_inertia * a.tail(plant.ne);
+    return F;
+  };
+  force(y0, yd0);
+  MatX Mfull = MatX::Zero(ny, ny);
+  Mfull.topLeftCorner(plant.nu, plant.nu) = plant.dynamics.M_r;
+  if (plant.ne > 0) Mfull.bottomRightCorner(plant.ne, plant.ne) = plant.motor_inertia;
+  out.mass.resize(nf, nf);
+  out.stiffness.resize(nf, nf);
+  out.damping.resize(nf, nf);
+  for (int r = 0; r < nf; ++r)
+    for (int c = 0; c < nf; ++c) out.mass(r, c) = Mfull(out.free[r], out.free[c]);
+  for (int c = 0; c < nf; ++c) {
+    const int j = out.free[c];
+    // central differences, K_f = −∂F_f/∂y_f and C_f = −∂F_f/∂ẏ_f
+    const double h = 1e-6 * std::max(1.0, std::abs(y0[j])), hv = 1e-4;
+    VecX yp = y0, ym = y0, vp = yd0, vm = yd0;
+    yp[j] += h;
+    ym[j] -= h;
+    vp[j] += hv;
+    vm[j] -= hv;
+    const VecX Fyp = force(yp, yd0), Fym = force(ym, yd0), Fvp = force(y0, vp), Fvm = force(y0, vm);
+    for (int r = 0; r < nf; ++r) {
+      out.stiffness(r, c) = -(Fyp[out.free[r]] - Fym[out.free[r]]) / (2.0 * h);
+      out.damping(r, c) = -(Fvp[out.free[r]] - Fvm[out.free[r]]) / (2.0 * hv);
+    }
+  }
+  const MatX K = 0.5 * (out.stiffness + out.stiffness.transpose());
+  const MatX C = 0.5 * (out.damping + out.damping.transpose());
+  Eigen::GeneralizedSelfAdjointEigenSolver<MatX> eig(K, out.mass);
+  for (int n = 0; n < nf; ++n) {
+    const double w2 = eig.eigenvalues()[n];
+    const VecX phi = eig.eigenvectors().col(n);  // M-normalised: φᵀ M φ = 1
+    Mode m;
+    const double w = std::sqrt(std::abs(w2));
+    m.frequency = (w2 < 0 ? -1.0 : 1.0) * w / (2.0 * M_PI);
+    m.damping_ratio = w > 0 ? phi.dot(C * phi) / (2.0 * w) : 0.0;
+    Eigen::Index at;
+    phi.cwiseAbs().maxCoeff(&at);
+    m.shape = phi / phi[at];
+    out.modes.push_back(m);
+  }
+  return out;
+}
+
+}  // namespace rs

@@ -1,0 +1,219 @@
+// Simulation of a plant under joint-space control: references, feed-forward, RK4.
+#include "engine/solve/simulate.hpp"
+
+#include "engine/solve/dynamics.hpp"
+#include "engine/solve/kinematics.hpp"
+#include "engine/solve/loops.hpp"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+namespace rs {
+
+namespace {
+
+/// Positions of the plant's free coordinates (those no actuator holds) at rest under the
+/// actuators' torques: Newton on ÿ_free(y) = 0 with a finite-difference Jacobian. The elastic
+/// elements start deflected under the load instead of released from undeflected.
+void staticEquilibrium(Plant& plant, VecX& y, const VecX& tau, VecX& q, VecX& qd) {
+  const int ny = plant.ny();
+  std::vector<bool> held(ny, false);
+  for (int a : plant.actuator) held[a] = true;
+  std::vector<int> free;
+  for (int i = 0; i < ny; ++i)
+    if (!held[i]) free.push_back(i);
+  if (free.empty()) return;
+  const int nf = static_cast<int>(free.size());
+  const VecX zero = VecX::Zero(ny);
+  VecX a(ny), a2(ny);
+  MatX J(nf, nf);
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    plant.accelerations(y, zero, tau, q, qd, a);
+    VecX f(nf);
+    for (int r = 0; r < nf; ++r) f[r] = a[free[r]];
+    if (f.cwiseAbs().maxCoeff() < 1e-9) return;
+    for (int c = 0; c < nf; ++c) {
+      const double h = 1e-7 * std::max(1.0, std::abs(y[free[c]]));
+      VecX yp = y;
+      yp[free[c]] += h;
+      plant.accelerations(yp, zero, tau, q, qd, a2);
+      for (int r = 0; r < nf; ++r) J(r, c) = (a2[free[r]] - a[free[r]]) / h;
+    }
+    const VecX step = J.fullPivLu().solve(-f);
+    for (int r = 0; r < nf; ++r) y[free[r]] += step[r];
+  }
+}
+
+/// Angle of the rotation between two frames, |log(R_aᵀ R_b)| [rad].
+double angleBetween(const Mat3& Ra, const Mat3& Rb) {
+  const double c = std::clamp(0.5 * ((Ra.transpose() * Rb).trace() - 1.0), -1.0, 1.0);
+  return std::acos(c);
+}
+
+}  // namespace
+
+SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforward, const Motion& motion,
+                       const SimulationOptions& o) {
+  if (!(o.rate > 0.0) || o.substeps < 1) throw std::runtime_error("simulate: the control rate and substeps must be positive");
+  DynamicsSampler reference(rigid, motion);
+  std::unique_ptr<DynamicsSampler> ff;
+  const bool own_level = &feedforward == &rigid;
+  if (o.controller == Controller::ComputedTorque && !own_level) ff = std::make_unique<DynamicsSampler>(feedforward, motion);
+  const int na = static_cast<int>(rigid.independent.size());
+  const std::vector<int>& D = reference.main_driven;
+  SimulationRun run;
+  for (int i : D) run.joints.push_back(rigid.q_name[i]);
+  for (int i : rigid.independent) run.actuators.push_back(rigid.q_name[i]);
+  const double t0 = motion.start_time(), t_end = t0 + motion.duration();
+  run.motion_end = t_end;
+  const double period = 1.0 / o.rate, h = period / o.substeps;
+  const long periods = static_cast<long>(std::ceil((t_end + o.settle - t0) / period - 1e-9));
+
+  // Feed-forward on the actuators: τ_u directly at the plant's own level; from another level's
+  // main-joint torques by equal power, τ_u = Cᵀ τ_D.
+  Data coupling_data(rigid);
+  std::vector<int> main_rows;
+  VecX tau_ff = VecX::Zero(na);
+  auto feedForward = [&](double t) {
+    tau_ff.setZero();
+    if (o.controller != Controller::ComputedTorque) return;
+    if (own_level) {
+      tau_ff = reference.tau_u;
+      return;
+    }
+    ff->sample(t);
+    const MatX C = mainCoupling(rigid, coupling_data, reference.q, &main_rows);
+    const std::vector<int>& Dff = ff->main_driven;
+    for (size_t r = 0; r < Dff.size(); ++r) {
+      const int row = static_cast<int>(std::find(main_rows.begin(), main_rows.end(), Dff[r]) - main_rows.begin());
+      if (row < static_cast<int>(main_rows.size())) tau_ff += C.row(row).transpose() * ff->tau_main[r];
+    }
+  };
+
+  // Start on the reference at rest under its holding torques, the elastic elements deflected.
+  reference.sample(t0);
+  feedForward(t0);
+  VecX q = reference.q, qd = VecX::Zero(rigid.nq);
+  VecX y = plant.stateOf(q), yd = VecX::Zero(plant.ny());
+  {
+    VecX holding = reference.tau_u;
+    staticEquilibrium(plant, y, holding, q, qd);
+  }
+  // Gains from the rigid reduced mass matrix at the start.
+  VecX kp(na), kd(na);
+  {
+    const Model determined = withDeterminingCoordinates(rigid);
+    ForwardDynamics rigid_fd(determined);
+    VecX qdd(rigid.nq), zero_tau = VecX::Zero(rigid_fd.model.independent.size());
+    rigid_fd.accelerations(reference.q, VecX::Zero(rigid.nq), zero_tau, nullptr, qdd);
+    const double wc = 2.0 * M_PI * o.bandwidth;
+    for (int r = 0; r < na; ++r) {
+      const double m = rigid_fd.M_r(r, r);
+      kp[r] = m * wc * wc;
+      kd[r] = 2.0 * o.damping_ratio * m * wc;
+    }
+  }
+  Data tool_data(plant.model), ref_data(rigid);
+  const bool tool = o.tool_frame >= 0;
+  run.peak_joint_error.assign(D.size(), 0.0);
+  VecX tau = VecX::Zero(na), ydd(plant.ny());
+  auto record = [&](double t) {
+    run.max_loop_residual = std::max(run.max_loop_residual, plant.coordinates(y, yd, q, qd));
+    VecX qD(D.size()), qrD(D.size()), motor(na);
+    for (size_t r = 0; r < D.size(); ++r) {
+      qD[r] = q[D[r]];
+      qrD[r] = reference.q[D[r]];
+      if (t <= t_end + 1e-12) run.peak_joint_error[r] = std::max(run.peak_joint_error[r], std::abs(qD[r] - qrD[r]));
+    }
+    for (int r = 0; r < na; ++r) motor[r] = y[plant.actuator[r]];
+    run.t.push_back(t);
+    run.q.push_back(qD);
+    run.q_ref.push_back(qrD);
+    run.motor.push_back(motor);
+    run.tau.push_back(tau);
+    run.elastic.push_back(plant.elasticTorques());
+    if (tool) {
+      forwardKinematics(plant.model, tool_data, q);
+      forwardKinematics(rigid, ref_data, reference.q);
+      const SE3 T = framePose(plant.model, tool_data, o.tool_frame), R = framePose(rigid, ref_data, o.tool_frame);
+      run.tool_position.push_back(T.p);
+      run.tool_error.push_back((T.p - R.p).norm());
+      run.tool_angle_error.push_back(angleBetween(R.R, T.R));
+      if (t <= t_end + 1e-12) {
+        run.peak_tool_error = std::max(run.peak_tool_error, run.tool_error.back());
+        run.peak_tool_angle_error = std::max(run.peak_tool_angle_error, run.tool_angle_error.back());
+      }
+    }
+  };
+  plant.accelerations(y, yd, tau, q, qd, ydd);  // elastic torques of the start
+  record(t0);
+
+  double seconds = 0.0;
+  VecX k1y, k1v, k2y, k2v, k3y, k3v, k4y, k4v, ys, vs;
+  for (long k = 0; k < periods; ++k) {
+    const double t = t0 + k * period, tr = std::min(t, t_end);
+    reference.sample(tr);
+    feedForward(tr);
+    // τ = sat(τ_ff + K_p (y_ref − y) + K_d (ẏ_ref − ẏ)), held for the period.
+    bool clipped = false;
+    for (int r = 0; r < na; ++r) {
+      const int i = rigid.independent[r];
+      const double vref = t <= t_end ? reference.qd[i] : 0.0;
+      double u = tau_ff[r] + kp[r] * (reference.q[i] - y[plant.actuator[r]]) + kd[r] * (vref - yd[plant.actuator[r]]);
+      if (o.torque_limit.size() == na && std::isfinite(o.torque_limit[r]) && std::abs(u) > o.torque_limit[r]) {
+        u = std::copysign(o.torque_limit[r], u);
+        clipped = true;
+      }
+      tau[r] = u;
+    }
+    run.saturated += clipped ? 1 : 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (int s = 0; s < o.substeps; ++s) {
+      // RK4 on (y, ẏ): k1 = f(y, ẏ), k2 = f(y + h/2 k1), k3 = f(y + h/2 k2), k4 = f(y + h k3)
+      k1y = yd;
+      plant.accelerations(y, yd, tau, q, qd, k1v);
+      ys = y + 0.5 * h * k1y;
+      vs = yd + 0.5 * h * k1v;
+      k2y = vs;
+      plant.accelerations(ys, vs, tau, q, qd, k2v);
+      ys = y + 0.5 * h * k2y;
+      vs = yd + 0.5 * h * k2v;
+      k3y = vs;
+      plant.accelerations(ys, vs, tau, q, qd, k3v);
+      ys = y + h * k3y;
+      vs = yd + h * k3v;
+      k4y = vs;
+      plant.accelerations(ys, vs, tau, q, qd, k4v);
+      y += (h / 6.0) * (k1y + 2.0 * k2y + 2.0 * k3y + k4y);
+      yd += (h / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+      ++run.steps;
+    }
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    plant.accelerations(y, yd, tau, q, qd, ydd);  // the elastic torques at the sample
+    record(t + period);
+  }
+  run.seconds = seconds;
+
+  // Residual vibration: the tool's excursion about where it comes to rest after the motion.
+  if (tool && !run.t.empty()) {
+    const Vec3 p_final = run.tool_position.back();
+    run.final_tool_error = run.tool_error.back();
+    double last_out = -1.0;
+    for (size_t n = 0; n < run.t.size(); ++n) {
+      if (run.t[n] < t_end - 1e-12) continue;
+      const double d = (run.tool_position[n] - p_final).norm();
+      run.residual_vibration = std::max(run.residual_vibration, d);
+      if (d > o.settle_tolerance) last_out = run.t[n];
+    }
+    // Still outside the tolerance in the window's last tenth: not settled within it.
+    run.settling_time = last_out < 0.0 ? 0.0 : last_out > t_end + 0.9 * o.settle ? -1.0 : last_out - t_end;
+  }
+  return run;
+}
+
+}  // namespace rs
