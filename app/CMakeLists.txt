@@ -44,3 +44,11 @@ target_link_libraries(rstation_editor PUBLIC rstation_app rstation_render PRIVAT
 
 add_executable(rstation main.cpp)
 target_link_libraries(rstation PRIVATE rstation_editor rstation_app CLI11::CLI11)
+# Compile cost (a clean CI run builds everything on 2 cores): the command line and the editor
+# are glue between the engine and the renderer, whose numerics keep -O3; at -O2 commands.cpp
+# compiles in 24 s instead of 30 (most of it is the front end: nlohmann::json and CLI11).
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  foreach(glue rstation_app rstation_editor rstation)
+    target_compile_options(${glue} PRIVATE -O2)
+  endforeach()
+endif()
