@@ -35,6 +35,7 @@ add_library(rstation_engine STATIC
   design/sizing.cpp
   design/drives.cpp
   design/mesh_loads.cpp
+  design/elastic_drives.cpp
 )
 target_include_directories(rstation_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # Eigen and the standard library, parsed once for the library's sources (compile cost on 2 cores).

@@ -3,6 +3,9 @@
 // and the weight of a link at rest carried by its bearing.
 #include "engine/design/sizing.hpp"
 
+#include "engine/design/elastic_drives.hpp"
+#include "engine/solve/modes.hpp"
+
 #include "engine/model/scene_io.hpp"
 #include "tests/test_util.hpp"
 
@@ -329,6 +332,116 @@ TEST(Drives, ADriveNamingAJointThatIsNotAnActuatedMainJointIsRefusedAtItsLine) {
     const Diagnostic& d = e.diagnostics().front();
     EXPECT_EQ(d.mark.line, 10);
     EXPECT_NE(d.message.find("did you mean 'spin'"), std::string::npos) << d.message;
+  }
+}
+
+// ---- Elastic drives (engine/design/elastic_drives.hpp) on the HR120
+
+/// The HR120 with every module at one level.
+struct Hr120AtLevel {
+  Scene scene;
+  Model model;
+  explicit Hr120AtLevel(Level level) : scene(loadScene(std::string(RSTATION_SOURCE_DIR) + "/scenes/hr120.yaml")) {
+    LevelOverrides all;
+    for (const FlatModule& m : flatten(scene).modules) all[m.path] = level;
+    model = compile(flatten(scene, all));
+  }
+};
+
+constexpr double kNmPerArcminToNmPerRad = 10800.0 / std::numbers::pi;  // 1 arcmin = π/10800 rad
+
+TEST(ElasticDrives, AtTheIntermediateLevelEachHr120AxisTakesItsCataloguedReducersStiffness) {
+  const Hr120AtLevel hr(Level::Intermediate);
+  const ElasticDrives e = elasticDrives(hr.scene, hr.model, defaultCatalog());
+  ASSERT_EQ(e.spec.joints.size(), 6u) << (e.notes.empty() ? "" : e.notes.front());
+  EXPECT_TRUE(e.spec.meshes.empty());
+  // The figures of assets/catalog/reducers.yaml, as the datasheets print them: Nabtesco RV-N
+  // (K in N·m/arcmin, one slope: K1 = K2 = K3) and Harmonic Drive CSG-2UH (K1, K2, K3 in N·m/rad, T1, T2 in N·m).
+  struct Expected {
+    const char* joint;
+    double k1, k2, k3, t1, t2;
+  };
+  const Expected expected[] = {
+      {"base/S", 948 * kNmPerArcminToNmPerRad, 948 * kNmPerArcminToNmPerRad, 948 * kNmPerArcminToNmPerRad, 0, 0},   // RV-380N i=117
+      {"base/L", 2600 * kNmPerArcminToNmPerRad, 2600 * kNmPerArcminToNmPerRad, 2600 * kNmPerArcminToNmPerRad, 0, 0},  // RV-700N i=142.44
+      {"base/U", 1620 * kNmPerArcminToNmPerRad, 1620 * kNmPerArcminToNmPerRad, 1620 * kNmPerArcminToNmPerRad, 0, 0},  // RV-500N i=123
+      {"wrist/R1", 54000, 78000, 98000, 29, 108},             // CSG-32-50-2UH
+      {"wrist/B", 67000, 110000, 120000, 29, 108},            // CSG-32-80-2UH
+      {"wrist/R2", 13000, 18000, 23000, 7, 25}};              // CSG-20-50-2UH
+  for (const Expected& x : expected) {
+    const auto j = std::find_if(e.spec.joints.begin(), e.spec.joints.end(), [&](const ElasticJoint& j) { return j.name == x.joint; });
+    ASSERT_NE(j, e.spec.joints.end()) << x.joint;
+    EXPECT_EQ(j->q, hr.model.findCoordinate(x.joint));
+    EXPECT_NEAR(j->compliance.k1, x.k1, 1e-9 * x.k1) << x.joint;
+    EXPECT_NEAR(j->compliance.k2, x.k2, 1e-9 * x.k1) << x.joint;
+    EXPECT_NEAR(j->compliance.k3, x.k3, 1e-9 * x.k1) << x.joint;
+    EXPECT_DOUBLE_EQ(j->compliance.t1, x.t1) << x.joint;
+    EXPECT_DOUBLE_EQ(j->compliance.t2, x.t2) << x.joint;
+    EXPECT_GT(j->compliance.damping, 0.0) << x.joint;
+  }
+  // The high level stays rigid unless asked.
+  const Hr120AtLevel high(Level::High);
+  EXPECT_TRUE(elasticDrives(high.scene, high.model, defaultCatalog()).spec.joints.empty());
+  ElasticDriveOptions o;
+  o.elastic_high = true;
+  EXPECT_EQ(elasticDrives(high.scene, high.model, defaultCatalog(), o).spec.joints.size(), 6u);
+}
+
+TEST(ElasticDrives, AnIntermediateAxisOnItsReducerWithItsMotorHeldVibratesAtSqrtK1OverItsLinkInertia) {
+  // One elastic joint (the others rigid and held): the link side on the reducer's first slope,
+  // ω = √(K1 / J_l), J_l the inertia about S with the other joints locked, in zero gravity.
+  Hr120AtLevel hr(Level::Intermediate);
+  hr.model.gravity = Vec3::Zero();
+  ElasticDrives e = elasticDrives(hr.scene, hr.model, defaultCatalog());
+  PlantSpec one;
+  one.joints = {e.spec.joints.front()};
+  ASSERT_EQ(one.joints[0].name, "base/S");
+  Plant plant(hr.model, one);
+  const ModalAnalysis modes = modalAnalysis(plant, hr.model.q_init, VecX::Zero(hr.model.independent.size()));
+  ASSERT_EQ(modes.modes.size(), 1u);
+  Data data(hr.model);
+  MatX M;
+  massMatrix(hr.model, data, hr.model.q_init, M);
+  const int s = hr.model.findCoordinate("base/S");
+  const double J_l = M(s, s) - hr.model.armature(s, s);
+  const double f = std::sqrt(948 * kNmPerArcminToNmPerRad / J_l) / (2.0 * std::numbers::pi);
+  EXPECT_NEAR(modes.modes[0].frequency, f, 1e-4 * f);
+  EXPECT_NEAR(modes.modes[0].damping_ratio, 0.05, 1e-3);  // the stated default
+}
+
+TEST(ElasticDrives, AtTheLowLevelATorqueAtEachHr120JointDeflectsItByTOverTheReducersK1WithItsMotorHeld) {
+  // Static deflection under a known torque T at the joint, from the plant's own forces: its
+  // stiffness K_f = −∂F/∂y_f about the pose with the motors held (modalAnalysis, central
+  // differences of the forward dynamics; gravity and the balancer's spring taken out), and
+  // g = ∂q_j/∂y_f by closing the loops at shifted states. Δy_f = K_f⁻¹ gᵀ T, δ = g Δy_f = T / K1.
+  Hr120AtLevel hr(Level::Low);
+  hr.model.gravity = Vec3::Zero();
+  hr.model.springs.clear();
+  const ElasticDrives e = elasticDrives(hr.scene, hr.model, defaultCatalog());
+  ASSERT_EQ(e.axes.size(), 6u) << (e.notes.empty() ? "" : e.notes.front());
+  Plant plant(hr.model, e.spec);
+  const ModalAnalysis held = modalAnalysis(plant, hr.model.q_init, VecX::Zero(hr.model.independent.size()));
+  const int nf = static_cast<int>(held.free.size());
+  ASSERT_GE(nf, 6);
+  const VecX y0 = plant.stateOf(hr.model.q_init), zero = VecX::Zero(plant.ny());
+  const double T = 100.0;  // N·m at the joint
+  for (const ElasticAxis& axis : e.axes) {
+    const int j = hr.model.findCoordinate(axis.joint);
+    VecX g(nf), q = hr.model.q_init, qd = VecX::Zero(hr.model.nq);
+    for (int c = 0; c < nf; ++c) {
+      const double h = 1e-6;
+      VecX yp = y0, ym = y0;
+      yp[held.free[c]] += h;
+      ym[held.free[c]] -= h;
+      plant.coordinates(yp, zero, q, qd);
+      const double qp = q[j];
+      plant.coordinates(ym, zero, q, qd);
+      g[c] = (qp - q[j]) / (2.0 * h);
+    }
+    const VecX dy = held.stiffness.fullPivLu().solve(g * T);
+    const double deflection = g.dot(dy);
+    EXPECT_NEAR(deflection, T / axis.stiffness.k1, 1e-4 * T / axis.stiffness.k1) << axis.joint;
+    EXPECT_FALSE(axis.meshes.empty()) << axis.joint;
   }
 }
 
