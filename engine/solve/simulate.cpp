@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -122,7 +123,16 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
   const bool tool = o.tool_frame >= 0;
   run.peak_joint_error.assign(D.size(), 0.0);
   VecX tau = VecX::Zero(na), ydd(plant.ny());
+  // The reference at a time, solved once per time (the record at the end of a period and the
+  // controller at the start of the next share it).
+  double sampled_at = std::numeric_limits<double>::quiet_NaN();
+  auto referenceAt = [&](double t) {
+    const double tr = std::min(t, t_end);
+    if (tr != sampled_at) reference.sample(tr);
+    sampled_at = tr;
+  };
   auto record = [&](double t) {
+    referenceAt(t);  // the errors compare the state and the reference at the same time
     run.max_loop_residual = std::max(run.max_loop_residual, plant.coordinates(y, yd, q, qd));
     VecX qD(D.size()), qrD(D.size()), motor(na);
     for (size_t r = 0; r < D.size(); ++r) {
@@ -157,7 +167,7 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
   VecX k1y, k1v, k2y, k2v, k3y, k3v, k4y, k4v, ys, vs;
   for (long k = 0; k < periods; ++k) {
     const double t = t0 + k * period, tr = std::min(t, t_end);
-    reference.sample(tr);
+    referenceAt(tr);
     feedForward(tr);
     // τ = sat(τ_ff + K_p (y_ref − y) + K_d (ẏ_ref − ẏ)), held for the period.
     bool clipped = false;
