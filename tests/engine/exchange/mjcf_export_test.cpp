@@ -4,12 +4,14 @@
 // levels, at 1,000 random states each, per joint to 1e-8 of the state's largest torque; the
 // tool frame's pose agrees too. The same on URDFs written for these tests in the shapes of
 // published robots: fixed links merged into their bodies (no 1e-9 kg dummies), joint 7 of an
-// iiwa-like arm to 1e-12, COLLADA meshes converted to STL that MuJoCo loads. Skipped, saying
+// iiwa-like arm to 1e-12, COLLADA meshes converted to STL that MuJoCo loads. Forward in time, the
+// PUMA's RK4 trajectory under the same torques equals mj_step's with RK4 over 1 s. Skipped, saying
 // so, when libmujoco-dev is not installed.
 #include "engine/exchange/mjcf_export.hpp"
 
 #include "engine/exchange/mesh_conversion.hpp"
 #include "engine/exchange/urdf_import.hpp"
+#include "engine/solve/forward_dynamics.hpp"
 #include "engine/solve/ik.hpp"
 #include "engine/solve/kinematics.hpp"
 #include "engine/solve/rnea.hpp"
@@ -335,6 +337,85 @@ TEST(MjcfMujoco, Hr120HighLevelInverseDynamicsEqualsMujocosInverse) {
 }
 TEST(MjcfMujoco, Hr120IntermediateLumpedInertiasAndArmatureEqualMujocosInverse) {
   EXPECT_LT(worstInverseDynamicsError("hr120.yaml", Level::Intermediate), 1e-8);
+}
+
+// Forward in time against MuJoCo: the PUMA at the high level, the same joint torques (a
+// sinusoid per joint, held over each step), the same integrator (classical RK4) and step
+// (1 ms), 1,000 steps from the assembly pose at rest. RStation: ForwardDynamics::accelerations in
+// an RK4 loop written here; MuJoCo: mj_step with opt.integrator = mjINT_RK4, contacts and joint
+// limits off (neither acts in RStation's forward dynamics), no armature, damping or friction loss
+// (the PUMA at the high level has none, checked on the loaded model).
+TEST(MjcfMujoco, PumaHighLevelRk4TrajectoryUnderTheSameTorquesEqualsMujocosOverOneSecond) {
+  const auto c = compileAt("puma560.yaml", Level::High);
+  const Model& model = c.model;
+  ExportReport report;
+  mjModel* m = loadWithMujoco(exportedMjcf(c, report), "puma560_rk4");
+  ASSERT_NE(m, nullptr);
+  for (size_t a = 0; a < report.adjusted_links.size(); ++a) {  // the published inertias back, as above
+    const int body = mj_name2id(m, mjOBJ_BODY, report.adjusted_links[a].c_str());
+    const PrincipalInertia p = principalInertia(report.adjusted_exact[a].I_com);
+    m->body_mass[body] = report.adjusted_exact[a].mass;
+    for (int i = 0; i < 3; ++i) m->body_inertia[3 * body + i] = p.moments[i];
+  }
+  const double h = 1e-3;
+  m->opt.integrator = mjINT_RK4;
+  m->opt.timestep = h;
+  m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_LIMIT;
+  ASSERT_EQ(m->nv, model.nq);
+  EXPECT_TRUE(model.armature.size() == 0 || model.armature.cwiseAbs().maxCoeff() == 0.0);
+  for (int i = 0; i < model.nq; ++i) EXPECT_FALSE(model.q_friction[i].any()) << model.q_name[i];
+  EXPECT_TRUE(model.springs.empty());
+  std::vector<int> qpos(model.nq), dof(model.nq);
+  for (int i = 0; i < model.nq; ++i) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, model.q_name[i].c_str());
+    qpos[i] = m->jnt_qposadr[j];
+    dof[i] = m->jnt_dofadr[j];
+    EXPECT_EQ(m->dof_armature[dof[i]], 0.0);
+    EXPECT_EQ(m->dof_damping[dof[i]], 0.0);
+    EXPECT_EQ(m->dof_frictionloss[dof[i]], 0.0);
+  }
+  mjData* d = mj_makeData(m);
+  ForwardDynamics fd(model);
+  VecX q = model.q_init, qd = VecX::Zero(model.nq), tau(model.nq);
+  for (int i = 0; i < model.nq; ++i) {
+    d->qpos[qpos[i]] = q[i];
+    d->qvel[dof[i]] = 0.0;
+  }
+  // τ_i(t) = A_i sin(2π f_i t + i) [N·m]: on the arm of the order of its gravity torques, on the
+  // light wrist small enough that it swings rather than spins.
+  const double amplitude[6] = {30.0, 60.0, 20.0, 0.05, 0.05, 0.02};
+  VecX a1(model.nq), a2(model.nq), a3(model.nq), a4(model.nq);
+  double worst = 0.0, worst_rate = 0.0, travel = 0.0;
+  for (int n = 0; n < 1000; ++n) {
+    const double t = n * h;
+    for (int i = 0; i < model.nq; ++i) {
+      tau[i] = amplitude[i % 6] * std::sin(2 * M_PI * (0.5 + 0.3 * i) * t + i);
+      d->qfrc_applied[dof[i]] = tau[i];
+    }
+    mj_step(m, d);
+    // k1 = f(q, q̇), k2 = f(q + h/2 q̇, q̇ + h/2 k1), k3 = f(q + h/2 v2, q̇ + h/2 k2), k4 = f(q + h v3, q̇ + h k3)
+    fd.accelerations(q, qd, tau, nullptr, a1);
+    const VecX v2 = qd + 0.5 * h * a1;
+    fd.accelerations(q + 0.5 * h * qd, v2, tau, nullptr, a2);
+    const VecX v3 = qd + 0.5 * h * a2;
+    fd.accelerations(q + 0.5 * h * v2, v3, tau, nullptr, a3);
+    const VecX v4 = qd + h * a3;
+    fd.accelerations(q + h * v3, v4, tau, nullptr, a4);
+    q += (h / 6.0) * (qd + 2.0 * v2 + 2.0 * v3 + v4);
+    qd += (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+    for (int i = 0; i < model.nq; ++i) {
+      worst = std::max(worst, std::abs(q[i] - d->qpos[qpos[i]]));
+      worst_rate = std::max(worst_rate, std::abs(qd[i] - d->qvel[dof[i]]));
+      travel = std::max(travel, std::abs(q[i] - model.q_init[i]));
+    }
+  }
+  std::cout << "[ mujoco ] PUMA high, RK4 h = 1 ms, 1 s: worst joint difference " << worst << " rad, rate " << worst_rate
+            << " rad/s (largest travel " << travel << " rad, t = " << d->time << " s)\n";
+  EXPECT_NEAR(d->time, 1.0, 1e-9);
+  EXPECT_GT(travel, 0.5);
+  EXPECT_LT(worst, 1e-6);
+  mj_deleteData(d);
+  mj_deleteModel(m);
 }
 
 #else

@@ -2,9 +2,11 @@
 // kdl_parser reads the file, and KDL's forward kinematics (ChainFkSolverPos_recursive) and
 // inverse dynamics (ChainIdSolver_RNE) on the chain from the ground to the tool equal
 // RStation's on the PUMA 560 and the HR120 at the high and intermediate levels, 1,000 random
-// states each. Skipped, saying so, when liborocos-kdl-dev or libkdl-parser-dev is missing.
+// states each; the PUMA's forward dynamics equals KDL's ChainFdSolver_RNE. Skipped, saying so,
+// when liborocos-kdl-dev or libkdl-parser-dev is missing.
 #include "engine/exchange/urdf_export.hpp"
 
+#include "engine/solve/forward_dynamics.hpp"
 #include "engine/solve/ik.hpp"
 #include "engine/solve/kinematics.hpp"
 #include "engine/solve/rnea.hpp"
@@ -16,6 +18,7 @@
 #include <iostream>
 
 #ifdef RSTATION_HAVE_KDL
+#include <kdl/chainfdsolver_recursive_newton_euler.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl_parser/kdl_parser.hpp>
@@ -141,6 +144,47 @@ TEST(UrdfKdl, Hr120IntermediateLumpedInertiasGiveKdlsTorquesLessTheArmature) {
   const KdlErrors e = compareWithKdl("hr120.yaml", Level::Intermediate);
   EXPECT_LT(e.fk, 1e-12);
   EXPECT_LT(e.tau, 1e-8);
+}
+
+// Forward dynamics against KDL's ChainFdSolver_RNE (Featherstone's recursive Newton–Euler with
+// KDL's own joint-space inertia, ChainDynParam): q̈ of the PUMA at the high level for random
+// (q, q̇, τ) at 1,000 states, per joint to 1e-9 of the state's largest acceleration.
+TEST(UrdfKdl, PumaHighLevelForwardDynamicsEqualsKdlsChainFdSolverRne) {
+  const auto c = compileAt("puma560.yaml", Level::High);
+  const Model& model = c.model;
+  ExportReport report;
+  KDL::Tree tree;
+  ASSERT_TRUE(kdl_parser::treeFromString(exportUrdf(model, c.graph, c.options, report), tree));
+  KDL::Chain chain;
+  ASSERT_TRUE(tree.getChain(model.link_name[0], "L6", chain));
+  ASSERT_EQ(static_cast<int>(chain.getNrOfJoints()), model.nq);
+  std::vector<int> coord;  // KDL joint order → RStation coordinate
+  for (unsigned s = 0; s < chain.getNrOfSegments(); ++s)
+    if (chain.getSegment(s).getJoint().getType() != KDL::Joint::None)
+      coord.push_back(model.findCoordinate(chain.getSegment(s).getJoint().getName()));
+  KDL::ChainFdSolver_RNE fd_kdl(chain, KDL::Vector(model.gravity.x(), model.gravity.y(), model.gravity.z()));
+  KDL::JntArray q(model.nq), qd(model.nq), tau(model.nq), qdd(model.nq);
+  KDL::Wrenches f_ext(chain.getNrOfSegments(), KDL::Wrench::Zero());
+  ForwardDynamics fd(model);
+  std::uint64_t rng = 12;
+  double worst = 0.0;
+  VecX qdd_rs(model.nq);
+  for (int trial = 0; trial < 1000; ++trial) {
+    VecX qr(model.nq);
+    randomConfiguration(model, rng, qr);
+    const VecX qdr = testing::randomVector(model.nq, rng, 2.0), taur = testing::randomVector(model.nq, rng, 50.0);
+    for (int i = 0; i < model.nq; ++i) {
+      q(i) = qr[coord[i]];
+      qd(i) = qdr[coord[i]];
+      tau(i) = taur[coord[i]];
+    }
+    ASSERT_GE(fd_kdl.CartToJnt(q, qd, tau, f_ext, qdd), 0);
+    fd.accelerations(qr, qdr, taur, nullptr, qdd_rs);
+    const double scale = std::max(1.0, qdd_rs.cwiseAbs().maxCoeff());
+    for (int i = 0; i < model.nq; ++i) worst = std::max(worst, std::abs(qdd(i) - qdd_rs[coord[i]]) / scale);
+  }
+  std::cout << "[ kdl ] PUMA high forward dynamics: worst per-joint |Δq̈| / max |q̈| " << worst << "\n";
+  EXPECT_LT(worst, 1e-9);
 }
 
 #else

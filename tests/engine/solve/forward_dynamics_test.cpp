@@ -1,6 +1,9 @@
 // Forward dynamics (engine/solve/forward_dynamics.hpp): it inverts the inverse dynamics at random
-// states at every level, the HR120 included; its mass matrix gives the kinetic energy the links'
-// own twists and inertias give.
+// states at every level, the HR120 included, mixed levels and the loop and gear scenes; its mass
+// matrix gives the kinetic energy the links' own twists and inertias give. Free runs by RK4 conserve
+// the energy (PUMA; the HR120 with elastic joints) and keep the parallelogram closed; the elastic
+// HR120 lower arm rings at its modal frequency; a link on an elastic reducer under gravity has its
+// closed-form frequency. MuJoCo (mjcf_export_test) and KDL (urdf_export_test) check it too.
 #include "engine/solve/forward_dynamics.hpp"
 #include "engine/solve/modes.hpp"
 #include "engine/solve/plant.hpp"
@@ -142,6 +145,378 @@ TEST(Plant, TwoInertiasOnATorsionalSpringVibrateAtTheirClosedFormFrequency) {
   const ModalAnalysis held = modalAnalysis(plant, rigid.q_init, VecX::Zero(1));
   ASSERT_EQ(held.modes.size(), 1u);
   EXPECT_NEAR(held.modes[0].frequency, std::sqrt(k / J2) / (2 * M_PI), 1e-9 * w);
+}
+
+}  // namespace
+}  // namespace rs
+
+// ---------------------------------------------------------------------------------------------
+// Independent references: the links' own kinetic energy, more scenes and levels, energy
+// conservation, the loops along a free run, the elastic HR120 axis, a link on an elastic reducer.
+// ---------------------------------------------------------------------------------------------
+#include "engine/design/catalog.hpp"
+
+#include <iostream>
+
+namespace rs {
+namespace {
+
+/// Every module of scenes/NAME at `level`.
+Model sceneAtLevel(const std::string& name, Level level) {
+  const Scene scene = loadScene(std::string(RSTATION_SOURCE_DIR) + "/scenes/" + name);
+  LevelOverrides all;
+  for (const FlatModule& m : flatten(scene).modules) all[m.path] = level;
+  return compile(flatten(scene, all));
+}
+
+/// T = Σ_k ½ V_kᵀ J_k⁰ V_k + ½ q̇ᵀ A q̇: V_k the link's twist in the ground frame (forwardVelocity),
+/// J_k⁰ = Ad_{T_0k⁻¹}ᵀ J_k Ad_{T_0k⁻¹} its inertia carried to the ground frame, A the armature.
+double kineticEnergyOfTheLinks(const Model& m, Data& d, const VecX& q, const VecX& qd) {
+  forwardVelocity(m, d, q, qd);
+  double T = 0.0;
+  for (int k = 1; k < m.nlinks; ++k) {
+    const Mat6 J0 = transformInertia(d.link_pose[k], m.link_inertia[k]);
+    T += 0.5 * d.link_twist[k].dot(J0 * d.link_twist[k]);
+  }
+  if (m.armature.size() > 0) T += 0.5 * qd.dot(m.armature * qd);
+  return T;
+}
+
+/// V_g = −Σ_k m_k g·c_k: c_k = T_0k r_k, r_k = vee(J_k[0:3, 3:6]) / m_k from J = [.., m[r]; m[r]ᵀ, m 1].
+/// Needs data.link_pose at q.
+double gravityPotential(const Model& m, const Data& d) {
+  double V = 0.0;
+  for (int k = 1; k < m.nlinks; ++k) {
+    const double mass = m.link_inertia[k](5, 5);
+    if (mass <= 0.0) continue;
+    const Vec3 r = vee(m.link_inertia[k].block<3, 3>(0, 3)) / mass;
+    V -= mass * m.gravity.dot(d.link_pose[k].R * r + d.link_pose[k].p);
+  }
+  return V;
+}
+
+/// A closed random state of `fd`'s model: independent coordinates q_init ± 0.3, rates ± 1.
+void randomClosedState(ForwardDynamics& fd, std::mt19937& rng, VecX& q, VecX& qd) {
+  const Model& m = fd.model;
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  q = m.q_init;
+  qd = VecX::Zero(m.nq);
+  for (int i : m.independent) {
+    q[i] += 0.3 * u(rng);
+    qd[i] = u(rng);
+  }
+  fd.closeLoops(q, qd);
+}
+
+struct MassMatrixCheck {
+  double energy = 0.0;     ///< worst |½ q̇ᵀ M q̇ − Σ ½ VᵀJV| / Σ ½ VᵀJV
+  double asymmetry = 0.0;  ///< worst max|M − Mᵀ| / max|M|
+  double least_eigenvalue = 1e300;  ///< smallest eigenvalue of M on the tree coordinates, over max|M|
+};
+
+MassMatrixCheck checkMassMatrix(const Model& model, int states, unsigned seed) {
+  const Model m = withDeterminingCoordinates(model);
+  ForwardDynamics fd(m);
+  Data data(m);
+  std::mt19937 rng(seed);
+  std::vector<int> tree;  // cut joints' coordinates have zero rows and columns
+  for (int i = 0; i < m.nq; ++i)
+    if (m.q_link[i] >= 0) tree.push_back(i);
+  MassMatrixCheck out;
+  MatX M;
+  VecX q, qd;
+  for (int s = 0; s < states; ++s) {
+    randomClosedState(fd, rng, q, qd);
+    massMatrix(m, data, q, M);
+    const double scale = M.cwiseAbs().maxCoeff();
+    out.asymmetry = std::max(out.asymmetry, (M - M.transpose()).cwiseAbs().maxCoeff() / scale);
+    MatX Mt(tree.size(), tree.size());
+    for (size_t r = 0; r < tree.size(); ++r)
+      for (size_t c = 0; c < tree.size(); ++c) Mt(r, c) = M(tree[r], tree[c]);
+    Eigen::SelfAdjointEigenSolver<MatX> eig(0.5 * (Mt + Mt.transpose()), Eigen::EigenvaluesOnly);
+    out.least_eigenvalue = std::min(out.least_eigenvalue, eig.eigenvalues()[0] / scale);
+    const double T_links = kineticEnergyOfTheLinks(m, data, q, qd);
+    out.energy = std::max(out.energy, std::abs(0.5 * qd.dot(M * qd) - T_links) / T_links);
+  }
+  return out;
+}
+
+TEST(MassMatrix, IsSymmetricPositiveDefiniteAndGivesTheLinksOwnKineticEnergy) {
+  for (const auto& [name, level] : {std::pair{"puma560.yaml", Level::High}, std::pair{"hr120.yaml", Level::Low}}) {
+    SCOPED_TRACE(name);
+    const MassMatrixCheck c = checkMassMatrix(sceneAtLevel(name, level), 500, 3);
+    std::cout << "[ mass matrix ] " << name << " " << toString(level) << ": kinetic energy " << c.energy
+              << ", asymmetry " << c.asymmetry << ", least eigenvalue / max|M| " << c.least_eigenvalue << "\n";
+    EXPECT_LT(c.energy, 1e-10);
+    EXPECT_LT(c.asymmetry, 1e-14);
+    EXPECT_GT(c.least_eigenvalue, 0.0);
+  }
+}
+
+TEST(ForwardDynamics, InvertsTheInverseDynamicsOfTheLoopAndGearScenesAtEveryLevel) {
+  for (const char* name : {"fourbar.yaml", "parallelogram_arm.yaml", "planetary.yaml", "gearbox.yaml",
+                           "bendix_wrist.yaml", "three_axis_wrist.yaml"})
+    for (Level level : {Level::High, Level::Intermediate, Level::Low}) {
+      SCOPED_TRACE(std::string(name) + " " + toString(level));
+      const double e = worstInversionError(sceneAtLevel(name, level), 200, 4);
+      std::cout << "[ forward∘inverse ] " << name << " " << toString(level) << ": " << e << "\n";
+      EXPECT_LT(e, 1e-10);
+    }
+}
+
+TEST(ForwardDynamics, InvertsTheInverseDynamicsOfTheHr120WithMixedLevels) {
+  const LevelOverrides base_low{{"", Level::High}, {"base", Level::Low}, {"wrist", Level::High}};
+  const LevelOverrides wrist_low{{"", Level::High}, {"base", Level::High}, {"wrist", Level::Low}};
+  const double a = worstInversionError(sceneModel("hr120.yaml", base_low), 200, 5);
+  const double b = worstInversionError(sceneModel("hr120.yaml", wrist_low), 200, 6);
+  std::cout << "[ forward∘inverse ] hr120 base low, wrist high: " << a << "; base high, wrist low: " << b << "\n";
+  EXPECT_LT(a, 1e-10);
+  EXPECT_LT(b, 1e-10);
+}
+
+/// The model without friction and with its springs undamped: a conservative system.
+Model conservative(Model m) {
+  for (Friction& f : m.q_friction) f = Friction{};
+  m.reflected_friction.clear();
+  for (SpringDamper& s : m.springs) s.damping = 0.0;
+  return m;
+}
+
+/// One classical Runge–Kutta step of the plant at zero actuator torques:
+/// k1 = f(y), k2 = f(y + h/2 k1), k3 = f(y + h/2 k2), k4 = f(y + h k3), y += h/6 (k1 + 2k2 + 2k3 + k4).
+void rk4Step(Plant& plant, const VecX& tau, double h, VecX& y, VecX& yd, VecX& q, VecX& qd) {
+  VecX a1, a2, a3, a4;
+  plant.accelerations(y, yd, tau, q, qd, a1);
+  const VecX v2 = yd + 0.5 * h * a1;
+  plant.accelerations(y + 0.5 * h * yd, v2, tau, q, qd, a2);
+  const VecX v3 = yd + 0.5 * h * a2;
+  plant.accelerations(y + 0.5 * h * v2, v3, tau, q, qd, a3);
+  const VecX v4 = yd + h * a3;
+  plant.accelerations(y + h * v3, v4, tau, q, qd, a4);
+  y += (h / 6.0) * (yd + 2.0 * v2 + 2.0 * v3 + v4);
+  yd += (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+}
+
+struct EnergyRun {
+  double drift = 0.0;        ///< max_t |E(t) − E(0)| / max_t T(t)
+  double peak_kinetic = 0.0; ///< max_t T(t) [J]
+  double peak_elastic = 0.0; ///< max_t of the elastic elements' energy [J]
+};
+
+/// E = T + V_g + V_springs + V_elastic along a free run (zero torques) from rest at q_init,
+/// T and V_g from the links (kineticEnergyOfTheLinks, gravityPotential), the motor sides' ½ θ̇ᵀAθ̇.
+EnergyRun energyAlongAFreeRun(const Model& rigid, const PlantSpec& spec, double h, int steps) {
+  Plant plant(rigid, spec);
+  const Model& m = plant.model;
+  Data data(m);
+  VecX q = m.q_init, qd = VecX::Zero(m.nq);
+  VecX y = plant.stateOf(q), yd = VecX::Zero(plant.ny());
+  const VecX tau = VecX::Zero(rigid.independent.size());
+  auto energy = [&](EnergyRun& run) {
+    plant.coordinates(y, yd, q, qd);
+    double T = kineticEnergyOfTheLinks(m, data, q, qd);
+    if (plant.ne > 0) T += 0.5 * yd.tail(plant.ne).dot(plant.motor_inertia * yd.tail(plant.ne));
+    const double V_g = gravityPotential(m, data), V_e = plant.elasticEnergy(q, y);
+    run.peak_kinetic = std::max(run.peak_kinetic, T);
+    run.peak_elastic = std::max(run.peak_elastic, V_e);
+    return T + V_g + springEnergy(m, data, q) + V_e;
+  };
+  EnergyRun run;
+  const double E0 = energy(run);
+  std::vector<double> E(steps);
+  for (int n = 0; n < steps; ++n) {
+    rk4Step(plant, tau, h, y, yd, q, qd);
+    E[n] = energy(run);
+  }
+  for (double e : E) run.drift = std::max(run.drift, std::abs(e - E0) / run.peak_kinetic);
+  return run;
+}
+
+TEST(ForwardDynamics, ConservesTheEnergyOfTheFreePumaOverTenSecondsWithRk4) {
+  // RK4 (our own loop over Plant::accelerations), h = 1 ms, 10,000 steps, zero torques.
+  const EnergyRun run = energyAlongAFreeRun(conservative(sceneAtLevel("puma560.yaml", Level::High)), {}, 1e-3, 10000);
+  std::cout << "[ energy ] PUMA high, RK4 h = 1 ms, 10 s: drift / peak T " << run.drift << ", peak T "
+            << run.peak_kinetic << " J\n";
+  EXPECT_LT(run.drift, 1e-6);
+}
+
+TEST(ForwardDynamics, ConservesTheEnergyOfTheElasticHr120OverTenSecondsWithRk4) {
+  // Intermediate level, the reducers of S, L and U elastic (k1 = 1e6 N·m/rad, undamped), the
+  // motor sides free: RK4, h = 0.5 ms, 20,000 steps, zero torques.
+  const Model rigid = conservative(sceneAtLevel("hr120.yaml", Level::Intermediate));
+  PlantSpec spec;
+  for (const char* j : {"base/S", "base/L", "base/U"}) spec.joints.push_back({j, rigid.findCoordinate(j), {1e6}, -1.0});
+  const EnergyRun run = energyAlongAFreeRun(rigid, spec, 5e-4, 20000);
+  std::cout << "[ energy ] HR120 intermediate, S L U elastic, RK4 h = 0.5 ms, 10 s: drift / peak T " << run.drift
+            << ", peak T " << run.peak_kinetic << " J, peak elastic " << run.peak_elastic << " J\n";
+  EXPECT_LT(run.drift, 1e-6);
+  EXPECT_GT(run.peak_elastic, 0.0);
+}
+
+}  // namespace
+}  // namespace rs
+
+namespace rs {
+namespace {
+
+TEST(ForwardDynamics, KeepsTheParallelogramClosedAlongATenSecondFreeRun) {
+  // scenes/parallelogram_arm.yaml at the low level (crank, rod and the loop present), zero
+  // torques, RK4 at h = 1 ms for 10,000 steps. Gravity is switched off on the copy: under gravity
+  // the free arm hangs with the lower and upper arm parallel, where the parallelogram folds flat
+  // (a singular configuration, q_e = ±90°), and Newton may leave the parallelogram there for the
+  // crossed branch; free of gravity it turns with the rates it starts with (shoulder and crank
+  // 0.6 rad/s), the elbow passing ±90° too. Checked with a Data of its own after every step: the
+  // loop residual (loopResidual), the velocity constraint |Φ_q q̇|, and the scene's closed form of
+  // the parallelogram branch, q_K = −q_e and q_R = q_e (scenes/parallelogram_arm.yaml).
+  Model rigid = conservative(sceneAtLevel("parallelogram_arm.yaml", Level::Low));
+  rigid.gravity.setZero();
+  ASSERT_EQ(rigid.ncut, 1);
+  Plant plant(rigid, {});
+  const Model& m = plant.model;
+  Data check(m);
+  VecX q = m.q_init, qd = VecX::Zero(m.nq), y = plant.stateOf(q), yd = VecX::Zero(plant.ny());
+  const int shoulder = m.findCoordinate("shoulder"), crank = m.findCoordinate("crank"), elbow = m.findCoordinate("elbow");
+  const int rod_K = m.findCoordinate("rod_K"), rod_R = m.findCoordinate("rod_R");
+  ASSERT_GE(rod_K, 0);
+  ASSERT_GE(rod_R, 0);
+  ASSERT_GE(shoulder, 0);
+  ASSERT_GE(crank, 0);
+  for (int c = 0; c < plant.nu; ++c) {
+    if (m.independent[c] == shoulder) yd[c] = 0.6;
+    if (m.independent[c] == crank) yd[c] = 0.6;
+  }
+  const VecX tau = VecX::Zero(rigid.independent.size());
+  double worst = 0.0, worst_rate = 0.0, elbow_travel = 0.0, branch = 0.0;
+  auto wrapped = [](double a) { return std::remainder(a, 2 * M_PI); };
+  const double elbow0 = q[elbow];
+  for (int n = 0; n < 10000; ++n) {
+    rk4Step(plant, tau, 1e-3, y, yd, q, qd);
+    plant.coordinates(y, yd, q, qd);
+    worst = std::max(worst, loopResidual(m, check, q));
+    loopJacobian(m, check, q);
+    worst_rate = std::max(worst_rate, (check.constraint_jacobian * qd).cwiseAbs().maxCoeff() / qd.cwiseAbs().maxCoeff());
+    elbow_travel = std::max(elbow_travel, std::abs(q[elbow] - elbow0));
+    branch = std::max({branch, std::abs(wrapped(q[rod_K] + q[elbow])), std::abs(wrapped(q[rod_R] - q[elbow]))});
+  }
+  std::cout << "[ loops ] parallelogram arm, 10 s free run: worst loop residual " << worst << ", |Φ_q q̇| / |q̇| "
+            << worst_rate << ", off the parallelogram branch " << branch << " rad, elbow travel " << elbow_travel
+            << " rad, shoulder at " << q[shoulder] << " rad\n";
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst_rate, 1e-9);
+  EXPECT_LT(branch, 1e-9);
+}
+
+/// ÿ of a plant with every actuator held still (a locked servo: each actuator's torque is what
+/// makes its own acceleration zero): ÿ is affine in the torques, ÿ(τ) = ÿ(0) + B τ, so B's
+/// columns come from unit torques and the holding torques solve B_hh τ = −ÿ_h(0).
+void heldAccelerations(Plant& plant, const VecX& y, const VecX& yd, VecX& q, VecX& qd, VecX& ydd) {
+  const int na = static_cast<int>(plant.actuator.size());
+  VecX tau = VecX::Zero(na), a0, ar;
+  plant.accelerations(y, yd, tau, q, qd, a0);
+  MatX B(plant.ny(), na), Bhh(na, na);
+  for (int r = 0; r < na; ++r) {
+    tau.setZero();
+    tau[r] = 1.0;
+    plant.accelerations(y, yd, tau, q, qd, ar);
+    B.col(r) = ar - a0;
+  }
+  VecX a0h(na);
+  for (int i = 0; i < na; ++i) {
+    Bhh.row(i) = B.row(plant.actuator[i]);
+    a0h[i] = a0[plant.actuator[i]];
+  }
+  ydd = a0 + B * Bhh.partialPivLu().solve(-a0h);
+}
+
+TEST(Plant, TheElasticHr120LowerArmRingsAtTheFrequencyOfItsModalAnalysis) {
+  // The L axis's reducer, from the catalogue: Nabtesco RV-700N i=142.44, K = 2600 N·m/arcmin
+  // (Nabtesco RV N catalogue RVN_E0102, p. 38, as assets/catalog/reducers.yaml gives it), so
+  // K = 2600 · 60 · 180/π N·m/rad.
+  const Reducer* rv = defaultCatalog().findReducer("Nabtesco RV-700N i=142.44");
+  ASSERT_NE(rv, nullptr);
+  const double K = 2600.0 * 60.0 * 180.0 / M_PI;
+  ASSERT_NEAR(rv->stiffness.k1, K, 1e-9 * K);
+  const Model rigid = conservative(sceneAtLevel("hr120.yaml", Level::Intermediate));
+  const int L = rigid.findCoordinate("base/L");
+  const PiecewiseStiffness& s = rv->stiffness;
+  PlantSpec spec;
+  spec.joints.push_back({"base/L", L, TorsionalCompliance{s.k1, s.k2, s.k3, s.t1, s.t2, 0.0}, -1.0});
+  Plant plant(rigid, spec);
+  // The pick motion's start pose (the scene's initial pose), its actuators holding it.
+  const VecX q0 = rigid.q_init;
+  Data data(rigid);
+  rnea(rigid, data, q0, VecX::Zero(rigid.nq), VecX::Zero(rigid.nq));
+  VecX hold(rigid.independent.size());
+  for (size_t r = 0; r < rigid.independent.size(); ++r) hold[r] = data.tau[rigid.independent[r]];
+  const ModalAnalysis modal = modalAnalysis(plant, q0, hold);
+  ASSERT_EQ(modal.modes.size(), 1u);  // the lower arm on its reducer, every motor held
+  const double f = modal.modes[0].frequency;
+  // Released undeflected (θ = q) with every actuator held: the lower arm rings about its
+  // deflected rest. 20 periods by RK4 at 200 steps a period; frequency from the zero crossings
+  // of its rate (linearly interpolated), (n − 1) half periods between the first and the last.
+  const int free = modal.free[0];
+  VecX q = q0, qd = VecX::Zero(rigid.nq), y = plant.stateOf(q0), yd = VecX::Zero(plant.ny());
+  const double h = 1.0 / (200.0 * f);
+  VecX a1, a2, a3, a4;
+  std::vector<double> crossings;
+  double amplitude = 0.0;
+  for (int n = 0; n < 4000; ++n) {
+    const double v_before = yd[free];
+    heldAccelerations(plant, y, yd, q, qd, a1);
+    const VecX v2 = yd + 0.5 * h * a1;
+    heldAccelerations(plant, y + 0.5 * h * yd, v2, q, qd, a2);
+    const VecX v3 = yd + 0.5 * h * a2;
+    heldAccelerations(plant, y + 0.5 * h * v2, v3, q, qd, a3);
+    const VecX v4 = yd + h * a3;
+    heldAccelerations(plant, y + h * v3, v4, q, qd, a4);
+    y += (h / 6.0) * (yd + 2.0 * v2 + 2.0 * v3 + v4);
+    yd += (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+    amplitude = std::max(amplitude, std::abs(y[free] - q0[L]));
+    if (n > 0 && (v_before < 0.0) != (yd[free] < 0.0))
+      crossings.push_back(h * (n + v_before / (v_before - yd[free])));
+  }
+  ASSERT_GE(crossings.size(), 30u);
+  const double f_run = (crossings.size() - 1) / (2.0 * (crossings.back() - crossings.front()));
+  const double J = modal.mass(0, 0);
+  std::cout << "[ elastic L ] RV-700N K = " << rv->stiffness.k1 << " N·m/rad, link side " << J
+            << " kg·m²: modal " << f << " Hz, step response " << f_run << " Hz (" << crossings.size()
+            << " crossings, swing " << amplitude << " rad), √(K/J)/2π " << std::sqrt(K / J) / (2 * M_PI) << " Hz\n";
+  EXPECT_NEAR(f_run, f, 0.01 * f);
+}
+
+// The same arm with its axes horizontal (y), so that gravity swings it: the arm's centre of mass
+// at d = 0.5 m along its x axis turns as R_y(q) x̂ = (cos q, 0, −sin q), so V = −m g d sin q and
+// the gravity stiffness is V'' = m g d sin q = m g d cos φ, φ = q − π/2 its angle from hanging
+// straight down.
+Scene horizontalGearedArm() {
+  std::string text = kGearedArm;
+  const std::string vertical = "axis: [0, 0, 1]", horizontal = "axis: [0, 1, 0]";
+  for (size_t at = text.find(vertical); at != std::string::npos; at = text.find(vertical, at))
+    text.replace(at, vertical.size(), horizontal);
+  const auto path = std::filesystem::temp_directory_path() / "rstation_forward_dynamics_geared_arm_horizontal.yaml";
+  std::ofstream(path) << text;
+  return loadScene(path.string());
+}
+
+TEST(Plant, ALinkOnAnElasticReducerUnderGravityVibratesAtItsClosedFormFrequency) {
+  const Model rigid = compile(flatten(horizontalGearedArm(), {{"", Level::Intermediate}}));
+  const int q = rigid.findCoordinate("q");
+  ASSERT_GE(q, 0);
+  const double k = 50.0, m = 4.0, d = 0.5, g = 9.81, J = 0.1 + m * d * d;  // J = I_yy + m d² about the axis
+  PlantSpec spec;
+  spec.joints.push_back({"q", q, TorsionalCompliance{k}, -1.0});
+  Plant plant(rigid, spec);
+  for (double phi : {0.0, 0.6, -1.1}) {
+    VecX q0 = rigid.q_init;
+    q0[q] = M_PI / 2 + phi;
+    const VecX hold = VecX::Constant(1, -m * g * d * std::cos(q0[q]));  // τ = −τ_g = ∂V/∂q
+    const ModalAnalysis held = modalAnalysis(plant, q0, hold);
+    ASSERT_EQ(held.modes.size(), 1u);
+    const double f = std::sqrt((k + m * g * d * std::cos(phi)) / J) / (2 * M_PI);  // ω² = (k + m g d cos φ)/J
+    std::cout << "[ geared arm ] φ = " << phi << ": modal " << held.modes[0].frequency << " Hz, closed form " << f
+              << " Hz, relative " << held.modes[0].frequency / f - 1 << "\n";
+    EXPECT_NEAR(held.modes[0].frequency, f, 1e-6 * f);
+  }
 }
 
 }  // namespace
