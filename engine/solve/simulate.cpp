@@ -4,6 +4,7 @@
 #include "engine/solve/dynamics.hpp"
 #include "engine/solve/kinematics.hpp"
 #include "engine/solve/loops.hpp"
+#include "engine/solve/modes.hpp"
 
 #include <Eigen/LU>
 
@@ -60,7 +61,7 @@ double angleBetween(const Mat3& Ra, const Mat3& Rb) {
 
 SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforward, const Motion& motion,
                        const SimulationOptions& o) {
-  if (!(o.rate > 0.0) || o.substeps < 1) throw std::runtime_error("simulate: the control rate and substeps must be positive");
+  if (!(o.rate > 0.0) || o.substeps < 0) throw std::runtime_error("simulate: the control rate must be positive and the steps a period not negative");
   DynamicsSampler reference(rigid, motion);
   std::unique_ptr<DynamicsSampler> ff;
   const bool own_level = &feedforward == &rigid;
@@ -72,7 +73,7 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
   for (int i : rigid.independent) run.actuators.push_back(rigid.q_name[i]);
   const double t0 = motion.start_time(), t_end = t0 + motion.duration();
   run.motion_end = t_end;
-  const double period = 1.0 / o.rate, h = period / o.substeps;
+  const double period = 1.0 / o.rate;
   const long periods = static_cast<long>(std::ceil((t_end + o.settle - t0) / period - 1e-9));
 
   // Feed-forward on the actuators: τ_u directly at the plant's own level; from another level's
@@ -101,10 +102,22 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
   feedForward(t0);
   VecX q = reference.q, qd = VecX::Zero(rigid.nq);
   VecX y = plant.stateOf(q), yd = VecX::Zero(plant.ny());
+  plant.dynamics.payload = reference.payload;  // the payload the motion carries, if any, from the start
   {
     VecX holding = reference.tau_u;
     staticEquilibrium(plant, y, holding, q, qd);
   }
+  // Steps a period: RK4 is stable for |λ h| < 2.8 on an oscillator; h ≤ 1/ω_max, ω_max the plant's
+  // fastest mode with every coordinate free, keeps every mode well inside (and resolves it).
+  int substeps = o.substeps;
+  if (substeps == 0) {
+    double w_max = 0.0;
+    for (const Mode& m : modalAnalysis(plant, q, reference.tau_u, false).modes)
+      w_max = std::max(w_max, 2.0 * M_PI * std::abs(m.frequency));
+    substeps = std::max(1, static_cast<int>(std::ceil(period * w_max)));
+  }
+  run.substeps = substeps;
+  const double h = period / substeps;
   // Gains from the rigid reduced mass matrix at the start.
   VecX kp(na), kd(na);
   {
@@ -168,6 +181,7 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
   for (long k = 0; k < periods; ++k) {
     const double t = t0 + k * period, tr = std::min(t, t_end);
     referenceAt(tr);
+    plant.dynamics.payload = reference.payload;
     feedForward(tr);
     // τ = sat(τ_ff + K_p (y_ref − y) + K_d (ẏ_ref − ẏ)), held for the period.
     bool clipped = false;
@@ -183,7 +197,7 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
     }
     run.saturated += clipped ? 1 : 0;
     const auto start = std::chrono::steady_clock::now();
-    for (int s = 0; s < o.substeps; ++s) {
+    for (int s = 0; s < substeps; ++s) {
       // RK4 on (y, ẏ): k1 = f(y, ẏ), k2 = f(y + h/2 k1), k3 = f(y + h/2 k2), k4 = f(y + h k3)
       k1y = yd;
       plant.accelerations(y, yd, tau, q, qd, k1v);
@@ -202,6 +216,9 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
       y += (h / 6.0) * (k1y + 2.0 * k2y + 2.0 * k3y + k4y);
       yd += (h / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
       ++run.steps;
+      if (!y.allFinite() || !yd.allFinite())
+        throw std::runtime_error("simulate: the integration diverged at t = " + std::to_string(t + (s + 1) * h) + " s (" +
+                                 std::to_string(substeps) + " RK4 steps a control period): ask for more steps a period");
     }
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     plant.accelerations(y, yd, tau, q, qd, ydd);  // the elastic torques at the sample

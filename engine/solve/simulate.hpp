@@ -28,7 +28,7 @@ enum class Controller { PD, ComputedTorque };
 struct SimulationOptions {
   Controller controller = Controller::ComputedTorque;  ///< PD alone, or PD with inverse-dynamics feed-forward
   double rate = 1000.0;          ///< controller rate [Hz]
-  int substeps = 4;              ///< RK4 steps per control period
+  int substeps = 0;              ///< RK4 steps per control period; 0: from the plant's fastest mode (h ≤ 1/ω_max)
   double settle = 0.5;           ///< simulated time after the motion ends [s]
   double bandwidth = 10.0;       ///< ω_c / 2π of the PD gains [Hz]
   double damping_ratio = 1.0;    ///< ζ of the PD gains
@@ -59,6 +59,7 @@ struct SimulationRun {
   int saturated = 0;                   ///< control periods with some torque clipped
   double max_loop_residual = 0.0;      ///< largest loop residual over every step
   int steps = 0;                       ///< RK4 steps
+  int substeps = 0;                    ///< RK4 steps a control period used
   double seconds = 0.0;                ///< wall time of the integration (references excluded)
 };
 
