@@ -817,12 +817,16 @@ SizingResult sizeActuators(const std::vector<SizingTask>& tasks, const std::vect
   // Per axis: the named components (their masses are in the scene's links already) and the pre-stage.
   std::vector<const ServoMotor*> named_motor(na);
   std::vector<const Reducer*> named_reducer(na);
-  std::vector<double> prestage(na, 1.0), named_mass(na, 0.0);
+  // named_prestage: the drive's own ratio N (motor turns per joint turn) for the named components:
+  // N / N_r with a named reducer, N itself when the drive names a motor and no reducer (a gear
+  // train of that ratio outside the catalogue).
+  std::vector<double> prestage(na, 1.0), named_prestage(na, 1.0), named_mass(na, 0.0);
   for (size_t a = 0; a < na; ++a) {
     named_motor[a] = findById(catalog.motors, axes[a].motor);
     named_reducer[a] = findById(catalog.reducers, axes[a].reducer);
     if (axes[a].ratio > 0.0 && named_reducer[a]) prestage[a] = axes[a].ratio / named_reducer[a]->ratio;
     else if (axes[a].ratio > 0.0 && catalog.reducers.empty()) prestage[a] = axes[a].ratio;
+    named_prestage[a] = axes[a].ratio > 0.0 && !named_reducer[a] ? axes[a].ratio : prestage[a];
     named_mass[a] = (named_motor[a] ? named_motor[a]->mass : 0.0) + (named_reducer[a] ? named_reducer[a]->mass : 0.0);
   }
   const bool by_cost = o.objective == SizingOptions::Objective::Cost;
@@ -872,7 +876,8 @@ SizingResult sizeActuators(const std::vector<SizingTask>& tasks, const std::vect
     AxisSizing& s = sized[a];
     s.axis = axes[a];
     const AxisLoad& L = loads[a];
-    if (named_motor[a] || named_reducer[a]) s.named = evaluate(named_motor[a], named_reducer[a], prestage[a], axes[a], L, out.cycle_time, o);
+    if (named_motor[a] || named_reducer[a])
+      s.named = evaluate(named_motor[a], named_reducer[a], named_prestage[a], axes[a], L, out.cycle_time, o);
     std::optional<AxisEvaluation> best_fail;
     std::array<double, 3> best_rank{kInf, kInf, kInf};
     for (const Reducer* r : reducers) {

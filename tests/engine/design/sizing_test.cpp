@@ -293,6 +293,25 @@ TEST(Selection, TheLightestPassingPairIsChosenAndAFailingOneSaysWhy) {
   EXPECT_GE(r.iterations, 1);
 }
 
+TEST(Selection, ADrivesRatioWithoutANamedReducerIsTheWholeRatioBetweenItsMotorAndTheJoint) {
+  // A drive naming a motor and `ratio: 5` but no reducer: a gear train of 5:1 outside the
+  // catalogue, so the named motor turns 5 times per joint turn (N = 5, not 1).
+  test::TempDir dir("rstation_sizing_");
+  const Catalog catalog = oneDrive(2e-4, 50, 0.9, 0.9, 0, 0);
+  LoadOptions lo;
+  lo.catalog = &catalog;
+  const Scene scene =
+      loadScene(dir.write("geared.yaml", std::string(kTurntable) + "drives:\n  - {joint: spin, motor: test motor, ratio: 5}\n"), lo);
+  const Model model = compile(flatten(scene));
+  VecX start(1), a(1);
+  start << 0.0;
+  a << 1.0;
+  SizingTask task{"move", Motion::fromSegments({"spin"}, start, {{a, 0.5}, {start, 0.5}}), &model, nullptr, 1, 0.0};
+  const SizingResult r = sizeActuators({task}, sizingAxes(scene), catalog);
+  ASSERT_TRUE(r.axes[0].named.has_value());
+  EXPECT_DOUBLE_EQ(r.axes[0].named->ratio, 5.0);
+}
+
 TEST(Drives, AnUnknownCatalogueIdIsRefusedAtItsLineWithTheClosestId) {
   test::TempDir dir("rstation_sizing_");
   const std::string text = std::string(kTurntable) + "drives:\n  - {joint: spin, motor: test motr}\n";
