@@ -7,6 +7,7 @@ add_library(rstation_app STATIC
   dynamics_command.cpp
   limit_checks.cpp
   report_command.cpp
+  report_vibration.cpp
   gears_command.cpp
   exchange_command.cpp
   cad_command.cpp

@@ -13,6 +13,7 @@
 #include "app/atomic_file.hpp"
 #include "app/collision_shapes.hpp"
 #include "app/report_folder.hpp"
+#include "app/report_vibration.hpp"
 #include "app/dynamics_command.hpp"
 #include "app/limit_checks.hpp"
 #include "app/render_scene.hpp"
@@ -710,7 +711,7 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     const fs::path dir = folder.path();
 
     const std::vector<LevelSet> sets = levelSets(graph);
-    Progress progress(err, static_cast<int>(sets.size()) + 9, o.progress);
+    Progress progress(err, static_cast<int>(sets.size()) + 10, o.progress);
     progress.step("pictures: the robot");
     std::vector<Diagnostic> warnings = graph.warnings;
     std::vector<Picture> pictures;
@@ -740,6 +741,10 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     const std::string interference = interferenceSection(scene, motion, dir, warnings);
     progress.step("sizing");
     const std::string sizing = sizingSection(scene, dir);
+    progress.step("vibration");
+    std::vector<VibrationLevelSet> vibration_sets;
+    for (const LevelSet& set : sets) vibration_sets.push_back({set.name, set.key, set.levels});
+    const std::string vibration = vibrationSection(scene, motion, vibration_sets, dir);
 
     // ---- the document
     std::ostringstream md;
@@ -801,6 +806,7 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     md << "## Workspace\n\n" << workspace << "\n";
     md << "## Interference along the motion\n\n" << interference << "\n";
     md << "## Sizing\n\n" << sizing << "\n";
+    md << "## Vibration\n\n" << vibration << "\n";
     md << "## Computation time per level\n\n";
     md << "Inverse dynamics of a 1,000-sample motion, single thread, measured now (the paper's Tables I and II).\n\n";
     md << "| levels | µs per sample | ms per 1,000-sample motion |\n|---|---|---|\n";

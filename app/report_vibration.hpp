@@ -1,0 +1,30 @@
+// The report's "Vibration" section (issue 14, the paper's finding that "the vibrating effects are
+// detected only in the low level simulation"): the robot follows the report's motion under
+// computed-torque control at each level set, its drives elastic where their module's level has
+// transmissions (engine/design/elastic_drives.hpp), and the section shows the tool point's
+// tracking error along the motion and its residual vibration after the end in one plot, with the
+// first natural frequencies per level set, motors held.
+#pragma once
+
+#include "engine/model/graph.hpp"
+#include "engine/solve/motion.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace rs::app {
+
+/// A configuration of module levels the section simulates.
+struct VibrationLevelSet {
+  std::string name;       ///< as the report names it ("high", "focused: wrist low, rest high")
+  std::string key;        ///< file-name friendly
+  LevelOverrides levels;  ///< module path → level
+};
+
+/// The section's markdown, its plot and CSV written into `dir`. A level set that cannot be
+/// simulated is listed with its reason; no OpenGL context gives the text without the plot.
+std::string vibrationSection(const Scene& scene, const Motion& motion, const std::vector<VibrationLevelSet>& sets,
+                             const std::filesystem::path& dir);
+
+}  // namespace rs::app
