@@ -19,6 +19,7 @@ add_library(rstation_app STATIC
   scene_loading.cpp
   text_format.cpp
   size_command.cpp
+  simulate_command.cpp
 )
 target_include_directories(rstation_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rstation_app PUBLIC rstation_engine rstation_render rstation_cad PRIVATE rstation_mesh_conversion nlohmann_json::nlohmann_json)

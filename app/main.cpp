@@ -10,6 +10,7 @@
 #include "app/interference_command.hpp"
 #include "app/edit_command.hpp"
 #include "app/size_command.hpp"
+#include "app/simulate_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -188,6 +189,31 @@ int main(int argc, char** argv) {
   size->add_option("--step", size_opts.step, "seconds between dynamics samples (default 0.005)");
   size->add_option("-o,--output", size_opts.output, "folder for the pictures: torque–speed diagrams, ratio sweeps, bearing loads");
 
+  rs::app::SimulateOptions sim_opts;
+  auto* sim = cli.add_subcommand("simulate", "the virtual plant: the drives elastic from the catalogue, simulated along a motion under joint control");
+  addSceneOptions(sim, sim_opts);
+  sim->add_option("--motion", sim_opts.motion, "a motion the scene names")->required();
+  sim->add_option("--controller", sim_opts.controller, "pd or computed-torque (default computed-torque)");
+  sim->add_option("--ff-level", sim_opts.ff_level, "level of the feed-forward's inverse dynamics (default: the plant's own)");
+  sim->add_option("--level", sim_opts.level, "every module at this level (then --set)");
+  sim->add_option("--rate", sim_opts.rate, "controller rate [Hz] (default 1000)");
+  sim->add_option("--duration", sim_opts.duration, "simulated time from the motion's start [s] (default: the motion and 0.5 s)");
+  sim->add_option("--bandwidth", sim_opts.bandwidth, "PD bandwidth [Hz] (default 10)");
+  sim->add_option("--tolerance", sim_opts.tolerance, "settling tolerance of the tool point [mm] (default 0.1)");
+  sim->add_option("--frame", sim_opts.frame, "tool frame (default: as workspace's)");
+  sim->add_flag("--rigid", sim_opts.rigid, "no elastic transmission (every level rigid)");
+  sim->add_flag("--elastic-high", sim_opts.elastic_high, "drives of high-level modules elastic too");
+  sim->add_option("--csv", sim_opts.csv, "write t, q, q_ref, motor, tau and the tool errors per sample");
+
+  rs::app::ModesOptions modes_opts;
+  auto* modes = cli.add_subcommand("modes", "natural frequencies and damping of the elastic drives at a pose, the motors held");
+  addSceneOptions(modes, modes_opts);
+  modes->add_option("--q", modes_opts.q, "pose as fk's --q (default: the assembly pose)");
+  modes->add_flag("--deg", modes_opts.deg, "--q angles in degrees");
+  modes->add_option("--motion", modes_opts.motion, "take the first pose of this motion");
+  modes->add_option("--level", modes_opts.level, "every module at this level (then --set)");
+  modes->add_flag("--elastic-high", modes_opts.elastic_high, "drives of high-level modules elastic too");
+
   rs::app::EditOptions edit_opts;
   auto* edit = cli.add_subcommand("edit", "the interactive workbench (a window; --headless: scripted, offscreen)");
   edit->add_option("scene", edit_opts.scene, "scene file (YAML) to open");
@@ -228,5 +254,7 @@ int main(int argc, char** argv) {
   if (*ws) return rs::app::runWorkspace(ws_opts, std::cout, std::cerr);
   if (*edit) return rs::app::runEdit(edit_opts, std::cout, std::cerr);
   if (*size) return rs::app::runSize(size_opts, std::cout, std::cerr);
+  if (*sim) return rs::app::runSimulate(sim_opts, std::cout, std::cerr);
+  if (*modes) return rs::app::runModes(modes_opts, std::cout, std::cerr);
   return rs::app::kBadInput;
 }

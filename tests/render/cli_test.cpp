@@ -2,7 +2,8 @@
 // at any level, `info` saying the positional order, `ik` on a 3-DoF SCARA reaching a target
 // pasted from `fk` (position only, said so), gateway names as frames, units per joint type in
 // `dynamics` and its CSV (read back by `plot --y` with or without the unit), the URDF import
-// error naming its opt-out flag, and one default design margin.
+// error naming its opt-out flag, one default design margin, and the virtual plant: `simulate`
+// and `modes` on the HR120's elastic drives.
 #include "engine/collide/interference.hpp"
 #include "render_test_util.hpp"
 
@@ -311,6 +312,79 @@ TEST(CliReport, TheReportLabelsAPrismaticJointsForceAndUsesTheOneDesignMargin) {
   std::getline(csv, header);
   EXPECT_NE(header.find(",tau_J3 [N]"), std::string::npos) << header;
   EXPECT_NE(header.find(",q_J3 [m]"), std::string::npos) << header;
+}
+
+TEST(CliSimulate, TheHr120VibratesAfterThePickMotionOnItsElasticReducersAndHardlyWhenRigid) {
+  // The paper's finding: the vibration comes from the transmissions. Rigid (high level) under
+  // computed torque the tool stops where the reference does; on the catalogue reducers'
+  // stiffness (intermediate level) it rings after the motion ends.
+  const std::string s = scene("hr120.yaml");
+  const CliRun high = rstation("simulate " + s + " --motion pick --level high --json");
+  const CliRun elastic = rstation("simulate " + s + " --motion pick --level intermediate --json");
+  ASSERT_EQ(high.status, 0) << high.err;
+  ASSERT_EQ(elastic.status, 0) << elastic.err;
+  const json h = json::parse(high.out), e = json::parse(elastic.out);
+  EXPECT_TRUE(h["elastic"].empty());
+  EXPECT_EQ(e["elastic"].size(), 6u);
+  EXPECT_EQ(e["tool"]["frame"], "wrist/flange.tool");
+  const double rh = h["tool"]["residual_vibration_mm"].get<double>(), re = e["tool"]["residual_vibration_mm"].get<double>();
+  EXPECT_GT(re, 3.0 * rh) << "residual vibration: rigid " << rh << " mm, elastic " << re << " mm";
+  EXPECT_GT(re, 0.02);
+  EXPECT_LT(h["tool"]["peak_position_error_mm"].get<double>(), e["tool"]["peak_position_error_mm"].get<double>());
+  EXPECT_EQ(e["control_periods"], 4500);  // 4.5 s at 1 kHz
+  EXPECT_GE(e["steps_per_period"].get<int>(), 1);
+  EXPECT_EQ(e["steps"].get<int>(), 4500 * e["steps_per_period"].get<int>());
+  EXPECT_EQ(e["saturated_periods"], 0);
+  EXPECT_GT(e["actuators"]["base/L"]["limit"].get<double>(), 0.0);  // the drive's catalogue motor × its ratio
+}
+
+TEST(CliSimulate, TheCsvHasASampleAPeriodWithUnits) {
+  const std::string csv = (testDir() / "sim.csv").string();
+  const CliRun run = rstation("simulate " + scene("hr120.yaml") + " --motion pick --level high --rate 250 --csv " + csv);
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("t [s],q_base/S [rad],q_ref_base/S [rad],", 0), 0u) << header;
+  EXPECT_NE(header.find(",tau_base/S [N·m],"), std::string::npos) << header;
+  EXPECT_NE(header.find(",tool_error [mm],tool_angle_error [mrad]"), std::string::npos) << header;
+  int rows = 0;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 1126);  // the start, then one a control period: 4.5 s at 250 Hz
+}
+
+TEST(CliModes, EachElasticJointOfTheIntermediateHr120GivesOneModeAndTheRigidHighLevelNone) {
+  const std::string s = scene("hr120.yaml");
+  const CliRun r = rstation("modes " + s + " --level intermediate --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["elastic"].size(), 6u);
+  ASSERT_EQ(j["modes"].size(), j["elastic"].size());
+  double last = 0.0;
+  for (const json& m : j["modes"]) {
+    EXPECT_GT(m["frequency"].get<double>(), last);  // positive, lowest first
+    last = m["frequency"].get<double>();
+  }
+  // The first mode is the waist S on its RV-380N (the largest inertia on the softest reducer).
+  EXPECT_NEAR(j["modes"][0]["main_joint_shape"]["base/S"].get<double>(), 1.0, 1e-9);
+  const CliRun high = rstation("modes " + s + " --level high");
+  ASSERT_EQ(high.status, 0) << high.err;
+  EXPECT_NE(high.out.find("rigid with the motors held: it has no modes"), std::string::npos) << high.out;
+}
+
+TEST(CliSimulate, AnUnknownLevelOrMotionIsBadInput) {
+  const std::string s = scene("hr120.yaml");
+  const CliRun level = rstation("simulate " + s + " --motion pick --level medium");
+  EXPECT_EQ(level.status, 2);
+  EXPECT_NE(level.err.find("unknown level 'medium'"), std::string::npos) << level.err;
+  EXPECT_EQ(rstation("modes " + s + " --level medium").status, 2);
+  EXPECT_EQ(rstation("simulate " + s + " --motion pick --ff-level medium").status, 2);
+  const CliRun motion = rstation("simulate " + s + " --motion pik");
+  EXPECT_EQ(motion.status, 2);
+  EXPECT_NE(motion.err.find("did you mean 'pick'"), std::string::npos) << motion.err;
+  const CliRun module = rstation("modes " + s + " --set wirst=low");
+  EXPECT_EQ(module.status, 2);
+  EXPECT_NE(module.err.find("did you mean 'wrist'"), std::string::npos) << module.err;
 }
 
 }  // namespace

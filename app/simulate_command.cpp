@@ -1,0 +1,423 @@
+// `rstation simulate` and `rstation modes`: the elastic plant of a scene's drives, simulated along
+// a motion under joint-space control, or linearised at a pose.
+#include "app/simulate_command.hpp"
+
+#include "app/atomic_file.hpp"
+#include "app/dynamics_command.hpp"
+#include "app/limit_checks.hpp"
+#include "app/scene_loading.hpp"
+#include "app/text_format.hpp"
+#include "engine/design/catalog.hpp"
+#include "engine/design/elastic_drives.hpp"
+#include "engine/model/motion_io.hpp"
+#include "engine/model/scene_io.hpp"
+#include "engine/solve/dynamics.hpp"
+#include "engine/solve/modes.hpp"
+#include "engine/solve/simulate.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+namespace rs::app {
+
+namespace {
+
+using nlohmann::json;
+
+/// The scene at its levels, compiled, and its drives made elastic.
+struct ElasticScene {
+  Scene scene;
+  FlatGraph graph;
+  Model model;
+  ElasticDrives elastic;
+};
+
+/// Every module at --level (when given), then --set; a level that is none of the four is a usage error.
+LevelOverrides levelsOf(const Scene& scene, const std::string& level, const std::vector<std::string>& sets,
+                        const char* option = "--level") {
+  LevelOverrides levels;
+  if (!level.empty()) {
+    const auto l = parseLevel(level);
+    if (!l) throw UsageError(std::string(option) + ": unknown level '" + level + "' (one of kinematic, high, intermediate, low)");
+    levels = uniformLevel(flatten(scene), *l);
+  }
+  for (const auto& [path, l] : parseLevelSets(sets)) levels[path] = l;
+  return levels;
+}
+
+ElasticScene loadElastic(const std::string& path, const std::string& level, const std::vector<std::string>& sets,
+                         bool rigid, bool elastic_high, std::ostream& err) {
+  ElasticScene s;
+  s.scene = loadScene(path);
+  s.graph = flatten(s.scene, levelsOf(s.scene, level, sets));
+  s.model = compile(s.graph);
+  for (const Diagnostic& d : s.graph.warnings) err << "rstation: warning: " << d.str() << "\n";
+  for (int m = 0; m < static_cast<int>(s.model.module_level.size()); ++m)
+    if (s.model.module_level[m] == Level::Kinematic)
+      throw UsageError("module '" + (s.model.module_path[m].empty() ? s.scene.top.name : s.model.module_path[m]) +
+                       "' is at the kinematic level, which has no dynamics to simulate");
+  if (!rigid) {
+    ElasticDriveOptions o;
+    o.elastic_high = elastic_high;
+    s.elastic = elasticDrives(s.scene, s.model, defaultCatalog(), o);
+  }
+  return s;
+}
+
+/// "base=intermediate wrist=low": the level of every module.
+json levelsJson(const ElasticScene& s) {
+  json levels = json::object();
+  for (const FlatModule& m : s.graph.modules) levels[m.path.empty() ? s.scene.top.name : m.path] = toString(m.level);
+  return levels;
+}
+
+std::string levelsLine(const ElasticScene& s) {
+  std::string line = "levels:";
+  const json levels = levelsJson(s);
+  for (const auto& [name, level] : levels.items()) line += " " + name + "=" + level.get<std::string>();
+  return line;
+}
+
+/// What is elastic, one line per axis.
+json elasticJson(const ElasticScene& s) {
+  json axes = json::array();
+  for (const ElasticAxis& a : s.elastic.axes) {
+    json j = {{"joint", a.joint},          {"reducer", a.reducer},  {"level", toString(a.level)},
+              {"k1", a.stiffness.k1},      {"k2", a.stiffness.k2},  {"k3", a.stiffness.k3},
+              {"t1", a.stiffness.t1},      {"t2", a.stiffness.t2},  {"damping", a.damping},
+              {"link_inertia", a.link_inertia}};
+    if (!a.meshes.empty()) j["meshes"] = a.meshes, j["mesh_stiffness"] = a.mesh_scale;
+    axes.push_back(j);
+  }
+  return axes;
+}
+
+void printElastic(const ElasticScene& s, std::ostream& out) {
+  if (s.elastic.axes.empty()) {
+    out << "plant: rigid (no elastic transmission at the levels in force)\n";
+  } else {
+    out << "plant: " << s.elastic.spec.joints.size() << " elastic joints, " << s.elastic.spec.meshes.size()
+        << " elastic meshes (reducer stiffness from the catalogue; damping ratio 0.05 assumed)\n";
+    std::vector<std::vector<std::string>> rows{{"axis", "level", "reducer", "K1 [N·m/rad]", "c [N·m·s/rad]", "elastic meshes"}};
+    for (const ElasticAxis& a : s.elastic.axes) {
+      std::string meshes;
+      for (const std::string& m : a.meshes) meshes += (meshes.empty() ? "" : ", ") + m;
+      rows.push_back({a.joint, toString(a.level), a.reducer, number(a.stiffness.k1, 4), number(a.damping, 4),
+                      meshes.empty() ? "-" : meshes + " (K " + number(a.mesh_scale, 4) + ")"});
+    }
+    out << table(rows);
+  }
+  for (const std::string& n : s.elastic.notes) out << "note: " << n << "\n";
+}
+
+/// As the workspace's default frame: on the main link with the most joints between it and the
+/// ground, the frame farthest from the link's origin (a tool port).
+int defaultToolFrame(const Model& m) {
+  int best = -1, best_depth = 0;
+  for (int k = 1; k < m.nlinks; ++k) {
+    if (m.link_role[k] != Role::Main) continue;
+    int depth = 0;
+    for (int j = k; j > 0; j = m.link_parent[j]) depth += m.link_q[j] >= 0 ? 1 : 0;
+    if (depth >= best_depth && depth > 0) best = k, best_depth = depth;
+  }
+  if (best < 0) return -1;
+  int frame = -1;
+  double farthest = -1.0;
+  for (size_t f = 0; f < m.frame_name.size(); ++f)
+    if (m.frame_link[f] == best && m.frame_pose[f].p.norm() > farthest + 1e-12)
+      farthest = m.frame_pose[f].p.norm(), frame = static_cast<int>(f);
+  return frame;
+}
+
+/// Torque limit of each actuator (model.independent order): the drive's catalogue motor, its peak
+/// torque × the drive's ratio at the joint (the motor's own peak at the low level, where the
+/// rotor is the actuator), else the joint's effort limit, else none (∞).
+VecX torqueLimits(const ElasticScene& s, std::vector<std::string>& source) {
+  const Model& m = s.model;
+  const int na = static_cast<int>(m.independent.size());
+  VecX limit = VecX::Constant(na, std::numeric_limits<double>::infinity());
+  source.assign(na, "none");
+  const std::vector<MotorOnJoint> motors = driveMotorLimits(s.scene, m);
+  for (int r = 0; r < na; ++r) {
+    const int i = m.independent[r];
+    for (const MotorOnJoint& mo : motors)
+      if (mo.joint == m.q_name[i] && mo.peak_torque > 0.0) {
+        limit[r] = mo.peak_torque * mo.ratio;  // τ_joint = N τ_motor
+        source[r] = mo.motor;
+      }
+    if (!std::isfinite(limit[r]) && m.q_effort.size() == m.nq && m.q_effort[i] > 0.0 && std::isfinite(m.q_effort[i])) {
+      limit[r] = m.q_effort[i];
+      source[r] = "effort limit";
+    }
+  }
+  return limit;
+}
+
+/// The simulation's samples as CSV, every header "NAME [UNIT]".
+std::string simulationCsv(const SimulationRun& run, const Model& model) {
+  std::ostringstream s;
+  s.precision(12);
+  s << "t [s]";
+  for (const std::string& j : run.joints) {
+    const CoordinateUnits u = coordinateUnits(model, j);
+    s << ",q_" << j << " [" << u.position << "],q_ref_" << j << " [" << u.position << "]";
+  }
+  for (const std::string& a : run.actuators) {
+    const CoordinateUnits u = coordinateUnits(model, a);
+    s << ",motor_" << a << " [" << u.position << "],tau_" << a << " [" << u.effort << "]";
+  }
+  const bool tool = !run.tool_error.empty();
+  if (tool) s << ",tool_error [mm],tool_angle_error [mrad],tool_x [m],tool_y [m],tool_z [m]";
+  s << "\n";
+  for (size_t k = 0; k < run.t.size(); ++k) {
+    s << run.t[k];
+    for (size_t j = 0; j < run.joints.size(); ++j) s << "," << run.q[k][j] << "," << run.q_ref[k][j];
+    for (size_t a = 0; a < run.actuators.size(); ++a) s << "," << run.motor[k][a] << "," << run.tau[k][a];
+    if (tool)
+      s << "," << run.tool_error[k] * 1e3 << "," << run.tool_angle_error[k] * 1e3 << "," << run.tool_position[k].x()
+        << "," << run.tool_position[k].y() << "," << run.tool_position[k].z();
+    s << "\n";
+  }
+  return s.str();
+}
+
+/// The actuators' forces that hold the model at rest at q (closed): τ_u = h_r(q, 0).
+VecX holdingTorques(const Model& model, const VecX& q) {
+  const Model determined = withDeterminingCoordinates(model);
+  ForwardDynamics fd(determined);
+  VecX qq = q, qd = VecX::Zero(model.nq), qdd(model.nq);
+  fd.accelerations(qq, qd, VecX::Zero(determined.independent.size()), nullptr, qdd);
+  return fd.h_r.head(model.independent.size());
+}
+
+}  // namespace
+
+int runSimulate(const SimulateOptions& o, std::ostream& out, std::ostream& err) {
+  return runReportingErrors(err, [&] {
+    if (o.motion.empty()) throw UsageError("simulate needs --motion NAME");
+    if (o.controller != "pd" && o.controller != "computed-torque")
+      throw UsageError("--controller: '" + o.controller + "' is none of pd, computed-torque");
+    if (!(o.rate > 0.0)) throw UsageError("--rate must be positive");
+    if (!(o.bandwidth > 0.0)) throw UsageError("--bandwidth must be positive");
+    if (!(o.tolerance > 0.0)) throw UsageError("--tolerance must be positive");
+    if (!o.ff_level.empty() && o.controller == "pd") throw UsageError("--ff-level: plain PD has no feed-forward");
+    ElasticScene s = loadElastic(o.scene, o.level, o.sets, o.rigid, o.elastic_high, err);
+    const Motion motion = loadSceneMotion(s.scene, o.motion);
+    // The feed-forward's model: every module at --ff-level, else the plant's own.
+    Model ff_model;
+    if (!o.ff_level.empty()) {
+      ff_model = compile(flatten(s.scene, levelsOf(s.scene, o.ff_level, {}, "--ff-level")));
+    }
+    SimulationOptions so;
+    so.controller = o.controller == "pd" ? Controller::PD : Controller::ComputedTorque;
+    so.rate = o.rate;
+    so.bandwidth = o.bandwidth;
+    so.settle_tolerance = o.tolerance * 1e-3;
+    if (o.duration > 0.0) {
+      if (o.duration < motion.duration())
+        throw UsageError("--duration " + number(o.duration) + " s is shorter than the motion (" +
+                         number(motion.duration()) + " s)");
+      so.settle = o.duration - motion.duration();
+    }
+    std::vector<std::string> limit_source;
+    so.torque_limit = torqueLimits(s, limit_source);
+    so.tool_frame = o.frame.empty() ? defaultToolFrame(s.model) : [&] {
+      LoadedScene ls{s.scene, s.graph, s.model};
+      return resolveFrame(ls, o.frame);
+    }();
+    Plant plant(s.model, s.elastic.spec);
+    const SimulationRun run = simulate(s.model, plant, o.ff_level.empty() ? s.model : ff_model, motion, so);
+    if (!o.csv.empty()) writeFileAtomically(o.csv, simulationCsv(run, s.model));
+
+    const double simulated = run.t.empty() ? 0.0 : run.t.back() - run.t.front();
+    const long periods = std::max<long>(0, static_cast<long>(run.t.size()) - 1);
+    const double realtime = run.seconds > 0.0 ? simulated / run.seconds : 0.0;
+    const std::string tool_name = so.tool_frame >= 0 ? s.model.frame_name[so.tool_frame] : "";
+    std::vector<double> peak_tau(run.actuators.size(), 0.0);
+    for (const VecX& tau : run.tau)
+      for (size_t a = 0; a < peak_tau.size(); ++a) peak_tau[a] = std::max(peak_tau[a], std::abs(tau[a]));
+    const std::string ff = o.controller == "pd" ? "none"
+                           : o.ff_level.empty() ? "inverse dynamics at the plant's levels"
+                                                : "inverse dynamics at the " + o.ff_level + " level";
+    if (o.json) {
+      json joints = json::object(), actuators = json::object();
+      for (size_t j = 0; j < run.joints.size(); ++j)
+        joints[run.joints[j]] = {{"peak_error", run.peak_joint_error[j]},
+                                 {"unit", coordinateUnits(s.model, run.joints[j]).position}};
+      for (size_t a = 0; a < run.actuators.size(); ++a)
+        actuators[run.actuators[a]] = {{"peak_torque", peak_tau[a]},
+                                       {"limit", std::isfinite(so.torque_limit[a]) ? json(so.torque_limit[a]) : json(nullptr)},
+                                       {"limit_from", limit_source[a]},
+                                       {"unit", coordinateUnits(s.model, run.actuators[a]).effort}};
+      json tool = nullptr;
+      if (so.tool_frame >= 0)
+        tool = {{"frame", tool_name},
+                {"peak_position_error_mm", run.peak_tool_error * 1e3},
+                {"peak_orientation_error_mrad", run.peak_tool_angle_error * 1e3},
+                {"residual_vibration_mm", run.residual_vibration * 1e3},
+                {"settling_time", run.settling_time < 0.0 ? json(nullptr) : json(run.settling_time)},
+                {"settling_tolerance_mm", o.tolerance},
+                {"final_error_mm", run.final_tool_error * 1e3}};
+      out << json{{"scene", o.scene},
+                  {"motion", o.motion},
+                  {"levels", levelsJson(s)},
+                  {"elastic", elasticJson(s)},
+                  {"notes", s.elastic.notes},
+                  {"controller", o.controller},
+                  {"feed_forward", ff},
+                  {"rate", o.rate},
+                  {"bandwidth", o.bandwidth},
+                  {"motion_duration", motion.duration()},
+                  {"simulated", simulated},
+                  {"tool", tool},
+                  {"main_joints", joints},
+                  {"actuators", actuators},
+                  {"saturated_periods", run.saturated},
+                  {"steps", run.steps},
+                  {"steps_per_period", run.substeps},
+                  {"control_periods", periods},
+                  {"max_loop_residual", run.max_loop_residual},
+                  {"seconds", run.seconds},
+                  {"real_time_factor", realtime}}
+                 .dump(2)
+          << "\n";
+      return kDone;
+    }
+    out << levelsLine(s) << "\n";
+    printElastic(s, out);
+    out << "controller: " << (o.controller == "pd" ? "PD" : "computed torque") << ", feed-forward " << ff << "; PD at "
+        << number(o.bandwidth) << " Hz bandwidth, critically damped, " << number(o.rate) << " Hz zero-order hold; RK4, "
+        << run.substeps << " steps a period\n";
+    out << "motion " << o.motion << ": " << number(motion.duration()) << " s, simulated " << number(simulated) << " s\n\n";
+    if (so.tool_frame >= 0) {
+      out << "tool " << tool_name << ":\n";
+      out << "  peak tracking error during the motion: " << number(run.peak_tool_error * 1e3, 4) << " mm, "
+          << number(run.peak_tool_angle_error * 1e3, 4) << " mrad\n";
+      out << "  residual vibration after the motion ends: " << number(run.residual_vibration * 1e3, 4) << " mm peak, ";
+      if (run.settling_time < 0.0)
+        out << "not settled to " << number(o.tolerance) << " mm within the " << number(so.settle) << " s simulated after\n";
+      else
+        out << "settles to " << number(o.tolerance) << " mm in " << number(run.settling_time, 4) << " s\n";
+      out << "  error at the last sample: " << number(run.final_tool_error * 1e3, 4) << " mm\n\n";
+    }
+    std::vector<std::vector<std::string>> jrows{{"main joint", "peak tracking error"}};
+    for (size_t j = 0; j < run.joints.size(); ++j) {
+      const bool angular = std::string(coordinateUnits(s.model, run.joints[j]).position) == "rad";
+      jrows.push_back({run.joints[j], number(run.peak_joint_error[j] * 1e3, 4) + (angular ? " mrad" : " mm")});
+    }
+    out << table(jrows) << "\n";
+    std::vector<std::vector<std::string>> arows{{"actuator", "peak torque", "limit", "from"}};
+    for (size_t a = 0; a < run.actuators.size(); ++a) {
+      const char* unit = coordinateUnits(s.model, run.actuators[a]).effort;
+      arows.push_back({run.actuators[a], number(peak_tau[a], 5) + " " + unit,
+                       std::isfinite(so.torque_limit[a]) ? number(so.torque_limit[a], 5) + " " + unit : "-", limit_source[a]});
+    }
+    out << table(arows) << "\n";
+    out << "saturated: " << run.saturated << " of " << periods << " control periods\n";
+    out << run.steps << " integration steps in " << number(run.seconds, 3) << " s: " << number(realtime, 3)
+        << "× real time\n";
+    if (!o.csv.empty()) out << "wrote " << o.csv << "\n";
+    return kDone;
+  }, kAnalysisFailed);
+}
+
+int runModes(const ModesOptions& o, std::ostream& out, std::ostream& err) {
+  return runReportingErrors(err, [&] {
+    if (!o.q.empty() && !o.motion.empty()) throw UsageError("modes takes --q or --motion, not both");
+    ElasticScene s = loadElastic(o.scene, o.level, o.sets, false, o.elastic_high, err);
+    Data data(s.model);
+    VecX q;
+    std::string pose = "the assembly pose (q_init)";
+    if (!o.motion.empty()) {
+      const Motion motion = loadSceneMotion(s.scene, o.motion);
+      DynamicsSampler sampler(s.model, motion);
+      sampler.sample(motion.start_time());
+      q = sampler.q;
+      pose = "the first pose of " + o.motion;
+    } else {
+      q = parseConfiguration(s.model, data, o.q, o.deg);
+      if (!o.q.empty()) pose = "--q " + o.q;
+    }
+    Plant plant(s.model, s.elastic.spec);
+    const VecX holding = holdingTorques(s.model, q);
+    const ModalAnalysis modes = modalAnalysis(plant, q, holding);
+    // Each mode seen on the main joints: δq = Γ̃ φ (Γ̃ at the pose; θ of an elastic joint moves no
+    // joint), largest 1, so a mode of the freed gear coordinates reads as the joints it moves.
+    std::vector<int> main_q;
+    for (int i = 0; i < s.model.nq; ++i)
+      if (s.model.q_role[i] == Role::Main) main_q.push_back(i);
+    std::vector<VecX> main_shape;
+    {
+      VecX qq = q, qd = VecX::Zero(s.model.nq), ydd(plant.ny());
+      plant.accelerations(plant.stateOf(q), VecX::Zero(plant.ny()), holding, qq, qd, ydd);
+      const MatX& G = plant.dynamics.gamma_full;
+      for (const Mode& m : modes.modes) {
+        VecX d = VecX::Zero(main_q.size());
+        for (size_t r = 0; r < main_q.size(); ++r)
+          for (size_t f = 0; f < modes.free.size(); ++f)
+            if (modes.free[f] < plant.nu) d[r] += G(main_q[r], modes.free[f]) * m.shape[f];
+        Eigen::Index at = 0;
+        const double peak = d.size() > 0 ? d.cwiseAbs().maxCoeff(&at) : 0.0;
+        main_shape.push_back(peak > 0.0 ? VecX(d / d[at]) : d);
+      }
+    }
+    auto largest = [&](const VecX& shape) {
+      std::vector<int> order(shape.size());
+      for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+      std::sort(order.begin(), order.end(), [&](int a, int b) { return std::abs(shape[a]) > std::abs(shape[b]); });
+      order.resize(std::min<size_t>(order.size(), static_cast<size_t>(std::max(o.shown, 1))));
+      return order;
+    };
+    if (o.json) {
+      json list = json::array();
+      for (size_t n = 0; n < modes.modes.size(); ++n) {
+        const Mode& m = modes.modes[n];
+        json shape = json::object(), joints = json::object();
+        for (int i = 0; i < m.shape.size(); ++i) shape[modes.coordinates[i]] = m.shape[i];
+        for (size_t r = 0; r < main_q.size(); ++r) joints[s.model.q_name[main_q[r]]] = main_shape[n][r];
+        list.push_back({{"frequency", m.frequency}, {"damping_ratio", m.damping_ratio}, {"shape", shape},
+                        {"main_joint_shape", joints}});
+      }
+      out << json{{"scene", o.scene},
+                  {"levels", levelsJson(s)},
+                  {"pose", pose},
+                  {"elastic", elasticJson(s)},
+                  {"notes", s.elastic.notes},
+                  {"free_coordinates", modes.coordinates},
+                  {"modes", list},
+                  {"rigid", modes.modes.empty()}}
+                 .dump(2)
+          << "\n";
+      return kDone;
+    }
+    out << levelsLine(s) << "\n";
+    printElastic(s, out);
+    out << "pose: " << pose << ", the motors held by the holding torques\n\n";
+    if (modes.modes.empty()) {
+      out << "the model is rigid with the motors held: it has no modes\n";
+      return kDone;
+    }
+    std::vector<std::vector<std::string>> rows{
+        {"mode", "f [Hz]", "ζ", "main joints it moves (largest 1)", "free coordinates (largest 1)"}};
+    for (size_t n = 0; n < modes.modes.size(); ++n) {
+      const Mode& m = modes.modes[n];
+      std::string coords, joints;
+      for (int i : largest(m.shape)) coords += (coords.empty() ? "" : ", ") + modes.coordinates[i] + " " + number(m.shape[i], 3);
+      for (int r : largest(main_shape[n]))
+        if (std::abs(main_shape[n][r]) > 1e-3)
+          joints += (joints.empty() ? "" : ", ") + s.model.q_name[main_q[r]] + " " + number(main_shape[n][r], 3);
+      rows.push_back({std::to_string(n + 1), number(m.frequency, 5), number(m.damping_ratio, 3), joints.empty() ? "-" : joints, coords});
+    }
+    out << table(rows);
+    if (std::any_of(modes.modes.begin(), modes.modes.end(), [](const Mode& m) { return m.frequency < 0.0; }))
+      out << "a negative frequency: the pose is unstable in that mode (gravity outweighs the stiffness)\n";
+    return kDone;
+  }, kAnalysisFailed);
+}
+
+}  // namespace rs::app
