@@ -40,10 +40,28 @@ void jointTransforms(const Model& model, Data& data, const VecX& q) {
   }
 }
 
+/// A rigid body's (or a composite's) generalized inertia J_b = [Ī, [h]; [h]ᵀ, m 1] (Ī about the
+/// origin, h = m c the first moment) re-expressed in frame a, T_ab = (R, p), by its parameters
+/// rather than Ad_{T⁻¹}ᵀ J Ad_{T⁻¹} (two 6×6 products):
+///   m_a = m,  h_a = R h + m p,  Ī_a = R Ī Rᵀ − m [p][p] − [p][R h] − [R h][p].
+Mat6 inertiaInParent(const SE3& T, const Mat6& J) {
+  const double m = J(3, 3);
+  const Vec3 h(J(2, 4), J(0, 5), J(1, 3));  // the upper-right block is [h]
+  const Vec3 Rh = T.R * h, ha = Rh + m * T.p;
+  const Mat3 P = skew(T.p), RH = skew(Rh);
+  Mat6 out;
+  out.topLeftCorner<3, 3>() = T.R * J.topLeftCorner<3, 3>() * T.R.transpose() - m * P * P - P * RH - RH * P;
+  const Mat3 Ha = skew(ha);
+  out.topRightCorner<3, 3>() = Ha;
+  out.bottomLeftCorner<3, 3>() = Ha.transpose();
+  out.bottomRightCorner<3, 3>() = m * Mat3::Identity();
+  return out;
+}
+
 }  // namespace
 
-void massMatrix(const Model& model, Data& data, const VecX& q, MatX& M, std::vector<Mat6>& composite) {
-  jointTransforms(model, data, q);
+/// M from the joint transforms already in data.joint_rel (the RNEA's forward pass leaves them).
+static void massMatrixAtTransforms(const Model& model, const Data& data, MatX& M, std::vector<Mat6>& composite) {
   M.setZero(model.nq, model.nq);
   if (model.armature.size() > 0) M = model.armature;
   composite.resize(model.nlinks);
@@ -71,8 +89,13 @@ void massMatrix(const Model& model, Data& data, const VecX& q, MatX& M, std::vec
     }
     const int p = model.link_parent[k];
     // I_p^c += Ad_{T_pk⁻¹}ᵀ I_k^c Ad_{T_pk⁻¹}
-    if (p > 0) composite[p] += transformInertia(data.joint_rel[k], composite[k]);
+    if (p > 0) composite[p] += inertiaInParent(data.joint_rel[k], composite[k]);
   }
+}
+
+void massMatrix(const Model& model, Data& data, const VecX& q, MatX& M, std::vector<Mat6>& composite) {
+  jointTransforms(model, data, q);
+  massMatrixAtTransforms(model, data, M, composite);
 }
 
 void massMatrix(const Model& model, Data& data, const VecX& q, MatX& M) {
@@ -138,6 +161,9 @@ ForwardDynamics::ForwardDynamics(const Model& m)
   mg_.setZero(m.nq, m.independent.size());
   // Independent rows of Γ̃ are unit rows, constant.
   for (size_t c = 0; c < m.independent.size(); ++c) gamma_full(m.independent[c], c) = 1.0;
+  // A tree whose coordinates are its independent ones in order: Γ̃ = 1, no products with it.
+  identity_ = m.nc == 0 && static_cast<int>(m.independent.size()) == m.nq;
+  for (int c = 0; identity_ && c < m.nq; ++c) identity_ = m.independent[c] == c;
 }
 
 double ForwardDynamics::closeLoops(VecX& q, VecX& qd) {
@@ -148,15 +174,19 @@ double ForwardDynamics::closeLoops(VecX& q, VecX& qd) {
     msg << "the loops do not close (residual " << r.residual << " after " << r.iterations << " Newton steps)";
     throw std::runtime_error(msg.str());
   }
-  loopVelocityMap(model, data, q);
+  // The poses at q are those of solveLoops' last residual: Γ without another forward kinematics,
+  // kept for the accelerations() call at this q that follows.
+  loopVelocityMapAtPoses(model, data, q);
   completeVelocity(model, data, qd);
+  gamma_current_ = true;
   return r.residual;
 }
 
 void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& tau_u, const VecX* q_extra, VecX& qdd) {
   // Γ̃ and γ̃: q̇ = Γ̃ q̇_u, q̈ = Γ̃ q̈_u + γ̃.
   if (model.nc > 0) {
-    loopVelocityMap(model, data, q);
+    if (!gamma_current_) loopVelocityMap(model, data, q);
+    gamma_current_ = false;
     loopAccelerationBiasAtPoses(model, data, q, qd);
     for (size_t r = 0; r < model.dependent.size(); ++r) {
       gamma_full.row(model.dependent[r]) = data.gamma.row(r);
@@ -166,14 +196,27 @@ void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& t
   // Q: springs, dampers and friction, as the inverse dynamics applies them.
   std::fill(f_ext_.begin(), f_ext_.end(), Vec6::Zero());
   q_force.setZero();
-  springDamperForces(model, data, q, qd, f_ext_, q_force);
+  // With loops, the bias's velocity pass left the poses and twists at (q, q̇) in data.
+  if (model.nc > 0) springDamperForcesAtVelocities(model, data, q, qd, f_ext_, q_force);
+  else springDamperForces(model, data, q, qd, f_ext_, q_force);
   addFrictionForces(model, qd, q_force);
   if (q_extra) q_force += *q_extra;
   // h = RNEA(q, q̇, 0), springs' wrenches on the links included; then M.
   data.payload = payload;
   rnea(model, data, q, qd, zero_, &f_ext_);
   h_ = data.tau;
-  massMatrix(model, data, q, M, composite_);
+  massMatrixAtTransforms(model, data, M, composite_);  // at the RNEA's joint transforms
+  if (identity_) {
+    // A tree in its own coordinates: M q̈ = τ − (h − Q).
+    M_r = M;
+    h_r = h_ - q_force;
+    llt_.compute(M_r);
+    if (llt_.info() != Eigen::Success)
+      throw std::runtime_error("forward dynamics: the mass matrix is not positive definite (a coordinate moves no mass)");
+    rhs_ = tau_u - h_r;
+    qdd = llt_.solve(rhs_);
+    return;
+  }
   // M_r = Γ̃ᵀ M Γ̃, h_r = Γ̃ᵀ (h − Q + M γ̃)
   mg_.noalias() = M * gamma_full;
   M_r.noalias() = gamma_full.transpose() * mg_;

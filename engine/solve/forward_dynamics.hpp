@@ -53,7 +53,8 @@ class ForwardDynamics {
   /// throws std::runtime_error naming the residual when the loops do not close.
   double closeLoops(VecX& q, VecX& qd);
 
-  /// q̈ (nq, every coordinate) for (q, q̇) that satisfy the loops, actuator forces tau_u
+  /// q̈ (nq, every coordinate) for (q, q̇) that satisfy the loops (right after closeLoops, at
+  /// the q it closed: its Γ is reused), actuator forces tau_u
   /// (model.independent order) and further generalized forces q_extra (nq, may be null) acting
   /// beside the springs, dampers and friction of the model. Fills M, M_r, h_r.
   void accelerations(const VecX& q, const VecX& qd, const VecX& tau_u, const VecX* q_extra, VecX& qdd);
@@ -73,6 +74,8 @@ class ForwardDynamics {
 
  private:
   std::vector<Vec6> f_ext_;
+  bool identity_ = false;  // a tree with q_u = q in order: Γ̃ = 1
+  bool gamma_current_ = false;  // closeLoops left Γ at the q the next accelerations() gets
   std::vector<Mat6> composite_;
   MatX mg_;
   VecX zero_, h_, work_, qdd_u_, rhs_;

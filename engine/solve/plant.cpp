@@ -125,6 +125,8 @@ Plant::Plant(const Model& rigid, const PlantSpec& spec)
   q_extra_.setZero(model.nq);
   qdd_.setZero(model.nq);
   elastic_.setZero(ne + static_cast<int>(meshes.size()));
+  motor_rhs_.setZero(ne);
+  if (ne > 0) motor_factor_.compute(motor_inertia);
 }
 
 VecX Plant::stateOf(const VecX& q) const {
@@ -174,11 +176,10 @@ void Plant::accelerations(const VecX& y, const VecX& yd, const VecX& tau_actuato
   for (int c = 0; c < nu; ++c) ydd[c] = qdd_[model.independent[c]];
   // Motor sides: A θ̈ = τ_motor − τ_e.
   if (ne > 0) {
-    VecX rhs(ne);
-    for (int a = 0; a < ne; ++a) rhs[a] = -elastic_[a];
+    for (int a = 0; a < ne; ++a) motor_rhs_[a] = -elastic_[a];
     for (size_t r = 0; r < actuator.size(); ++r)
-      if (actuator[r] >= nu) rhs[actuator[r] - nu] += tau_actuators[r];
-    ydd.tail(ne) = motor_inertia.ldlt().solve(rhs);
+      if (actuator[r] >= nu) motor_rhs_[actuator[r] - nu] += tau_actuators[r];
+    ydd.tail(ne) = motor_factor_.solve(motor_rhs_);  // A factored once: constant
   }
 }
 

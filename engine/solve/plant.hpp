@@ -91,7 +91,8 @@ class Plant {
   ForwardDynamics dynamics;              ///< of model
 
  private:
-  VecX tau_u_, q_extra_, qdd_, elastic_;
+  VecX tau_u_, q_extra_, qdd_, elastic_, motor_rhs_;
+  Eigen::LDLT<MatX> motor_factor_;  // of motor_inertia
 };
 
 }  // namespace rs
