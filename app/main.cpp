@@ -213,6 +213,8 @@ int main(int argc, char** argv) {
   modes->add_option("--motion", modes_opts.motion, "take the first pose of this motion");
   modes->add_option("--level", modes_opts.level, "every module at this level (then --set)");
   modes->add_flag("--elastic-high", modes_opts.elastic_high, "drives of high-level modules elastic too");
+  modes->add_option("-o,--output", modes_opts.output, "PNG: the first six mode shapes as exaggerated deformed poses");
+  modes->add_option("--size", modes_opts.size, "size of each mode's picture WIDTHxHEIGHT (default 640x480)");
 
   rs::app::EditOptions edit_opts;
   auto* edit = cli.add_subcommand("edit", "the interactive workbench (a window; --headless: scripted, offscreen)");

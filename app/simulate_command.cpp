@@ -5,6 +5,7 @@
 #include "app/atomic_file.hpp"
 #include "app/dynamics_command.hpp"
 #include "app/limit_checks.hpp"
+#include "app/render_scene.hpp"
 #include "app/scene_loading.hpp"
 #include "app/text_format.hpp"
 #include "engine/design/catalog.hpp"
@@ -13,7 +14,12 @@
 #include "engine/model/scene_io.hpp"
 #include "engine/solve/dynamics.hpp"
 #include "engine/solve/modes.hpp"
+#include "engine/solve/kinematics.hpp"
 #include "engine/solve/simulate.hpp"
+#include "render/camera.hpp"
+#include "render/context.hpp"
+#include "render/image.hpp"
+#include "render/renderer.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -195,6 +201,78 @@ VecX holdingTorques(const Model& model, const VecX& q) {
   return fd.h_r.head(model.independent.size());
 }
 
+
+/// The mode shapes as exaggerated deformed poses, one picture per mode (at most six, three to a
+/// row) in one PNG: the pose at rest as a grey ghost, the deformed pose in the modules' colours,
+/// y = y0 + a φ with a such that the largest main-joint excursion is 0.15 rad (or the largest free
+/// coordinate's, for a mode that moves no main joint), the loops closed at it.
+void drawModes(const ElasticScene& s, Plant& plant, const ModalAnalysis& modes, const std::vector<VecX>& main_shape,
+               const VecX& q0, int width, int height, const std::string& path) {
+  const int n = std::min<int>(6, static_cast<int>(modes.modes.size()));
+  if (n == 0) return;
+  const Model& m = s.model;
+  RenderSceneOptions so;
+  so.grid = true;
+  so.legend = true;  // the modules' colours, for the deformed pose
+  render::MeshCache meshes;
+  std::vector<Diagnostic> warnings;
+  const RenderSceneBuilder builder(s.graph, m, so, meshes, warnings);
+  Data data(m);
+  const VecX y0 = plant.stateOf(q0), zero = VecX::Zero(plant.ny());
+  forwardKinematics(m, data, q0);
+  render::Scene rest = builder.build(data);
+  const render::Color ghost{0.55f, 0.57f, 0.6f, 0.25f};
+  for (render::Body& b : rest.bodies) b.color = ghost;
+  std::vector<render::Scene> tiles;
+  std::vector<render::Vec3f> points = render::scenePoints(rest);
+  for (int k = 0; k < n; ++k) {
+    const Mode& mode = modes.modes[k];
+    const double peak = main_shape[k].size() > 0 ? main_shape[k].cwiseAbs().maxCoeff() : 0.0;
+    // main_shape is normalised to 1 at its largest joint; φ relates to it through the largest
+    // entry of Γ̃ φ before normalising, so scale φ until the largest joint moves 0.15 rad.
+    VecX y = y0, q = q0, qd = VecX::Zero(m.nq);
+    double a = 0.15;
+    if (peak > 1e-9) {
+      // one probe step gives the joints' excursion per unit a
+      VecX probe = y0;
+      for (size_t f = 0; f < modes.free.size(); ++f) probe[modes.free[f]] += 1e-4 * mode.shape[f];
+      plant.coordinates(probe, zero, q, qd);
+      double moved = 0.0;
+      for (int i = 0; i < m.nq; ++i)
+        if (m.q_role[i] == Role::Main) moved = std::max(moved, std::abs(q[i] - q0[i]));
+      a = moved > 0.0 ? 0.15 * 1e-4 / moved : 0.15;
+      q = q0;
+    }
+    for (size_t f = 0; f < modes.free.size(); ++f) y[modes.free[f]] += a * mode.shape[f];
+    plant.coordinates(y, zero, q, qd);
+    forwardKinematics(m, data, q);
+    render::Scene tile = builder.build(data);
+    const std::vector<render::Vec3f> p = render::scenePoints(tile);
+    points.insert(points.end(), p.begin(), p.end());
+    tile.bodies.insert(tile.bodies.end(), rest.bodies.begin(), rest.bodies.end());
+    tile.legend_title = "Mode " + std::to_string(k + 1) + ": " + number(mode.frequency, 4) + " Hz, zeta " +
+                        number(mode.damping_ratio, 2) + "; deformed, largest joint 0.15 rad";
+    tile.legend.insert(tile.legend.begin(), render::LegendEntry{ghost, "at rest"});
+    tiles.push_back(std::move(tile));
+  }
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  const render::Camera camera = render::fitCamera(render::CameraPreset::Iso, points, aspect);
+  render::OffscreenContext context;
+  render::Renderer renderer;
+  render::RenderOptions ro;
+  ro.width = width;
+  ro.height = height;
+  const int columns = std::min(n, 3), rows = (n + columns - 1) / columns;
+  render::Image sheet = render::Image::filled(columns * width, rows * height, 255, 255, 255);
+  for (int k = 0; k < n; ++k) {
+    const render::Image img = renderer.render(tiles[k], camera, ro);
+    const int x0 = (k % columns) * width, y0p = (k / columns) * height;
+    for (int y = 0; y < height; ++y)
+      std::copy(img.rgba.begin() + 4 * static_cast<size_t>(y) * width, img.rgba.begin() + 4 * static_cast<size_t>(y + 1) * width,
+                sheet.at(x0, y0p + y));
+  }
+  render::writePng(sheet, path);
+}
 }  // namespace
 
 int runSimulate(const SimulateOptions& o, std::ostream& out, std::ostream& err) {
@@ -373,6 +451,14 @@ int runModes(const ModesOptions& o, std::ostream& out, std::ostream& err) {
       order.resize(std::min<size_t>(order.size(), static_cast<size_t>(std::max(o.shown, 1))));
       return order;
     };
+    if (!o.output.empty() && !modes.modes.empty()) {
+      int width = 0, height = 0;
+      char x = 0;
+      std::istringstream size(o.size);
+      if (!(size >> width >> x >> height) || x != 'x' || width < 64 || height < 64)
+        throw UsageError("--size: expected WIDTHxHEIGHT of at least 64x64, got '" + o.size + "'");
+      drawModes(s, plant, modes, main_shape, q, width, height, o.output);
+    }
     if (o.json) {
       json list = json::array();
       for (size_t n = 0; n < modes.modes.size(); ++n) {
@@ -399,7 +485,7 @@ int runModes(const ModesOptions& o, std::ostream& out, std::ostream& err) {
     printElastic(s, out);
     out << "pose: " << pose << ", the motors held by the holding torques\n\n";
     if (modes.modes.empty()) {
-      out << "the model is rigid with the motors held: it has no modes\n";
+      out << "the model is rigid with the motors held: it has no modes" << (o.output.empty() ? "" : " (nothing drawn)") << "\n";
       return kDone;
     }
     std::vector<std::vector<std::string>> rows{
@@ -414,6 +500,8 @@ int runModes(const ModesOptions& o, std::ostream& out, std::ostream& err) {
       rows.push_back({std::to_string(n + 1), number(m.frequency, 5), number(m.damping_ratio, 3), joints.empty() ? "-" : joints, coords});
     }
     out << table(rows);
+    if (!o.output.empty())
+      out << "wrote " << o.output << " (the first " << std::min<size_t>(6, modes.modes.size()) << " mode shapes)\n";
     if (std::any_of(modes.modes.begin(), modes.modes.end(), [](const Mode& m) { return m.frequency < 0.0; }))
       out << "a negative frequency: the pose is unstable in that mode (gravity outweighs the stiffness)\n";
     return kDone;

@@ -34,6 +34,8 @@ struct ModesOptions : SceneOptions {
   std::string level;         ///< every module at this level before --set
   bool elastic_high = false; ///< drives of high-level modules elastic too
   int shown = 3;             ///< largest coordinates listed per mode
+  std::string output;        ///< PNG of the mode shapes ("" none)
+  std::string size = "640x480";  ///< size of each mode's picture, WIDTHxHEIGHT
 };
 
 /// Simulates the motion, prints tracking errors, residual vibration, torques and timing (or JSON);

@@ -372,6 +372,18 @@ TEST(CliModes, EachElasticJointOfTheIntermediateHr120GivesOneModeAndTheRigidHigh
   EXPECT_NE(high.out.find("rigid with the motors held: it has no modes"), std::string::npos) << high.out;
 }
 
+TEST(CliModes, TheModeShapesAreDrawnSixToASheet) {
+  RSTATION_REQUIRE_GL();
+  const fs::path png = testDir() / "modes.png";
+  const CliRun r = rstation("modes " + scene("hr120.yaml") + " --level intermediate --size 160x120 -o " + png.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("the first 6 mode shapes"), std::string::npos) << r.out;
+  const rs::render::Image img = rs::render::readPng(png.string());
+  EXPECT_EQ(img.width, 3 * 160);  // three to a row, two rows
+  EXPECT_EQ(img.height, 2 * 120);
+  EXPECT_EQ(rstation("modes " + scene("hr120.yaml") + " --size 10 -o " + png.string() + " --level intermediate").status, 2);
+}
+
 TEST(CliSimulate, AnUnknownLevelOrMotionIsBadInput) {
   const std::string s = scene("hr120.yaml");
   const CliRun level = rstation("simulate " + s + " --motion pick --level medium");
