@@ -127,7 +127,13 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
     rigid_fd.accelerations(reference.q, VecX::Zero(rigid.nq), zero_tau, nullptr, qdd);
     const double wc = 2.0 * M_PI * o.bandwidth;
     for (int r = 0; r < na; ++r) {
-      const double m = rigid_fd.M_r(r, r);
+      double m = rigid_fd.M_r(r, r);
+      // A motor side the rigid model does not carry (an elastic joint given its own rotor inertia,
+      // the high level's catalogue motor): the servo moves it too.
+      if (plant.actuator[r] >= plant.nu) {
+        const int e = plant.actuator[r] - plant.nu, qe = plant.joints[e].q;
+        if (rigid.armature.size() == 0 || !(rigid.armature(qe, qe) > 0.0)) m += plant.motor_inertia(e, e);
+      }
       kp[r] = m * wc * wc;
       kd[r] = 2.0 * o.damping_ratio * m * wc;
     }
