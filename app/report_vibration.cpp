@@ -86,14 +86,15 @@ std::string csvOf(const std::vector<VibrationRun>& runs) {
 std::string vibrationSection(const Scene& scene, const Motion& motion, const std::vector<VibrationLevelSet>& sets,
                              const fs::path& dir) {
   std::ostringstream md;
-  Catalog catalog;
+  static const Catalog none;
+  const Catalog* catalog = &none;
   try {
-    catalog = loadCatalog(defaultCatalogDirectory());
+    catalog = &defaultCatalog();  // read once per process, as `size` and `simulate` read it
   } catch (const std::exception& e) {
     md << "No catalogue (" << e.what() << "): every drive is rigid.\n\n";
   }
   std::vector<VibrationRun> runs;
-  for (const VibrationLevelSet& set : sets) runs.push_back(simulateSet(scene, catalog, motion, set));
+  for (const VibrationLevelSet& set : sets) runs.push_back(simulateSet(scene, *catalog, motion, set));
 
   md << "The robot follows the motion under computed-torque control (1 kHz, zero-order hold, PD at 10 Hz "
         "bandwidth on the motor side, the inverse dynamics of the same level as feed-forward), integrated by "

@@ -14,6 +14,7 @@
 #include "engine/solve/losses.hpp"
 #include "engine/solve/loops.hpp"
 #include "engine/solve/rnea.hpp"
+#include "tests/test_util.hpp"
 
 #include <gtest/gtest.h>
 
@@ -120,10 +121,32 @@ meshes:
   - {name: mesh, type: spur, a: rotor, b: arm}
 )";
 
-Scene gearedArm() {
-  const auto path = std::filesystem::temp_directory_path() / "rstation_forward_dynamics_geared_arm.yaml";
-  std::ofstream(path) << kGearedArm;
-  return loadScene(path.string());
+/// The scene read from a file of the running test's own (CTest runs the tests of one file at once).
+Scene sceneFromText(const std::string& text) {
+  test::TempDir dir("rstation_forward_dynamics_");
+  return loadScene(dir.write("arm.yaml", text));
+}
+
+Scene gearedArm() { return sceneFromText(kGearedArm); }
+
+TEST(Plant, AnElasticJointThatIsNoActuatorOrAMeshThatIsNoGearLoopIsRefusedNamingIt) {
+  const Model rigid = compile(flatten(gearedArm(), {{"", Level::Intermediate}}));
+  PlantSpec joint;
+  joint.joints.push_back({"nowhere", rigid.nq + 3, TorsionalCompliance{1e4}, -1.0});
+  try {
+    Plant plant(rigid, joint);
+    FAIL() << "accepted an elastic joint that is no actuator";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'nowhere' is not an actuated coordinate"), std::string::npos) << e.what();
+  }
+  PlantSpec mesh;
+  mesh.meshes.push_back({5, 1e4, 0.0});
+  try {
+    Plant plant(rigid, mesh);
+    FAIL() << "accepted a gear loop the model does not have";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no gear loop 5"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Plant, TwoInertiasOnATorsionalSpringVibrateAtTheirClosedFormFrequency) {
@@ -493,9 +516,7 @@ Scene horizontalGearedArm() {
   const std::string vertical = "axis: [0, 0, 1]", horizontal = "axis: [0, 1, 0]";
   for (size_t at = text.find(vertical); at != std::string::npos; at = text.find(vertical, at))
     text.replace(at, vertical.size(), horizontal);
-  const auto path = std::filesystem::temp_directory_path() / "rstation_forward_dynamics_geared_arm_horizontal.yaml";
-  std::ofstream(path) << text;
-  return loadScene(path.string());
+  return sceneFromText(text);
 }
 
 TEST(Plant, ALinkOnAnElasticReducerUnderGravityVibratesAtItsClosedFormFrequency) {
