@@ -340,6 +340,7 @@ int linkByName(const Model& m, const std::string& name) {
 Model preparedModel(const Model& source, const std::vector<SizingAxis>& axes, const std::vector<double>& extra_mass) {
   Model m = source;
   m.armature.resize(0, 0);
+  m.reflected_rotors.clear();
   // The train's losses and the motors' friction are the candidates' (closed form), not the scene's.
   if (m.q_efficiency.size() > 0) m.q_efficiency.setOnes();
   if (m.q_reverse_efficiency.size() > 0) m.q_reverse_efficiency.setOnes();

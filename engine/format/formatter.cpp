@@ -591,9 +591,27 @@ static void addReflectedRotorInertia(const FlatGraph& g, Model& m) {
       const Vec3 s = ml.link_S[rotor.link].head<3>();
       Ia = s.dot(fl.inertia.I_com * s);
     }
-    const VecX h = H.row(it - ml.independent.begin()).transpose();
+    const Eigen::Index c = it - ml.independent.begin();
+    const VecX h = H.row(c).transpose();
     for (int a = 0; a < nP; ++a)
       for (int b = 0; b < nP; ++b) m.armature(m.independent[a], m.independent[b]) += Ia * h[a] * h[b];
+    // The joint its drive actuates: Σ_a h_a G_ac = 1 (H G = 1) splits the rotor's own motor rate
+    // over P; the largest share h_a G_ac is the reducer's output. (The HR120's U rotor follows
+    // q_L + q_U through the parallelogram, h_L = h_U, yet its motor moves U alone: G_Lc = 0.)
+    ReflectedRotor rr;
+    rr.name = fl.name;
+    rr.inertia = Ia;
+    double share = -1.0;
+    for (int a = 0; a < nP; ++a) {
+      if (h[a] == 0.0) continue;
+      rr.q.push_back(m.independent[a]);
+      rr.h.push_back(h[a]);
+      if (std::abs(h[a] * G(a, c)) > share) {
+        share = std::abs(h[a] * G(a, c));
+        rr.joint = m.independent[a];
+      }
+    }
+    m.reflected_rotors.push_back(std::move(rr));
   }
 }
 

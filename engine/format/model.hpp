@@ -109,6 +109,18 @@ struct ReflectedFriction {
   Friction friction;                   ///< its friction
 };
 
+/// A motor rotor of an intermediate-level module, lumped into Model::armature: it spins at
+/// ω = Σ h_n q̇_{q_n} (the independent coordinates it follows), so its energy ½ I ω² adds
+/// I h hᵀ to the armature. `joint` is the coordinate its own drive actuates: the term of ω its
+/// reducer carries, which an elastic reducer moves to the motor side (engine/solve/plant.hpp).
+struct ReflectedRotor {
+  std::string name;                    ///< the rotor's link, full name
+  double inertia = 0.0;                ///< I about its spin axis [kg·m²]
+  std::vector<int> q;                  ///< coordinates it follows (independent ones of the model)
+  std::vector<double> h;               ///< ω per unit rate of each
+  int joint = -1;                      ///< the coordinate its drive actuates (one of q)
+};
+
 /// A payload or tool compiled onto the link that carries it (Scene::payloads). The RNEA adds its
 /// inertia to that link's while Data::payload names it.
 struct PayloadBody {
@@ -240,6 +252,7 @@ struct Model {
   std::vector<SpringDamper> springs;   ///< spring-dampers present at the levels in force
   std::vector<GatewayJoint> gateway_joints; ///< tree joints through module gateways
   MatX armature;                       ///< nq × nq reflected rotor inertia (intermediate level), or empty
+  std::vector<ReflectedRotor> reflected_rotors; ///< the rotors armature sums: armature = Σ I h hᵀ
   Vec3 gravity = Vec3(0.0, 0.0, -9.81); ///< gravitational acceleration in the ground frame [m/s²]
 
   // ---- loads and losses (engine/solve/losses.hpp); plain fields, so that a caller (sizing

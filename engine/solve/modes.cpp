@@ -24,19 +24,15 @@ ModalAnalysis modalAnalysis(Plant& plant, const VecX& q0, const VecX& tau, bool 
   if (nf == 0) return out;
   VecX q = q0, qd = VecX::Zero(plant.model.nq);
   const VecX y0 = plant.stateOf(q0), yd0 = VecX::Zero(ny);
-  // F = diag(M_r, A) ÿ = τ − h at (y, ẏ).
+  // F = M_y ÿ = τ − h at (y, ẏ), M_y the inertia of links and motor sides (Plant::massMatrix).
   VecX a(ny);
   auto force = [&](const VecX& y, const VecX& yd) {
     plant.accelerations(y, yd, tau, q, qd, a);
-    VecX F(ny);
-    F.head(plant.nu).noalias() = plant.dynamics.M_r * a.head(plant.nu);
-    if (plant.ne > 0) F.tail(plant.ne).noalias() = plant.motor_inertia * a.tail(plant.ne);
+    const VecX F = plant.massMatrix() * a;
     return F;
   };
   force(y0, yd0);
-  MatX Mfull = MatX::Zero(ny, ny);
-  Mfull.topLeftCorner(plant.nu, plant.nu) = plant.dynamics.M_r;
-  if (plant.ne > 0) Mfull.bottomRightCorner(plant.ne, plant.ne) = plant.motor_inertia;
+  const MatX Mfull = plant.massMatrix();
   out.mass.resize(nf, nf);
   out.stiffness.resize(nf, nf);
   out.damping.resize(nf, nf);

@@ -2,7 +2,7 @@
 // motors locked by their servos): the free coordinates y_f (the link sides of elastic joints,
 // the coordinates elastic meshes free) vibrate as
 //   M_f ÿ_f + C_f ẏ_f + K_f y_f = 0,
-// M_f the block of the plant's mass matrix diag(M_r, A) on y_f; K_f = −∂F_f/∂y_f and
+// M_f the block of the plant's mass matrix [M_r, Γ̃ᵀB; BᵀΓ̃, A] (Plant::massMatrix) on y_f; K_f = −∂F_f/∂y_f and
 // C_f = −∂F_f/∂ẏ_f with F = τ − h(y, ẏ) the plant's net generalized force (central differences),
 // so K_f holds the elastic elements' stiffness, the springs' and gravity's. The natural
 // frequencies solve K_f φ = ω² M_f φ (generalized symmetric eigenproblem); the damping ratios are

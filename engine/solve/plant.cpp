@@ -47,8 +47,57 @@ double complianceEnergy(const TorsionalCompliance& c, double d) {
   return v2 + c.t2 * (a - d2) + 0.5 * c.k3 * (a - d2) * (a - d2);
 }
 
-/// The rigid model less the elastic meshes' rows, with the elastic joints' armature moved out,
-/// and an independent set that determines the rest.
+}  // namespace
+
+/// The reflected rotor inertia of `rigid` split between the link coordinates q and the motor
+/// sides θ of the elastic joints. Rotor r spins at ω_r = Σ_n h_n q̇_n (Model::reflected_rotors);
+/// where its own drive's joint j is elastic, the reducer's term moves to the motor side,
+///   ω_r = a_rᵀ q̇ + b_rᵀ θ̇     (b_r = h_j at θ_j, a_r the other terms),
+/// so ½ Σ I_r ω_r² = ½ q̇ᵀ L q̇ + q̇ᵀ B θ̇ + ½ θ̇ᵀ A θ̇ with L = Σ I a aᵀ, B = Σ I a bᵀ, A = Σ I b bᵀ.
+/// (The HR120's U rotor follows q_L + q_U: with U elastic, ω = h (q̇_L + θ̇_U), so B couples q_L
+/// to θ_U.) An armature without its rotors (a model built by hand) moves whole: the elastic
+/// joints' rows and columns to the motor side.
+RotorSplit splitRotorInertia(const Model& rigid, const std::vector<ElasticJoint>& joints) {
+  const int ne = static_cast<int>(joints.size());
+  RotorSplit s;
+  s.link = rigid.armature;
+  s.cross = MatX::Zero(rigid.nq, ne);
+  s.motor = MatX::Zero(ne, ne);
+  if (rigid.armature.size() == 0) return s;
+  auto elasticIndex = [&](int q) {
+    for (int e = 0; e < ne; ++e)
+      if (joints[e].q == q) return e;
+    return -1;
+  };
+  if (rigid.reflected_rotors.empty()) {
+    for (int a = 0; a < ne; ++a) {
+      for (int b = 0; b < ne; ++b) s.motor(a, b) = rigid.armature(joints[a].q, joints[b].q);
+      s.link.row(joints[a].q).setZero();
+      s.link.col(joints[a].q).setZero();
+    }
+    return s;
+  }
+  s.link.setZero();
+  VecX a(rigid.nq), b(ne);
+  for (const ReflectedRotor& r : rigid.reflected_rotors) {
+    a.setZero();
+    b.setZero();
+    for (size_t n = 0; n < r.q.size(); ++n) {
+      const int e = r.q[n] == r.joint ? elasticIndex(r.q[n]) : -1;
+      if (e >= 0) b[e] += r.h[n];
+      else a[r.q[n]] += r.h[n];
+    }
+    s.link.noalias() += r.inertia * a * a.transpose();
+    s.cross.noalias() += r.inertia * a * b.transpose();
+    s.motor.noalias() += r.inertia * b * b.transpose();
+  }
+  return s;
+}
+
+namespace {
+
+/// The rigid model less the elastic meshes' rows, with the link side's share of the reflected
+/// rotor inertia as its armature, and an independent set that determines the rest.
 Model plantModel(const Model& rigid, const PlantSpec& spec) {
   Model m = rigid;
   std::vector<int> rows;
@@ -66,11 +115,8 @@ Model plantModel(const Model& rigid, const PlantSpec& spec) {
   for (const ElasticJoint& j : spec.joints) {
     if (j.q < 0 || j.q >= rigid.nq || std::find(rigid.independent.begin(), rigid.independent.end(), j.q) == rigid.independent.end())
       throw std::runtime_error("elastic joint '" + j.name + "' is not an actuated coordinate of the model");
-    if (m.armature.size() > 0) {
-      m.armature.row(j.q).setZero();
-      m.armature.col(j.q).setZero();
-    }
   }
+  if (m.armature.size() > 0) m.armature = splitRotorInertia(rigid, spec.joints).link;
   if (!rows.empty()) {
     // One degree of freedom more for each row removed that was independent of the others.
     Data data(m);
@@ -97,13 +143,14 @@ Plant::Plant(const Model& rigid, const PlantSpec& spec)
   for (const ElasticMesh& e : spec.meshes) meshes.push_back(rigid.gear_loops[e.gear_loop]);
   nu = static_cast<int>(model.independent.size());
   ne = static_cast<int>(joints.size());
-  motor_inertia = MatX::Zero(ne, ne);
+  const RotorSplit split = splitRotorInertia(rigid, joints);
+  motor_inertia = split.motor;
+  cross_inertia = split.cross;
   for (int a = 0; a < ne; ++a) {
-    for (int b = 0; b < ne; ++b)
-      if (rigid.armature.size() > 0) motor_inertia(a, b) = rigid.armature(joints[a].q, joints[b].q);
     if (joints[a].motor_inertia >= 0.0) {
       motor_inertia.row(a).setZero();
       motor_inertia.col(a).setZero();
+      cross_inertia.col(a).setZero();
       motor_inertia(a, a) = joints[a].motor_inertia;
     }
     if (!(motor_inertia(a, a) > 0.0))
@@ -127,6 +174,11 @@ Plant::Plant(const Model& rigid, const PlantSpec& spec)
   elastic_.setZero(ne + static_cast<int>(meshes.size()));
   motor_rhs_.setZero(ne);
   if (ne > 0) motor_factor_.compute(motor_inertia);
+  coupled_ = ne > 0 && cross_inertia.cwiseAbs().maxCoeff() > 0.0;
+  coupling_.setZero(nu, ne);
+  full_mass_.setZero(ny(), ny());
+  full_rhs_.setZero(ny());
+  full_factor_ = Eigen::LLT<MatX>(ny());
 }
 
 VecX Plant::stateOf(const VecX& q) const {
@@ -174,13 +226,40 @@ void Plant::accelerations(const VecX& y, const VecX& yd, const VecX& tau_actuato
   }
   dynamics.accelerations(q, qd, tau_u_, &q_extra_, qdd_);
   for (int c = 0; c < nu; ++c) ydd[c] = qdd_[model.independent[c]];
-  // Motor sides: A θ̈ = τ_motor − τ_e.
-  if (ne > 0) {
-    for (int a = 0; a < ne; ++a) motor_rhs_[a] = -elastic_[a];
-    for (size_t r = 0; r < actuator.size(); ++r)
-      if (actuator[r] >= nu) motor_rhs_[actuator[r] - nu] += tau_actuators[r];
+  if (ne == 0) return;
+  // Motor sides: A θ̈ = τ_motor − τ_e (− Bᵀ q̈ when rotors couple them to the links).
+  for (int a = 0; a < ne; ++a) motor_rhs_[a] = -elastic_[a];
+  for (size_t r = 0; r < actuator.size(); ++r)
+    if (actuator[r] >= nu) motor_rhs_[actuator[r] - nu] += tau_actuators[r];
+  if (!coupled_) {
     ydd.tail(ne) = motor_factor_.solve(motor_rhs_);  // A factored once: constant
+    return;
   }
+  // With q̈ = Γ̃ q̈_u + γ̃ and C = Γ̃ᵀ B:
+  //   [M_r  C; Cᵀ  A] [q̈_u; θ̈] = [τ_u − h_r; τ_motor − τ_e − Bᵀ γ̃].
+  coupling_.noalias() = dynamics.gamma_full.transpose() * cross_inertia;
+  full_mass_.topLeftCorner(nu, nu) = dynamics.M_r;
+  full_mass_.topRightCorner(nu, ne) = coupling_;
+  full_mass_.bottomLeftCorner(ne, nu) = coupling_.transpose();
+  full_mass_.bottomRightCorner(ne, ne) = motor_inertia;
+  full_rhs_.head(nu) = tau_u_ - dynamics.h_r;
+  full_rhs_.tail(ne) = motor_rhs_;
+  full_rhs_.tail(ne).noalias() -= cross_inertia.transpose() * dynamics.gamma_bias_full;
+  full_factor_.compute(full_mass_);
+  if (full_factor_.info() != Eigen::Success)
+    throw std::runtime_error("plant: the mass matrix of links and motor sides is not positive definite");
+  ydd = full_factor_.solve(full_rhs_);
+}
+
+MatX Plant::massMatrix() const {
+  MatX m = MatX::Zero(ny(), ny());
+  m.topLeftCorner(nu, nu) = dynamics.M_r;
+  if (ne == 0) return m;
+  m.bottomRightCorner(ne, ne) = motor_inertia;
+  const MatX c = dynamics.gamma_full.transpose() * cross_inertia;
+  m.topRightCorner(nu, ne) = c;
+  m.bottomLeftCorner(ne, nu) = c.transpose();
+  return m;
 }
 
 double Plant::elasticEnergy(const VecX& q, const VecX& y) const {

@@ -2,9 +2,12 @@
 // forward dynamics can integrate.
 //
 // Elastic joint (a reducer lumped at its joint, intermediate level; Spong's two-inertia model):
-// the joint's reflected rotor inertia A leaves the link side for a motor-side coordinate θ
-// (joint units) joined to q through the reducer's torsional compliance τ_e(θ − q) + c (θ̇ − q̇):
-//   A θ̈ = τ_motor − τ_e − c (θ̇ − q̇),     the link side feels +τ_e + c (θ̇ − q̇) at q.
+// the share of the reflected rotor inertia its reducer carries leaves the link side for a
+// motor-side coordinate θ (joint units) joined to q through the reducer's torsional compliance
+// τ_e(θ − q) + c (θ̇ − q̇):
+//   A θ̈ + Bᵀ q̈ = τ_motor − τ_e − c (θ̇ − q̇),     the link side feels +τ_e + c (θ̇ − q̇) at q,
+// B the inertia of rotors that also follow other joints (a rotor on a moving link, or turning
+// with q_L + q_U through the HR120's parallelogram; splitRotorInertia).
 // τ_e is a reducer's piecewise stiffness (K1 to T1, K2 to T2, K3 beyond, odd in the deflection).
 // Elastic mesh (low level): the gear loop's rigid row k·q = offset is removed, which frees one
 // coordinate, and the mesh becomes a spring on its deflection δ = k·q − offset (radians of gear a):
@@ -46,6 +49,16 @@ struct ElasticMesh {
   double damping = 0.0;    ///< c [N·m·s/rad of gear a]
 };
 
+/// The reflected rotor inertia split between link coordinates and elastic joints' motor sides.
+struct RotorSplit {
+  MatX link;   ///< nq × nq: L, what stays on the link coordinates (the plant model's armature; empty without one)
+  MatX cross;  ///< nq × ne: B, coupling of link rates and motor-side rates
+  MatX motor;  ///< ne × ne: A, the motor sides' own inertia
+};
+
+/// Splits rigid.armature for the elastic joints (see plant.cpp): ½ q̇ᵀ L q̇ + q̇ᵀ B θ̇ + ½ θ̇ᵀ A θ̇.
+RotorSplit splitRotorInertia(const Model& rigid, const std::vector<ElasticJoint>& joints);
+
 /// Where a rigid model is elastic.
 struct PlantSpec {
   std::vector<ElasticJoint> joints;  ///< two-inertia joints
@@ -64,6 +77,7 @@ class Plant {
   std::vector<GearLoop> meshes;          ///< the elastic meshes' rows (k, q, offset), from the rigid model
   std::vector<ElasticMesh> mesh_springs; ///< their stiffness and damping
   MatX motor_inertia;                    ///< ne × ne: A of the elastic joints' motor sides (from the armature)
+  MatX cross_inertia;                    ///< nq × ne: B, rotors coupling link rates to motor sides (RotorSplit)
   std::vector<int> actuator;             ///< per actuator of the rigid model: its index in y (θ for an elastic joint)
   int nu = 0;                            ///< size of q_u
   int ne = 0;                            ///< elastic joints (size of θ)
@@ -82,6 +96,9 @@ class Plant {
   /// on θ at elastic joints, on q_u elsewhere. Fills `q`, `qd` as coordinates() does.
   void accelerations(const VecX& y, const VecX& yd, const VecX& tau_actuators, VecX& q, VecX& qd, VecX& ydd);
 
+  /// The inertia of (q_u, θ) at the last accelerations(): [M_r, Γ̃ᵀB; BᵀΓ̃, A].
+  MatX massMatrix() const;
+
   /// Elastic torques of every elastic joint (τ_e + c δ̇) and mesh (K δ + c δ̇) at the last call.
   const VecX& elasticTorques() const { return elastic_; }
 
@@ -91,8 +108,11 @@ class Plant {
   ForwardDynamics dynamics;              ///< of model
 
  private:
-  VecX tau_u_, q_extra_, qdd_, elastic_, motor_rhs_;
+  VecX tau_u_, q_extra_, qdd_, elastic_, motor_rhs_, full_rhs_;
   Eigen::LDLT<MatX> motor_factor_;  // of motor_inertia
+  bool coupled_ = false;            // B ≠ 0: the full system is solved
+  MatX coupling_, full_mass_;       // C = Γ̃ᵀ B; the inertia of (q_u, θ)
+  Eigen::LLT<MatX> full_factor_;
 };
 
 }  // namespace rs

@@ -194,14 +194,32 @@ Model sceneAtLevel(const std::string& name, Level level) {
 
 /// T = Σ_k ½ V_kᵀ J_k⁰ V_k + ½ q̇ᵀ A q̇: V_k the link's twist in the ground frame (forwardVelocity),
 /// J_k⁰ = Ad_{T_0k⁻¹}ᵀ J_k Ad_{T_0k⁻¹} its inertia carried to the ground frame, A the armature.
-double kineticEnergyOfTheLinks(const Model& m, Data& d, const VecX& q, const VecX& qd) {
+double kineticEnergyOfTheLinks(const Model& m, Data& d, const VecX& q, const VecX& qd, bool with_armature = true) {
   forwardVelocity(m, d, q, qd);
   double T = 0.0;
   for (int k = 1; k < m.nlinks; ++k) {
     const Mat6 J0 = transformInertia(d.link_pose[k], m.link_inertia[k]);
     T += 0.5 * d.link_twist[k].dot(J0 * d.link_twist[k]);
   }
-  if (m.armature.size() > 0) T += 0.5 * qd.dot(m.armature * qd);
+  if (with_armature && m.armature.size() > 0) T += 0.5 * qd.dot(m.armature * qd);
+  return T;
+}
+
+/// Σ_r ½ I_r ω_r² over the rigid model's reflected rotors, each spinning at ω_r = Σ_n h_n ṡ_n,
+/// ṡ_n the motor side's rate θ̇ where q_n is the rotor's own drive's joint and that joint is
+/// elastic, q̇_n otherwise: the rotor turns with its motor, the rest of its motion with the links.
+double rotorKineticEnergy(const Model& rigid, const Plant& plant, const VecX& qd, const VecX& yd) {
+  double T = 0.0;
+  for (const ReflectedRotor& r : rigid.reflected_rotors) {
+    double w = 0.0;
+    for (size_t n = 0; n < r.q.size(); ++n) {
+      double rate = qd[r.q[n]];
+      for (int e = 0; e < plant.ne; ++e)
+        if (r.q[n] == r.joint && plant.joints[e].q == r.joint) rate = yd[plant.nu + e];
+      w += r.h[n] * rate;
+    }
+    T += 0.5 * r.inertia * w * w;
+  }
   return T;
 }
 
@@ -327,7 +345,8 @@ struct EnergyRun {
 };
 
 /// E = T + V_g + V_springs + V_elastic along a free run (zero torques) from rest at q_init,
-/// T and V_g from the links (kineticEnergyOfTheLinks, gravityPotential), the motor sides' ½ θ̇ᵀAθ̇.
+/// T and V_g from the links (kineticEnergyOfTheLinks, gravityPotential) and the rotors'
+/// spin (rotorKineticEnergy), not from the plant's mass matrix.
 EnergyRun energyAlongAFreeRun(const Model& rigid, const PlantSpec& spec, double h, int steps) {
   Plant plant(rigid, spec);
   const Model& m = plant.model;
@@ -337,8 +356,7 @@ EnergyRun energyAlongAFreeRun(const Model& rigid, const PlantSpec& spec, double 
   const VecX tau = VecX::Zero(rigid.independent.size());
   auto energy = [&](EnergyRun& run) {
     plant.coordinates(y, yd, q, qd);
-    double T = kineticEnergyOfTheLinks(m, data, q, qd);
-    if (plant.ne > 0) T += 0.5 * yd.tail(plant.ne).dot(plant.motor_inertia * yd.tail(plant.ne));
+    double T = kineticEnergyOfTheLinks(m, data, q, qd, false) + rotorKineticEnergy(rigid, plant, qd, yd);
     const double V_g = gravityPotential(m, data), V_e = plant.elasticEnergy(q, y);
     run.peak_kinetic = std::max(run.peak_kinetic, T);
     run.peak_elastic = std::max(run.peak_elastic, V_e);
@@ -369,6 +387,7 @@ TEST(ForwardDynamics, ConservesTheEnergyOfTheElasticHr120OverTenSecondsWithRk4) 
   const Model rigid = conservative(sceneAtLevel("hr120.yaml", Level::Intermediate));
   PlantSpec spec;
   for (const char* j : {"base/S", "base/L", "base/U"}) spec.joints.push_back({j, rigid.findCoordinate(j), {1e6}, -1.0});
+  ASSERT_EQ(rigid.reflected_rotors.size(), 6u);  // every reflected inertia is a rotor's
   const EnergyRun run = energyAlongAFreeRun(rigid, spec, 5e-4, 20000);
   std::cout << "[ energy ] HR120 intermediate, S L U elastic, RK4 h = 0.5 ms, 10 s: drift / peak T " << run.drift
             << ", peak T " << run.peak_kinetic << " J, peak elastic " << run.peak_elastic << " J\n";
@@ -378,6 +397,66 @@ TEST(ForwardDynamics, ConservesTheEnergyOfTheElasticHr120OverTenSecondsWithRk4) 
 
 }  // namespace
 }  // namespace rs
+TEST(Plant, ElasticReducersMovingWithTheirJointsKeepTheRigidModelsKineticEnergy) {
+  // HR120 intermediate, S, L and U elastic: with every motor side turning with its joint
+  // (θ̇ = q̇), ½ ẏᵀ M_y ẏ of the plant equals ½ q̇ᵀ M q̇ of the rigid model, whose armature the
+  // formatter sums from the rotors: the split into link side, motor sides and their coupling
+  // loses and doubles no rotor inertia. The U rotor turns with q_L + q_U (parallelogram), so it
+  // couples q_L to the U motor side.
+  const Model rigid = sceneAtLevel("hr120.yaml", Level::Intermediate);
+  PlantSpec spec;
+  for (const char* j : {"base/S", "base/L", "base/U"}) spec.joints.push_back({j, rigid.findCoordinate(j), {1e6}, -1.0});
+  Plant plant(rigid, spec);
+  ForwardDynamics fd(rigid);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> rate(-1.0, 1.0);
+  double worst = 0.0;
+  for (int trial = 0; trial < 20; ++trial) {
+    VecX q = rigid.q_init, qd(rigid.nq), qdd(rigid.nq);
+    for (int i = 0; i < rigid.nq; ++i) qd[i] = rate(rng);
+    fd.accelerations(q, qd, VecX::Zero(rigid.independent.size()), nullptr, qdd);
+    const double T_rigid = fd.kineticEnergy(qd);
+    VecX y = plant.stateOf(q), yd(plant.ny()), ydd(plant.ny());
+    for (int c = 0; c < plant.nu; ++c) yd[c] = qd[plant.model.independent[c]];
+    for (int e = 0; e < plant.ne; ++e) yd[plant.nu + e] = qd[plant.joints[e].q];
+    VecX qp = q, qdp = qd;
+    plant.accelerations(y, yd, VecX::Zero(rigid.independent.size()), qp, qdp, ydd);
+    const double T_plant = 0.5 * yd.dot(plant.massMatrix() * yd);
+    worst = std::max(worst, std::abs(T_plant - T_rigid) / T_rigid);
+  }
+  EXPECT_LT(worst, 1e-12);
+  const int L = rigid.findCoordinate("base/L");
+  EXPECT_GT(std::abs(plant.cross_inertia(L, 2)), 1.0);  // the U rotor's share on q_L and θ_U [kg·m²]
+}
+
+TEST(Plant, TheLowerArmOnItsElasticReducerCarriesTheUpperArmsRotorThatTurnsWithIt) {
+  // HR120 intermediate, L alone elastic, motors held: one free coordinate, q_L, whose inertia is
+  // the rigid model's M_LL less the L rotor's own N²I (which turns with the held motor side).
+  // The U rotor turns with q_L + q_U, so its share stays on q_L.
+  const Model rigid = sceneAtLevel("hr120.yaml", Level::Intermediate);
+  const int L = rigid.findCoordinate("base/L");
+  PlantSpec spec;
+  spec.joints.push_back({"base/L", L, {1e6}, -1.0});
+  Plant plant(rigid, spec);
+  ForwardDynamics fd(rigid);
+  VecX qdd(rigid.nq);
+  fd.accelerations(rigid.q_init, VecX::Zero(rigid.nq), VecX::Zero(rigid.independent.size()), nullptr, qdd);
+  double own = -1.0;
+  for (const ReflectedRotor& r : rigid.reflected_rotors)
+    if (r.joint == L)
+      for (size_t n = 0; n < r.q.size(); ++n)
+        if (r.q[n] == L) own = r.inertia * r.h[n] * r.h[n];
+  ASSERT_GT(own, 0.0);
+  Data data(rigid);
+  rnea(rigid, data, rigid.q_init, VecX::Zero(rigid.nq), VecX::Zero(rigid.nq));
+  VecX hold(rigid.independent.size());
+  for (size_t r = 0; r < rigid.independent.size(); ++r) hold[r] = data.tau[rigid.independent[r]];
+  const ModalAnalysis modal = modalAnalysis(plant, rigid.q_init, hold);
+  ASSERT_EQ(modal.free.size(), 1u);
+  EXPECT_NEAR(modal.mass(0, 0), fd.M(L, L) - own, 1e-9 * fd.M(L, L));
+  EXPECT_GT(fd.M(L, L) - own, fd.M(L, L) - rigid.armature(L, L) + 1.0);  // more than the links alone
+}
+
 
 namespace rs {
 namespace {
