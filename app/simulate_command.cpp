@@ -198,7 +198,7 @@ VecX holdingTorques(const Model& model, const VecX& q) {
   ForwardDynamics fd(determined);
   VecX qq = q, qd = VecX::Zero(model.nq), qdd(model.nq);
   fd.accelerations(qq, qd, VecX::Zero(determined.independent.size()), nullptr, qdd);
-  return fd.h_r.head(model.independent.size());
+  return fd.reducedBias().head(model.independent.size());
 }
 
 

@@ -22,6 +22,7 @@ add_library(rstation_engine STATIC
   solve/losses.cpp
   solve/workspace.cpp
   solve/forward_dynamics.cpp
+  solve/articulated_body.cpp
   solve/plant.cpp
   solve/simulate.cpp
   solve/modes.cpp

@@ -140,12 +140,12 @@ Model withDeterminingCoordinates(const Model& model) {
 ForwardDynamics::ForwardDynamics(const Model& m)
     : model(m),
       data(m),
-      M(MatX::Zero(m.nq, m.nq)),
       gamma_full(MatX::Zero(m.nq, m.independent.size())),
       gamma_bias_full(VecX::Zero(m.nq)),
-      M_r(MatX::Zero(m.independent.size(), m.independent.size())),
-      h_r(VecX::Zero(m.independent.size())),
       q_force(VecX::Zero(m.nq)),
+      M_(MatX::Zero(m.nq, m.nq)),
+      M_r_(MatX::Zero(m.independent.size(), m.independent.size())),
+      h_r_(VecX::Zero(m.independent.size())),
       f_ext_(m.nlinks, Vec6::Zero()),
       zero_(VecX::Zero(m.nq)),
       h_(VecX::Zero(m.nq)),
@@ -164,6 +164,13 @@ ForwardDynamics::ForwardDynamics(const Model& m)
   // A tree whose coordinates are its independent ones in order: Γ̃ = 1, no products with it.
   identity_ = m.nc == 0 && static_cast<int>(m.independent.size()) == m.nq;
   for (int c = 0; identity_ && c < m.nq; ++c) identity_ = m.independent[c] == c;
+  articulated_ = identity_ && articulatedBodyApplies(m);
+  if (articulated_) {
+    aba_ = ArticulatedBodyScratch(m);
+    last_q_.setZero(m.nq);
+    last_qd_.setZero(m.nq);
+    tau_full_.setZero(m.nq);
+  }
 }
 
 double ForwardDynamics::closeLoops(VecX& q, VecX& qd) {
@@ -201,38 +208,78 @@ void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& t
   else springDamperForces(model, data, q, qd, f_ext_, q_force);
   addFrictionForces(model, qd, q_force);
   if (q_extra) q_force += *q_extra;
-  // h = RNEA(q, q̇, 0), springs' wrenches on the links included; then M.
   data.payload = payload;
+  if (articulated_) {
+    // A tree in its own coordinates: the articulated-body algorithm under τ + Q, the springs'
+    // wrenches on the links; M and h only when asked for (formMatrices).
+    tau_full_ = tau_u + q_force;
+    articulatedBodyAccelerations(model, data, q, qd, tau_full_, &f_ext_, qdd, aba_);
+    for (int i = 0; i < model.nq; ++i)
+      if (!std::isfinite(qdd[i]))
+        throw std::runtime_error("forward dynamics: the mass matrix is not positive definite (a coordinate moves no mass)");
+    last_q_ = q;
+    last_qd_ = qd;
+    matrices_current_ = false;
+    return;
+  }
+  // h = RNEA(q, q̇, 0), springs' wrenches on the links included; then M.
   rnea(model, data, q, qd, zero_, &f_ext_);
   h_ = data.tau;
-  massMatrixAtTransforms(model, data, M, composite_);  // at the RNEA's joint transforms
+  massMatrixAtTransforms(model, data, M_, composite_);  // at the RNEA's joint transforms
+  matrices_current_ = true;
   if (identity_) {
     // A tree in its own coordinates: M q̈ = τ − (h − Q).
-    M_r = M;
-    h_r = h_ - q_force;
-    llt_.compute(M_r);
+    M_r_ = M_;
+    h_r_ = h_ - q_force;
+    llt_.compute(M_r_);
     if (llt_.info() != Eigen::Success)
       throw std::runtime_error("forward dynamics: the mass matrix is not positive definite (a coordinate moves no mass)");
-    rhs_ = tau_u - h_r;
+    rhs_ = tau_u - h_r_;
     qdd = llt_.solve(rhs_);
     return;
   }
   // M_r = Γ̃ᵀ M Γ̃, h_r = Γ̃ᵀ (h − Q + M γ̃)
-  mg_.noalias() = M * gamma_full;
-  M_r.noalias() = gamma_full.transpose() * mg_;
+  mg_.noalias() = M_ * gamma_full;
+  M_r_.noalias() = gamma_full.transpose() * mg_;
   work_ = h_ - q_force;
-  if (model.nc > 0) work_.noalias() += M * gamma_bias_full;
-  h_r.noalias() = gamma_full.transpose() * work_;
+  if (model.nc > 0) work_.noalias() += M_ * gamma_bias_full;
+  h_r_.noalias() = gamma_full.transpose() * work_;
   // M_r q̈_u = τ_u − h_r
-  llt_.compute(M_r);
+  llt_.compute(M_r_);
   if (llt_.info() != Eigen::Success)
     throw std::runtime_error("forward dynamics: the reduced mass matrix is not positive definite (a coordinate moves no mass)");
-  rhs_ = tau_u - h_r;
+  rhs_ = tau_u - h_r_;
   qdd_u_ = llt_.solve(rhs_);
   qdd.noalias() = gamma_full * qdd_u_;
   qdd += gamma_bias_full;
 }
 
-double ForwardDynamics::kineticEnergy(const VecX& qd) const { return 0.5 * qd.dot(M * qd); }
+void ForwardDynamics::formMatrices() {
+  if (matrices_current_) return;
+  // The articulated-body path's last call: h = RNEA(q, q̇, 0) with its link wrenches, M by CRBA.
+  data.payload = payload;
+  rnea(model, data, last_q_, last_qd_, zero_, &f_ext_);
+  massMatrixAtTransforms(model, data, M_, composite_);
+  M_r_ = M_;
+  h_r_ = data.tau - q_force;
+  matrices_current_ = true;
+}
+
+const MatX& ForwardDynamics::massMatrix() {
+  formMatrices();
+  return M_;
+}
+
+const MatX& ForwardDynamics::reducedMassMatrix() {
+  formMatrices();
+  return M_r_;
+}
+
+const VecX& ForwardDynamics::reducedBias() {
+  formMatrices();
+  return h_r_;
+}
+
+double ForwardDynamics::kineticEnergy(const VecX& qd) { return 0.5 * qd.dot(massMatrix() * qd); }
 
 }  // namespace rs

@@ -11,11 +11,14 @@
 // d'Alembert's principle removes the constraint forces:
 //   M_r q̈_u = τ_u − h_r,   M_r = Γ̃ᵀ M Γ̃,   h_r = Γ̃ᵀ (h − Q + M γ̃),
 // solved by Cholesky (M_r is symmetric positive definite when the model's bodies have mass).
+// A tree in its own coordinates goes by the articulated-body algorithm instead
+// (engine/solve/articulated_body.hpp: O(n), chosen by benchmark, forward_dynamics_bench.cpp).
 // It is the inverse of closedChainInverseDynamics: τ_u = Γ̃ᵀ (M q̈ + h − Q). The transmissions'
 // efficiencies (the meshes', a lumped train's) are not part of it: friction is.
 #pragma once
 
 #include "engine/format/model.hpp"
+#include "engine/solve/articulated_body.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -56,29 +59,46 @@ class ForwardDynamics {
   /// q̈ (nq, every coordinate) for (q, q̇) that satisfy the loops (right after closeLoops, at
   /// the q it closed: its Γ is reused), actuator forces tau_u
   /// (model.independent order) and further generalized forces q_extra (nq, may be null) acting
-  /// beside the springs, dampers and friction of the model. Fills M, M_r, h_r.
+  /// beside the springs, dampers and friction of the model. A tree in its own coordinates with
+  /// at most a diagonal armature goes by the articulated-body algorithm (no mass matrix formed:
+  /// massMatrix() and the reduced ones form it on demand); anything else by the reduced system.
   void accelerations(const VecX& q, const VecX& qd, const VecX& tau_u, const VecX* q_extra, VecX& qdd);
 
+  /// M (nq × nq) at the last accelerations() call.
+  const MatX& massMatrix();
+  /// M_r = Γ̃ᵀ M Γ̃ (nu × nu) at the last accelerations() call.
+  const MatX& reducedMassMatrix();
+  /// h_r = Γ̃ᵀ (h − Q + M γ̃) (nu) at the last accelerations() call: τ_u = M_r q̈_u + h_r.
+  const VecX& reducedBias();
+
   /// Kinetic energy ½ q̇ᵀ M q̇ at the last accelerations() call [J].
-  double kineticEnergy(const VecX& qd) const;
+  double kineticEnergy(const VecX& qd);
+
+  /// True when accelerations() runs the articulated-body algorithm.
+  bool articulatedBody() const { return articulated_; }
 
   const Model& model;   ///< the model, its independent set the state's coordinates
   Data data;            ///< solver scratch for model
-  MatX M;               ///< nq × nq mass matrix at the last call
   MatX gamma_full;      ///< nq × nu: Γ̃, q̇ = Γ̃ q̇_u
   VecX gamma_bias_full; ///< nq: γ̃, q̈ = Γ̃ q̈_u + γ̃
-  MatX M_r;             ///< nu × nu reduced mass matrix Γ̃ᵀ M Γ̃
-  VecX h_r;             ///< nu: reduced bias forces Γ̃ᵀ (h − Q + M γ̃)
   VecX q_force;         ///< nq: the springs', dampers' and friction's generalized forces Q at the last call
   int payload = -1;     ///< payload carried (index into model.payloads), −1 none
 
  private:
+  /// M, M_r and h_r at the last call's (q, q̇), when the articulated-body algorithm skipped them.
+  void formMatrices();
+
+  MatX M_, M_r_;
+  VecX h_r_;
   std::vector<Vec6> f_ext_;
   bool identity_ = false;  // a tree with q_u = q in order: Γ̃ = 1
+  bool articulated_ = false;  // identity_ and at most a diagonal armature: ABA
+  bool matrices_current_ = true;  // M_, M_r_, h_r_ are at the last call
   bool gamma_current_ = false;  // closeLoops left Γ at the q the next accelerations() gets
   std::vector<Mat6> composite_;
+  ArticulatedBodyScratch aba_;
   MatX mg_;
-  VecX zero_, h_, work_, qdd_u_, rhs_;
+  VecX zero_, h_, work_, qdd_u_, rhs_, last_q_, last_qd_, tau_full_;
   Eigen::LLT<MatX> llt_;
 };
 

@@ -238,11 +238,11 @@ void Plant::accelerations(const VecX& y, const VecX& yd, const VecX& tau_actuato
   // With q̈ = Γ̃ q̈_u + γ̃ and C = Γ̃ᵀ B:
   //   [M_r  C; Cᵀ  A] [q̈_u; θ̈] = [τ_u − h_r; τ_motor − τ_e − Bᵀ γ̃].
   coupling_.noalias() = dynamics.gamma_full.transpose() * cross_inertia;
-  full_mass_.topLeftCorner(nu, nu) = dynamics.M_r;
+  full_mass_.topLeftCorner(nu, nu) = dynamics.reducedMassMatrix();
   full_mass_.topRightCorner(nu, ne) = coupling_;
   full_mass_.bottomLeftCorner(ne, nu) = coupling_.transpose();
   full_mass_.bottomRightCorner(ne, ne) = motor_inertia;
-  full_rhs_.head(nu) = tau_u_ - dynamics.h_r;
+  full_rhs_.head(nu) = tau_u_ - dynamics.reducedBias();
   full_rhs_.tail(ne) = motor_rhs_;
   full_rhs_.tail(ne).noalias() -= cross_inertia.transpose() * dynamics.gamma_bias_full;
   full_factor_.compute(full_mass_);
@@ -251,9 +251,9 @@ void Plant::accelerations(const VecX& y, const VecX& yd, const VecX& tau_actuato
   ydd = full_factor_.solve(full_rhs_);
 }
 
-MatX Plant::massMatrix() const {
+MatX Plant::massMatrix() {
   MatX m = MatX::Zero(ny(), ny());
-  m.topLeftCorner(nu, nu) = dynamics.M_r;
+  m.topLeftCorner(nu, nu) = dynamics.reducedMassMatrix();
   if (ne == 0) return m;
   m.bottomRightCorner(ne, ne) = motor_inertia;
   const MatX c = dynamics.gamma_full.transpose() * cross_inertia;

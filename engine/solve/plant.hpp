@@ -97,7 +97,7 @@ class Plant {
   void accelerations(const VecX& y, const VecX& yd, const VecX& tau_actuators, VecX& q, VecX& qd, VecX& ydd);
 
   /// The inertia of (q_u, θ) at the last accelerations(): [M_r, Γ̃ᵀB; BᵀΓ̃, A].
-  MatX massMatrix() const;
+  MatX massMatrix();
 
   /// Elastic torques of every elastic joint (τ_e + c δ̇) and mesh (K δ + c δ̇) at the last call.
   const VecX& elasticTorques() const { return elastic_; }

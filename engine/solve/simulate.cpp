@@ -127,7 +127,7 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
     rigid_fd.accelerations(reference.q, VecX::Zero(rigid.nq), zero_tau, nullptr, qdd);
     const double wc = 2.0 * M_PI * o.bandwidth;
     for (int r = 0; r < na; ++r) {
-      double m = rigid_fd.M_r(r, r);
+      double m = rigid_fd.reducedMassMatrix()(r, r);
       // A motor side the rigid model does not carry (an elastic joint given its own rotor inertia,
       // the high level's catalogue motor): the servo moves it too.
       if (plant.actuator[r] >= plant.nu) {

@@ -220,7 +220,7 @@ void BM_Hr120LowElasticModalAnalysis(benchmark::State& state) {
   // Holding torques: τ_u = h_r at rest (q̈ = 0), from the rigid model's reduced system.
   fd.accelerations(q, qd, VecX::Zero(determined.independent.size()), nullptr, qdd);
   VecX hold = VecX::Zero(e.rigid.independent.size());
-  for (size_t r = 0; r < e.rigid.independent.size(); ++r) hold[r] = fd.h_r[r];
+  for (size_t r = 0; r < e.rigid.independent.size(); ++r) hold[r] = fd.reducedBias()[r];
   size_t modes = 0;
   double first = 0.0;
   for (auto _ : state) {

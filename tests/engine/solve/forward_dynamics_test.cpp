@@ -85,7 +85,35 @@ double worstInversionError(const Model& model, int states, unsigned seed) {
 }
 
 TEST(ForwardDynamics, InvertsTheInverseDynamicsOfThePumaAtAThousandStates) {
-  EXPECT_LT(worstInversionError(sceneModel("puma560.yaml"), 1000, 1), 1e-10);
+  const Model puma = sceneModel("puma560.yaml");
+  ASSERT_TRUE(ForwardDynamics(puma).articulatedBody());  // a tree: the articulated-body algorithm
+  EXPECT_LT(worstInversionError(puma, 1000, 1), 1e-10);
+}
+
+TEST(ForwardDynamics, TheArticulatedBodyAlgorithmSolvesTheMassMatrixEquationOfTheLoadedHr120) {
+  // HR120 high level (a tree) carrying its rated 120 kg payload: q̈ by the articulated-body
+  // algorithm against q̈ = M⁻¹ (τ − h), M by the composite rigid bodies and h by the RNEA, at
+  // 200 random states and torques.
+  const Model m = sceneModel("hr120.yaml", everyModule(Level::High));
+  ForwardDynamics fd(m);
+  ASSERT_TRUE(fd.articulatedBody());
+  ASSERT_GE(m.findPayload("rated"), 0);
+  fd.payload = m.findPayload("rated");
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  double worst = 0.0;
+  for (int trial = 0; trial < 200; ++trial) {
+    VecX q(m.nq), qd(m.nq), tau(m.nq), qdd(m.nq);
+    for (int i = 0; i < m.nq; ++i) {
+      q[i] = m.q_init[i] + u(rng);
+      qd[i] = 2.0 * u(rng);
+      tau[i] = 1000.0 * u(rng);
+    }
+    fd.accelerations(q, qd, tau, nullptr, qdd);
+    const VecX expected = fd.massMatrix().llt().solve(tau - fd.reducedBias());
+    worst = std::max(worst, (qdd - expected).cwiseAbs().maxCoeff() / std::max(1.0, expected.cwiseAbs().maxCoeff()));
+  }
+  EXPECT_LT(worst, 1e-10);
 }
 
 TEST(ForwardDynamics, InvertsTheInverseDynamicsOfTheHr120AtEveryLevel) {
@@ -395,8 +423,6 @@ TEST(ForwardDynamics, ConservesTheEnergyOfTheElasticHr120OverTenSecondsWithRk4) 
   EXPECT_GT(run.peak_elastic, 0.0);
 }
 
-}  // namespace
-}  // namespace rs
 TEST(Plant, ElasticReducersMovingWithTheirJointsKeepTheRigidModelsKineticEnergy) {
   // HR120 intermediate, S, L and U elastic: with every motor side turning with its joint
   // (θ̇ = q̇), ½ ẏᵀ M_y ẏ of the plant equals ½ q̇ᵀ M q̇ of the rigid model, whose armature the
@@ -453,10 +479,12 @@ TEST(Plant, TheLowerArmOnItsElasticReducerCarriesTheUpperArmsRotorThatTurnsWithI
   for (size_t r = 0; r < rigid.independent.size(); ++r) hold[r] = data.tau[rigid.independent[r]];
   const ModalAnalysis modal = modalAnalysis(plant, rigid.q_init, hold);
   ASSERT_EQ(modal.free.size(), 1u);
-  EXPECT_NEAR(modal.mass(0, 0), fd.M(L, L) - own, 1e-9 * fd.M(L, L));
-  EXPECT_GT(fd.M(L, L) - own, fd.M(L, L) - rigid.armature(L, L) + 1.0);  // more than the links alone
+  EXPECT_NEAR(modal.mass(0, 0), fd.massMatrix()(L, L) - own, 1e-9 * fd.massMatrix()(L, L));
+  EXPECT_GT(fd.massMatrix()(L, L) - own, fd.massMatrix()(L, L) - rigid.armature(L, L) + 1.0);  // more than the links alone
 }
 
+}  // namespace
+}  // namespace rs
 
 namespace rs {
 namespace {
