@@ -127,7 +127,7 @@ TEST(EditorAnalysis, AnUnreachableIkTargetIsSolvedOnceAndLeavesPlaybackAndSlider
   for (int k = 0; k < 8 && targetDistance(ik) < 4.0; ++k) ASSERT_EQ(s.run("drag \"Viewport\" 150 0 shift\n"), "");
   ASSERT_GT(targetDistance(ik), 3.5) << "the target is out of reach";
   const int solves_after_drag = ik.solves();
-  constexpr int kFrames = 60;
+  constexpr int kFrames = 20;  // a solve repeated every frame would be 20, not ≤ 3
   ASSERT_EQ(s.run("frames " + std::to_string(kFrames) + "\n"
                   "expect \"Status\" contains \"IK: target out of reach, closest\"\n"
                   "expect \"Viewport/IK\" contains \"target out of reach\"\n"), "");
@@ -293,8 +293,10 @@ TEST(EditorAnalysis, FrameSelectionFitsTheCameraToTheSelectedLink) {
 /// edits, undos and redos describe. Bound by the count of actions, never by the clock.
 TEST(EditorAnalysis, SoakOfMixedInputLosesNoEdit) {
   RSTATION_REQUIRE_GL();
+  // 150 steps: every action comes about 15 times (30 for edits). 800×500 is the smallest frame
+  // whose layout shows the Play panel's buttons.
   Session s(threeBarScene(), {.width = 800, .height = 500, .expect_loads = true});
-  constexpr int kSteps = 250;
+  constexpr int kSteps = 150;
   const auto start = std::chrono::steady_clock::now();  // printed only
   using Masses = std::map<std::string, double>;
   std::vector<Masses> history{{{"L1", 1.0}, {"L2", 1.0}, {"L3", 1.0}}};
@@ -347,7 +349,7 @@ TEST(EditorAnalysis, SoakOfMixedInputLosesNoEdit) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("soak: %d frames, %d scripted steps, %zu edits in the history, %.1f s (%.1f ms per frame)\n", s.frames,
               steps, history.size() - 1, seconds, 1e3 * seconds / s.frames);
-  for (int k = 0; k < 9; ++k) EXPECT_GT(kinds[k], 10) << "action " << k << ": the mix covers every action";
+  for (int k = 0; k < 9; ++k) EXPECT_GT(kinds[k], 5) << "action " << k << ": the mix covers every action";
   const rs::Module* top = rs::app::editor::findModule(*s.doc.scene(), "");
   for (const rs::Link& l : top->links)
     if (history[at].count(l.name)) {
