@@ -120,7 +120,8 @@ int runInterference(const InterferenceOptions& o, std::ostream& out, std::ostrea
       double worst = std::numeric_limits<double>::infinity(), worst_time = motion.start_time();
       text << "\nalong motion '" << o.motion << "': " << r.samples << " samples, no point moving more than "
            << mm(r.step_distance) << " between two (joint speeds × reach of the bodies outboard), "
-           << r.narrow_phase_queries << " pair queries after the broad phase\n";
+           << r.narrow_phase_queries << " pair queries after the broad phase (" << r.narrow_phase_skipped
+           << " more skipped: the pair too far to come within the margin since its last query)\n";
       if (r.pairs.empty()) text << "  no pair came within " << mm(std::max(o.margin, 0.5 * r.step_distance)) << "\n";
       for (const PairAlongMotion& p : r.pairs) {
         offending.insert({m.link_name[p.a], m.link_name[p.b]});
@@ -135,6 +136,7 @@ int runInterference(const InterferenceOptions& o, std::ostream& out, std::ostrea
       report["samples"] = r.samples;
       report["step_distance"] = r.step_distance;
       report["narrow_phase_queries"] = r.narrow_phase_queries;
+      report["narrow_phase_skipped"] = r.narrow_phase_skipped;
       report["pairs"] = found;
       q_shown = inverseDynamicsAt(m, motion, {worst_time}).q_all.front();
     }

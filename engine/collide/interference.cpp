@@ -404,6 +404,39 @@ MotionInterference InterferenceChecker::alongMotion(const Motion& motion, const 
   int n = coarse_n;
   if (v_max > 0.0)
     n = std::max(n, static_cast<int>(std::ceil(motion.duration() * 1.5 * v_max / result.step_distance)) + 1);
+  // Per checked pair, the same bound on how fast its two bodies close on each other, from the
+  // joints between them alone (the tree path through their common ancestor): b moves against a
+  // with the twist Σ_path ±ξ_j q̇_j, so v_ab = Σ_path |q̇_j| (|w_j| ρ_j + |v_j|), ρ_j the reach of
+  // the two bodies from joint j's axis. The two bodies of a wrist close far slower than the tool
+  // moves. Per sample they close by at most δ_ab = 1.5 v_ab Δt (≤ δ).
+  std::vector<double> pair_step(static_cast<size_t>(model.nlinks) * model.nlinks, result.step_distance);
+  const double sample_dt = n > 1 ? motion.duration() / (n - 1) : 0.0;
+  std::vector<bool> on_a(model.nlinks);
+  for (const auto& [a, b] : m.checked) {
+    std::vector<int> path;
+    std::fill(on_a.begin(), on_a.end(), false);
+    for (int k = a; k > 0; k = model.link_parent[k]) on_a[k] = true;
+    int common = b;
+    for (; common > 0 && !on_a[common]; common = model.link_parent[common]) path.push_back(common);
+    for (int k = a; k > 0 && k != common; k = model.link_parent[k]) path.push_back(k);
+    double v_pair = 0.0;
+    for (int c = 0; c < coarse_n; ++c) {
+      forwardKinematics(model, data, coarse_run.q_all[c]);
+      m.place(data);
+      double v = 0.0;
+      for (int link : path) {
+        const int i = model.link_q[link];
+        if (i < 0) continue;
+        const JointFrame& f = model.link_joint_frame[link];
+        const Vec3 axis_point = data.link_pose[link].R * f.X.p + data.link_pose[link].p;
+        const double rho = std::abs(f.w) > 0.0 ? m.reachFrom(axis_point, {a, b}) : 0.0;
+        v += std::abs(coarse_run.qd_all[c][i]) * (std::abs(f.w) * rho + std::abs(f.v));
+      }
+      v_pair = std::max(v_pair, v);
+    }
+    const double step = 1.5 * v_pair * sample_dt;
+    if (step > 0.0) pair_step[static_cast<size_t>(a) * model.nlinks + b] = std::min(step, result.step_distance);
+  }
   std::vector<double> times(n);
   for (int k = 0; k < n; ++k) times[k] = motion.start_time() + motion.duration() * k / (n - 1);
   const DynamicsRun run = inverseDynamicsAt(model, motion, times);
@@ -419,6 +452,11 @@ MotionInterference InterferenceChecker::alongMotion(const Motion& motion, const 
   manager.registerObjects(raw);
   std::map<std::pair<int, int>, PairAlongMotion> seen;
   std::vector<std::pair<int, int>> order;
+  // Conservative advancement per pair: a pair's bodies close by at most δ_ab between two samples
+  // (pair_step), so at distance d > threshold they cannot come within the threshold for the next
+  // ⌈(d − threshold)/δ_ab⌉ − 1 samples, and its query is skipped there: the result is the same as
+  // querying it at every sample.
+  std::vector<int> next_query(static_cast<size_t>(model.nlinks) * model.nlinks, 0);
   std::vector<bool> past_limit(model.nq, false);
   for (int k = 0; k < n; ++k) {
     for (int i = 0; i < model.nq; ++i) {
@@ -442,9 +480,18 @@ MotionInterference InterferenceChecker::alongMotion(const Motion& motion, const 
     for (auto& o : m.objects) o->computeAABB();
     for (const auto& [a, b] : visit.candidates) {
       if (m.link_objects[a].empty() || m.link_objects[b].empty()) continue;
+      int& next = next_query[static_cast<size_t>(a) * model.nlinks + b];
+      if (k < next) {
+        ++result.narrow_phase_skipped;
+        continue;
+      }
       ++result.narrow_phase_queries;
+      const double step = pair_step[static_cast<size_t>(a) * model.nlinks + b];
       const PairClearance c = m.measure(a, b);
-      if (c.distance > threshold) continue;
+      if (c.distance > threshold) {
+        next = k + static_cast<int>(std::clamp(std::ceil((c.distance - threshold) / step), 1.0, static_cast<double>(n)));
+        continue;
+      }
       auto [it, fresh] = seen.try_emplace({a, b});
       PairAlongMotion& p = it->second;
       if (fresh) {

@@ -102,7 +102,8 @@ struct MotionInterference {
   std::vector<PairAlongMotion> pairs;   ///< within the margin at some sample, by first time
   int samples = 0;                      ///< poses checked
   double step_distance = 0.0;           ///< the displacement bound used [m]
-  long narrow_phase_queries = 0;        ///< pair distance queries the broad phase let through
+  long narrow_phase_queries = 0;        ///< pair distance queries made (the broad phase's candidates not skipped)
+  long narrow_phase_skipped = 0;        ///< candidates skipped: too far at their last query to reach the threshold since
   std::vector<std::string> warnings;    ///< coordinates the motion takes past their limits (first time each)
 };
 

@@ -273,6 +273,47 @@ TEST(Interference, AFastArmDoesNotTunnelThroughAThinPost) {
   EXPECT_NE(past.warnings[0].find("'turn'"), std::string::npos) << past.warnings[0];
 }
 
+TEST(Interference, SkippingPairsTooFarToReachTheMarginLosesNoPairAndNoMinimum) {
+  // The arm sweeping past the post with a 50 mm margin: alongMotion skips a pair's query while
+  // it is too far to come within the threshold (conservative advancement). Against the
+  // clearance at every one of its samples (atPose, no skipping): the same first time, minimum
+  // and its time.
+  const Compiled c = compileText("rs_post_skip", kPost);
+  const Model& m = c.model;
+  std::vector<std::vector<CollisionShape>> shapes(m.nlinks);
+  shapes[linkOf(m, "arm")].push_back(capsuleTo(Vec3(1.0, 0, 0), 0.01));
+  CollisionShape post;
+  post.kind = CollisionShape::Kind::Box;
+  post.size = Vec3(0.02, 0.2, 0.2);
+  shapes[linkOf(m, "post")].push_back(post);
+  const InterferenceChecker checker(m, c.graph, shapes, {});
+  VecX start(1), end(1);
+  start << 0.0;
+  end << 2 * std::numbers::pi;
+  const Motion motion = Motion::fromSegments({"turn"}, start, {{end, 1.0}});
+  MotionCheckOptions o;
+  o.margin = 0.05;
+  const MotionInterference r = checker.alongMotion(motion, o);
+  ASSERT_EQ(r.pairs.size(), 1u);
+  EXPECT_GT(r.narrow_phase_skipped, r.narrow_phase_queries);  // most samples are far from the post
+  const double threshold = std::max(o.margin, 0.5 * r.step_distance);
+  double first = -1.0, minimum = 1e300, at = 0.0;
+  Data data(m);
+  VecX q(1), qd(1), qdd(1);
+  for (int k = 0; k < r.samples; ++k) {
+    const double t = motion.start_time() + motion.duration() * k / (r.samples - 1);
+    motion.sample(t, q, qd, qdd);
+    forwardKinematics(m, data, q);
+    const double d = checker.atPose(data).front().distance;
+    if (d > threshold) continue;
+    if (first < 0.0) first = t;
+    if (d < minimum) minimum = d, at = t;
+  }
+  EXPECT_DOUBLE_EQ(r.pairs[0].first_time, first);
+  EXPECT_NEAR(r.pairs[0].min_distance, minimum, 1e-12);
+  EXPECT_DOUBLE_EQ(r.pairs[0].min_time, at);
+}
+
 TEST(Interference, BadInputIsRefusedOrWarnedAbout) {
   const Compiled c = compileText("rs_cubes_bad", kCubes);
   const Model& m = c.model;
