@@ -20,6 +20,7 @@ add_library(rstation_app STATIC
   text_format.cpp
   size_command.cpp
   simulate_command.cpp
+  frequency_map_picture.cpp
 )
 target_include_directories(rstation_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rstation_app PUBLIC rstation_engine rstation_render rstation_cad PRIVATE rstation_mesh_conversion nlohmann_json::nlohmann_json)

@@ -203,6 +203,9 @@ int main(int argc, char** argv) {
   sim->add_option("--frame", sim_opts.frame, "tool frame (default: as workspace's)");
   sim->add_flag("--rigid", sim_opts.rigid, "no elastic transmission (every level rigid)");
   sim->add_flag("--elastic-high", sim_opts.elastic_high, "drives of high-level modules elastic too");
+  sim->add_option("--integrator", sim_opts.integrator, "rk4 (fixed step from the fastest mode, the default) or bdf (CVODE, for stiff plants)");
+  sim->add_option("--rtol", sim_opts.rtol, "BDF relative tolerance (default 1e-8)");
+  sim->add_option("--atol", sim_opts.atol, "BDF absolute tolerance of positions [rad, m] (default 1e-9; of rates: × --rate)");
   sim->add_option("--csv", sim_opts.csv, "write t, q, q_ref, motor, tau and the tool errors per sample");
 
   rs::app::ModesOptions modes_opts;
@@ -213,8 +216,14 @@ int main(int argc, char** argv) {
   modes->add_option("--motion", modes_opts.motion, "take the first pose of this motion");
   modes->add_option("--level", modes_opts.level, "every module at this level (then --set)");
   modes->add_flag("--elastic-high", modes_opts.elastic_high, "drives of high-level modules elastic too");
-  modes->add_option("-o,--output", modes_opts.output, "PNG: the first six mode shapes as exaggerated deformed poses");
-  modes->add_option("--size", modes_opts.size, "size of each mode's picture WIDTHxHEIGHT (default 640x480)");
+  modes->add_option("-o,--output", modes_opts.output,
+                    "PNG: the first six mode shapes as exaggerated deformed poses; with --map, the frequency map");
+  modes->add_option("--size", modes_opts.size, "size of each mode's picture WIDTHxHEIGHT (default 640x480; the map's 1200x900)");
+  modes->add_option("--payload", modes_opts.payload, "carry this scene payload (default none)");
+  modes->add_flag("--map", modes_opts.map,
+                  "the first natural frequency over a grid of poses of two joints (the section through the base axis)");
+  modes->add_option("--map-joints", modes_opts.map_joints, "J1,J2: the joints --map steps (default the second and third main joints)");
+  modes->add_option("--map-grid", modes_opts.map_grid, "poses per joint of --map, within its limits (default 24)");
 
   rs::app::EditOptions edit_opts;
   auto* edit = cli.add_subcommand("edit", "the interactive workbench (a window; --headless: scripted, offscreen)");

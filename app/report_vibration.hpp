@@ -3,7 +3,10 @@
 // computed-torque control at each level set, its drives elastic where their module's level has
 // transmissions (engine/design/elastic_drives.hpp), and the section shows the tool point's
 // tracking error along the motion and its residual vibration after the end in one plot, with the
-// first natural frequencies per level set, motors held.
+// first natural frequencies per level set, motors held, a table of the first modes per level set
+// (frequency, damping, the joint each moves most), and the map of the first natural frequency over
+// the section through the base axis at the intermediate level (engine/solve/frequency_map.hpp;
+// 12 × 12 poses, about 0.01 s to compute and 0.3 s to draw for the HR120).
 #pragma once
 
 #include "engine/model/graph.hpp"

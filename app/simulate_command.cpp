@@ -4,6 +4,7 @@
 
 #include "app/atomic_file.hpp"
 #include "app/dynamics_command.hpp"
+#include "app/frequency_map_picture.hpp"
 #include "app/limit_checks.hpp"
 #include "app/render_scene.hpp"
 #include "app/scene_loading.hpp"
@@ -13,6 +14,7 @@
 #include "engine/model/motion_io.hpp"
 #include "engine/model/scene_io.hpp"
 #include "engine/solve/dynamics.hpp"
+#include "engine/solve/frequency_map.hpp"
 #include "engine/solve/modes.hpp"
 #include "engine/solve/kinematics.hpp"
 #include "engine/solve/simulate.hpp"
@@ -192,15 +194,6 @@ std::string simulationCsv(const SimulationRun& run, const Model& model) {
   return s.str();
 }
 
-/// The actuators' forces that hold the model at rest at q (closed): τ_u = h_r(q, 0).
-VecX holdingTorques(const Model& model, const VecX& q) {
-  const Model determined = withDeterminingCoordinates(model);
-  ForwardDynamics fd(determined);
-  VecX qq = q, qd = VecX::Zero(model.nq), qdd(model.nq);
-  fd.accelerations(qq, qd, VecX::Zero(determined.independent.size()), nullptr, qdd);
-  return fd.reducedBias().head(model.independent.size());
-}
-
 
 /// The mode shapes as exaggerated deformed poses, one picture per mode (at most six, three to a
 /// row) in one PNG: the pose at rest as a grey ghost, the deformed pose in the modules' colours,
@@ -273,6 +266,184 @@ void drawModes(const ElasticScene& s, Plant& plant, const ModalAnalysis& modes, 
   }
   render::writePng(sheet, path);
 }
+
+/// --size: WIDTHxHEIGHT, at least 64x64.
+void parseModesSize(const std::string& text, int& width, int& height) {
+  char x = 0;
+  std::istringstream size(text);
+  if (!(size >> width >> x >> height) || x != 'x' || width < 64 || height < 64)
+    throw UsageError("--size: expected WIDTHxHEIGHT of at least 64x64, got '" + text + "'");
+}
+
+/// --payload: one of the scene's payloads by name; "" or "none": nothing (−1).
+int payloadIndex(const Model& m, const std::string& name) {
+  if (name.empty() || name == "none") return -1;
+  if (const int p = m.findPayload(name); p >= 0) return p;
+  std::vector<std::string> names;
+  for (const PayloadBody& p : m.payloads) names.push_back(p.name);
+  const std::string hint = didYouMean(name, names);
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  throw UsageError("--payload: the scene has no payload '" + name + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                   (names.empty() ? "; it lists none (`payloads:`)" : "; it has " + list));
+}
+
+/// A --map-joints name: a coordinate's full name, or its last part when no other ends so.
+int mapJoint(const Model& m, const std::string& name) {
+  if (const int i = m.findCoordinate(name); i >= 0) return i;
+  int found = -1, matches = 0;
+  for (int i = 0; i < m.nq; ++i) {
+    const std::string& full = m.q_name[i];
+    if (full.size() > name.size() && full.compare(full.size() - name.size(), name.size(), name) == 0 &&
+        full[full.size() - name.size() - 1] == '/')
+      found = i, ++matches;
+  }
+  if (matches == 1) return found;
+  std::vector<std::string> candidates = m.q_name;
+  for (const std::string& n : m.q_name) candidates.push_back(n.substr(n.rfind('/') + 1));
+  const std::string hint = didYouMean(name, candidates);
+  std::string driven;
+  for (int i = 0; i < m.nq; ++i)
+    if (m.q_role[i] == Role::Main && (m.q_actuation[i] == Actuation::Direct || m.q_actuation[i] == Actuation::Transmission))
+      driven += (driven.empty() ? "" : ", ") + m.q_name[i];
+  throw UsageError("--map-joints: " + std::string(matches > 1 ? "'" + name + "' names several coordinates; give the full name"
+                                                              : "no joint '" + name + "' at the levels in force") +
+                   (hint.empty() || matches > 1 ? "" : " (did you mean '" + hint + "'?)") + "; the driven main joints are " + driven);
+}
+
+/// "intermediate level", or "mixed levels" when the modules' differ.
+std::string levelWords(const ElasticScene& s) {
+  std::string level;
+  for (const FlatModule& m : s.graph.modules) {
+    if (!level.empty() && level != toString(m.level)) return "mixed levels";
+    level = toString(m.level);
+  }
+  return level + " level";
+}
+
+/// `modes --map`: the first natural frequency over a grid of poses (engine/solve/frequency_map.hpp).
+ExitStatus runFrequencyMap(const ModesOptions& o, const ElasticScene& s, const VecX& q, const std::string& pose, int payload,
+                    std::ostream& out, std::ostream& err) {
+  const Model& m = s.model;
+  FrequencyMapOptions mo;
+  if (o.map_grid < 2 || o.map_grid > 200) throw UsageError("--map-grid: 2 to 200 poses per joint, got " + std::to_string(o.map_grid));
+  mo.grid = o.map_grid;
+  mo.payload = payload;
+  mo.pose = q;
+  mo.threads = 0;
+  if (!o.map_joints.empty()) {
+    std::string text = o.map_joints;
+    std::replace(text.begin(), text.end(), ',', ' ');
+    std::istringstream in(text);
+    for (std::string name; in >> name;) mo.joints.push_back(mapJoint(m, name));
+    if (mo.joints.size() != 2)
+      throw UsageError("--map-joints: two joints, as J1,J2; got '" + o.map_joints + "'");
+  }
+  int width = 0, height = 0;
+  if (!o.output.empty()) parseModesSize(o.size.empty() ? "1200x900" : o.size, width, height);
+  FrequencyMap map;
+  try {
+    map = frequencyMap(m, s.elastic.spec, mo);
+  } catch (const std::invalid_argument& e) {
+    std::string what = e.what();
+    if (what.rfind("frequency map: ", 0) == 0) what = what.substr(15);
+    const bool joints = what.find("is not a driven main joint") != std::string::npos || what.find("stepped twice") != std::string::npos;
+    throw UsageError((joints ? "--map-joints: " : "--map: ") + what);
+  }
+  if (!o.output.empty()) {
+    render::OffscreenContext context;
+    render::Renderer renderer;
+    std::vector<Diagnostic> warnings;
+    const std::string title = "First natural frequency, motors held: " + s.scene.top.name + ", " + levelWords(s) +
+                              (payload >= 0 ? ", carrying " + o.payload : "");
+    const render::Image img = frequencyMapImage(s.graph, m, map, renderer, width, height, title, warnings);
+    for (const Diagnostic& d : warnings) err << "rstation: warning: " << d.str() << "\n";
+    render::writePng(img, o.output);
+  }
+  auto coordinate = [&](const FrequencyMapPose& p) {
+    return p.dominant >= 0 && p.dominant < static_cast<int>(map.coordinates.size()) ? map.coordinates[p.dominant] : std::string();
+  };
+  auto joint = [&](const FrequencyMapPose& p) { return p.joint >= 0 ? m.q_name[p.joint] : std::string("-"); };
+  if (o.json) {
+    json poses = json::array();
+    for (int p = 0; p < static_cast<int>(map.poses.size()); ++p) {
+      const FrequencyMapPose& x = map.poses[p];
+      json j = {{"q", {x.q[0], x.q[1]}}, {"valid", x.valid}};
+      if (x.valid) {
+        j["f1"] = x.frequency;
+        j["damping_ratio"] = x.damping_ratio;
+        j["dominant"] = coordinate(x);
+        j["mode_of"] = joint(x);
+        j["point"] = {x.point.x(), x.point.y(), x.point.z()};
+        j["r"] = x.radial;
+        j["z"] = x.height;
+      }
+      poses.push_back(j);
+    }
+    auto extreme = [&](int p) {
+      const FrequencyMapPose& x = map.poses[p];
+      return json{{"pose", p},
+                  {"q", {x.q[0], x.q[1]}},
+                  {"f1", x.frequency},
+                  {"dominant", coordinate(x)},
+                  {"mode_of", joint(x)},
+                  {"point", {x.point.x(), x.point.y(), x.point.z()}},
+                  {"r", x.radial},
+                  {"z", x.height}};
+    };
+    json j = {{"scene", o.scene},
+              {"levels", levelsJson(s)},
+              {"pose", pose},
+              {"elastic", elasticJson(s)},
+              {"notes", s.elastic.notes},
+              {"map",
+               {{"joints", {map.joint_names[0], map.joint_names[1]}},
+                {"grid", map.grid},
+                {"values", {map.values[0], map.values[1]}},
+                {"frame", map.frame},
+                {"payload", payload >= 0 ? json(o.payload) : json(nullptr)},
+                {"free_coordinates", map.coordinates},
+                {"section",
+                 {{"axis_point", {map.axis_point.x(), map.axis_point.y(), map.axis_point.z()}},
+                  {"axis", {map.axis.x(), map.axis.y(), map.axis.z()}},
+                  {"radial_direction", {map.radial_direction.x(), map.radial_direction.y(), map.radial_direction.z()}}}},
+                {"poses", poses},
+                {"mapped", map.valid},
+                {"skipped", {{"loops_open", map.open_loops}, {"past_limits", map.outside_limits}, {"failed", map.failed}}},
+                {"lowest", extreme(map.lowest)},
+                {"highest", extreme(map.highest)},
+                {"threads", map.threads},
+                {"seconds", map.seconds}}}};
+    if (!o.output.empty()) j["files"] = {o.output};
+    out << j.dump(2) << "\n";
+    return kDone;
+  }
+  out << levelsLine(s) << "\n";
+  printElastic(s, out);
+  auto range = [&](int c) {
+    return jointValueText(m, map.joints[c], map.values[c].front()) + " to " + jointValueText(m, map.joints[c], map.values[c].back());
+  };
+  out << "frequency map: " << map.joint_names[0] << " (" << range(0) << ") × " << map.joint_names[1] << " (" << range(1)
+      << "), " << map.grid << " × " << map.grid << " poses; the other joints at " << pose << "; motors held by the holding torques\n";
+  out << "point: " << map.frame << ", in the section through the base axis (r radial, z up)\n";
+  out << map.valid << " of " << map.poses.size() << " poses mapped";
+  if (map.open_loops + map.outside_limits + map.failed > 0)
+    out << "; skipped: " << map.open_loops << " with the loops open, " << map.outside_limits << " past a limit, " << map.failed
+        << " failed" << (map.failure.empty() ? "" : " (" + map.failure + ")");
+  out << "; " << number(map.seconds, 3) << " s on " << map.threads << " thread" << (map.threads == 1 ? "" : "s") << "\n\n";
+  std::vector<std::vector<std::string>> rows{{"", "f1 [Hz]", "ζ", "mode of (main joint)", map.joint_names[0],
+                                              map.joint_names[1], "r [m]", "z [m]", "point x y z [m]"}};
+  for (const auto& [what, p] : {std::pair<const char*, int>{"lowest (softest)", map.lowest}, {"highest", map.highest}}) {
+    const FrequencyMapPose& x = map.poses[p];
+    rows.push_back({what, number(x.frequency, 5), number(x.damping_ratio, 3), joint(x), jointValueText(m, map.joints[0], x.q[0]),
+                    jointValueText(m, map.joints[1], x.q[1]), number(x.radial, 4), number(x.height, 4),
+                    number(x.point.x(), 4) + " " + number(x.point.y(), 4) + " " + number(x.point.z(), 4)});
+  }
+  out << table(rows);
+  if (!o.output.empty()) out << "wrote " << o.output << " (" << width << "x" << height << ")\n";
+  return kDone;
+}
+
 }  // namespace
 
 int runSimulate(const SimulateOptions& o, std::ostream& out, std::ostream& err) {
@@ -284,6 +455,12 @@ int runSimulate(const SimulateOptions& o, std::ostream& out, std::ostream& err) 
     if (!(o.bandwidth > 0.0)) throw UsageError("--bandwidth must be positive");
     if (!(o.tolerance > 0.0)) throw UsageError("--tolerance must be positive");
     if (!o.ff_level.empty() && o.controller == "pd") throw UsageError("--ff-level: plain PD has no feed-forward");
+    if (o.integrator != "rk4" && o.integrator != "bdf")
+      throw UsageError("--integrator: '" + o.integrator + "' is none of rk4, bdf");
+    if (o.rtol < 0.0 || o.atol < 0.0 || !std::isfinite(o.rtol) || !std::isfinite(o.atol))
+      throw UsageError("--rtol and --atol must be positive");
+    if ((o.rtol > 0.0 || o.atol > 0.0) && o.integrator != "bdf")
+      throw UsageError("--rtol and --atol are the BDF integrator's tolerances: add --integrator bdf");
     ElasticScene s = loadElastic(o.scene, o.level, o.sets, o.rigid, o.elastic_high, err);
     const Motion motion = loadSceneMotion(s.scene, o.motion);
     // The feed-forward's model: every module at --ff-level, else the plant's own.
@@ -296,6 +473,9 @@ int runSimulate(const SimulateOptions& o, std::ostream& out, std::ostream& err) 
     so.rate = o.rate;
     so.bandwidth = o.bandwidth;
     so.settle_tolerance = o.tolerance * 1e-3;
+    so.integrator = o.integrator == "bdf" ? Integrator::BDF : Integrator::RK4;
+    if (o.rtol > 0.0) so.rtol = o.rtol;
+    if (o.atol > 0.0) so.atol = o.atol;
     if (o.duration > 0.0) {
       if (o.duration < motion.duration())
         throw UsageError("--duration " + number(o.duration) + " s is shorter than the motion (" +
@@ -322,6 +502,11 @@ int runSimulate(const SimulateOptions& o, std::ostream& out, std::ostream& err) 
     const std::string ff = o.controller == "pd" ? "none"
                            : o.ff_level.empty() ? "inverse dynamics at the plant's levels"
                                                 : "inverse dynamics at the " + o.ff_level + " level";
+    const bool bdf = so.integrator == Integrator::BDF;
+    // Which integrator ran: RK4 at its fixed step, or BDF to its tolerances (Jacobians counted).
+    json integrator_json = bdf ? json{{"method", "bdf"}, {"library", "SUNDIALS CVODE"}, {"rtol", so.rtol},
+                                     {"atol", so.atol}, {"atol_rates", so.atol * so.rate}, {"jacobians", run.jacobians}}
+                              : json{{"method", "rk4"}, {"steps_per_period", run.substeps}};
     if (o.json) {
       json joints = json::object(), actuators = json::object();
       for (size_t j = 0; j < run.joints.size(); ++j)
@@ -356,8 +541,10 @@ int runSimulate(const SimulateOptions& o, std::ostream& out, std::ostream& err) 
                   {"main_joints", joints},
                   {"actuators", actuators},
                   {"saturated_periods", run.saturated},
+                  {"integrator", integrator_json},
                   {"steps", run.steps},
                   {"steps_per_period", run.substeps},
+                  {"rhs_evaluations", run.rhs_evaluations},
                   {"control_periods", periods},
                   {"max_loop_residual", run.max_loop_residual},
                   {"seconds", run.seconds},
@@ -369,8 +556,12 @@ int runSimulate(const SimulateOptions& o, std::ostream& out, std::ostream& err) 
     out << levelsLine(s) << "\n";
     printElastic(s, out);
     out << "controller: " << (o.controller == "pd" ? "PD" : "computed torque") << ", feed-forward " << ff << "; PD at "
-        << number(o.bandwidth) << " Hz bandwidth, critically damped, " << number(o.rate) << " Hz zero-order hold; RK4, "
-        << run.substeps << " steps a period\n";
+        << number(o.bandwidth) << " Hz bandwidth, critically damped, " << number(o.rate) << " Hz zero-order hold; ";
+    if (bdf)
+      out << "BDF (SUNDIALS CVODE), rtol " << number(so.rtol) << ", atol " << number(so.atol) << " on positions and "
+          << number(so.atol * so.rate) << " on rates, restarted every period\n";
+    else
+      out << "RK4, " << run.substeps << " steps a period\n";
     out << "motion " << o.motion << ": " << number(motion.duration()) << " s, simulated " << number(simulated) << " s\n\n";
     if (so.tool_frame >= 0) {
       out << "tool " << tool_name << ":\n";
@@ -397,8 +588,10 @@ int runSimulate(const SimulateOptions& o, std::ostream& out, std::ostream& err) 
     }
     out << table(arows) << "\n";
     out << "saturated: " << run.saturated << " of " << periods << " control periods\n";
-    out << run.steps << " integration steps in " << number(run.seconds, 3) << " s: " << number(realtime, 3)
-        << "× real time\n";
+    out << (bdf ? "BDF: " : "RK4: ") << run.steps << " integration steps, " << run.rhs_evaluations
+        << " right-hand-side evaluations";
+    if (bdf) out << " (" << run.jacobians << " Jacobians)";
+    out << " in " << number(run.seconds, 3) << " s: " << number(realtime, 3) << "× real time\n";
     if (!o.csv.empty()) out << "wrote " << o.csv << "\n";
     return kDone;
   }, kAnalysisFailed);
@@ -421,8 +614,13 @@ int runModes(const ModesOptions& o, std::ostream& out, std::ostream& err) {
       q = parseConfiguration(s.model, data, o.q, o.deg);
       if (!o.q.empty()) pose = "--q " + o.q;
     }
+    const int payload = payloadIndex(s.model, o.payload);
+    if (payload >= 0) pose += ", carrying " + o.payload;
+    if (o.map) return runFrequencyMap(o, s, q, pose, payload, out, err);
+    if (!o.map_joints.empty()) throw UsageError("--map-joints needs --map");
     Plant plant(s.model, s.elastic.spec);
-    const VecX holding = holdingTorques(s.model, q);
+    plant.dynamics.payload = payload;
+    const VecX holding = holdingTorques(s.model, q, payload);
     const ModalAnalysis modes = modalAnalysis(plant, q, holding);
     // Each mode seen on the main joints: δq = Γ̃ φ (Γ̃ at the pose; θ of an elastic joint moves no
     // joint), largest 1, so a mode of the freed gear coordinates reads as the joints it moves.
@@ -453,10 +651,8 @@ int runModes(const ModesOptions& o, std::ostream& out, std::ostream& err) {
     };
     if (!o.output.empty() && !modes.modes.empty()) {
       int width = 0, height = 0;
-      char x = 0;
-      std::istringstream size(o.size);
-      if (!(size >> width >> x >> height) || x != 'x' || width < 64 || height < 64)
-        throw UsageError("--size: expected WIDTHxHEIGHT of at least 64x64, got '" + o.size + "'");
+      const std::string size = o.size.empty() ? "640x480" : o.size;
+      parseModesSize(size, width, height);
       drawModes(s, plant, modes, main_shape, q, width, height, o.output);
     }
     if (o.json) {

@@ -23,6 +23,9 @@ struct SimulateOptions : SceneOptions {
   std::string frame;                        ///< tool frame ("" the workspace's default)
   bool rigid = false;                       ///< no elastic transmissions
   bool elastic_high = false;                ///< drives of high-level modules elastic too
+  std::string integrator = "rk4";           ///< rk4 (fixed step) or bdf (CVODE, stiff)
+  double rtol = 0.0;                        ///< BDF relative tolerance (0: SimulationOptions' default)
+  double atol = 0.0;                        ///< BDF absolute tolerance (0: SimulationOptions' default)
   std::string csv;                          ///< where to write the samples
 };
 
@@ -34,15 +37,20 @@ struct ModesOptions : SceneOptions {
   std::string level;         ///< every module at this level before --set
   bool elastic_high = false; ///< drives of high-level modules elastic too
   int shown = 3;             ///< largest coordinates listed per mode
-  std::string output;        ///< PNG of the mode shapes ("" none)
-  std::string size = "640x480";  ///< size of each mode's picture, WIDTHxHEIGHT
+  std::string output;        ///< PNG of the mode shapes, or of the frequency map with --map ("" none)
+  std::string size;          ///< WIDTHxHEIGHT of each mode's picture ("": 640x480), or of the map's ("": 1200x900)
+  std::string payload;       ///< a payload of the scene carried ("" or "none": nothing)
+  bool map = false;          ///< the first natural frequency over a grid of poses instead (frequency_map.hpp)
+  std::string map_joints;    ///< "J1,J2": the two joints stepped ("": the second and third driven main joints)
+  int map_grid = 24;         ///< poses per joint
 };
 
 /// Simulates the motion, prints tracking errors, residual vibration, torques and timing (or JSON);
 /// writes the CSV. Exit 2 on bad input (with the file and line where there is one).
 int runSimulate(const SimulateOptions& options, std::ostream& out, std::ostream& err);
 
-/// Prints the modes of the elastic plant at a pose (or JSON).
+/// Prints the modes of the elastic plant at a pose (or JSON); with --map, the first natural
+/// frequency over a grid of poses: its range and where, JSON with every pose, the map's picture.
 int runModes(const ModesOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace rs::app

@@ -25,7 +25,9 @@ add_library(rstation_engine STATIC
   solve/articulated_body.cpp
   solve/plant.cpp
   solve/simulate.cpp
+  solve/stiff_integrator.cpp
   solve/modes.cpp
+  solve/frequency_map.cpp
   collide/interference.cpp
   model/motion_io.cpp
   exchange/export_tree.cpp
@@ -52,7 +54,13 @@ find_package(fcl 0.7 REQUIRED)
 # libfyaml: start and end marks of every YAML node, for comment-preserving saves (model/yaml_patch.cpp).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBFYAML REQUIRED IMPORTED_TARGET libfyaml)
-target_link_libraries(rstation_engine PUBLIC Eigen3::Eigen PRIVATE yaml-cpp tinyxml2::tinyxml2 fcl PkgConfig::LIBFYAML)
+# SUNDIALS 6.4 (libsundials-dev): CVODE's BDF for stiff plants; only solve/stiff_integrator.cpp
+# includes its headers. Its SUNDIALSConfig.cmake gives SUNDIALS::<component> targets (aliases of
+# the _shared ones) and calls find_dependency(OpenMP); the MPI, PETSc and hypre targets it also
+# declares are never linked here.
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+target_link_libraries(rstation_engine PUBLIC Eigen3::Eigen PRIVATE yaml-cpp tinyxml2::tinyxml2 fcl PkgConfig::LIBFYAML
+  SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 
 # rstation_mesh_conversion: mesh files rewritten for an export's target (COLLADA to STL for
 # MuJoCo) through assimp, apart from rstation_engine, which reads no mesh files.

@@ -1,10 +1,11 @@
-// Simulation of a plant under joint-space control: references, feed-forward, RK4.
+// Simulation of a plant under joint-space control: references, feed-forward, RK4 or BDF.
 #include "engine/solve/simulate.hpp"
 
 #include "engine/solve/dynamics.hpp"
 #include "engine/solve/kinematics.hpp"
 #include "engine/solve/loops.hpp"
 #include "engine/solve/modes.hpp"
+#include "engine/solve/stiff_integrator.hpp"
 
 #include <Eigen/LU>
 
@@ -109,15 +110,17 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
   }
   // Steps a period: RK4 is stable for |λ h| < 2.8 on an oscillator; h ≤ 1/ω_max, ω_max the plant's
   // fastest mode with every coordinate free, keeps every mode well inside (and resolves it).
-  int substeps = o.substeps;
-  if (substeps == 0) {
+  const bool bdf = o.integrator == Integrator::BDF;
+  int substeps = bdf ? 0 : o.substeps;
+  if (substeps == 0 && !bdf) {
     double w_max = 0.0;
     for (const Mode& m : modalAnalysis(plant, q, reference.tau_u, false).modes)
       w_max = std::max(w_max, 2.0 * M_PI * std::abs(m.frequency));
     substeps = std::max(1, static_cast<int>(std::ceil(period * w_max)));
   }
   run.substeps = substeps;
-  const double h = period / substeps;
+  run.integrator = o.integrator;
+  const double h = bdf ? period : period / substeps;
   // Gains from the rigid reduced mass matrix at the start.
   VecX kp(na), kd(na);
   {
@@ -182,6 +185,38 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
   plant.accelerations(y, yd, tau, q, qd, ydd);  // elastic torques of the start
   record(t0);
 
+  // BDF on x = (y, ẏ): ẋ = (ẏ, ÿ(y, ẏ, τ)), τ the period's held torques. A trial state whose
+  // loops do not close leaves q as the last good evaluation had it (the next one's warm start).
+  const int ny = plant.ny();
+  std::unique_ptr<BdfIntegrator> stiff;
+  VecX x(2 * ny), ye(ny), ve(ny), ae(ny), q_good = q, qd_good = qd;
+  // Absolute tolerances: atol on the positions; on the rates atol per control period (a rate
+  // error e held over a period moves the position by e / rate). The defaults, rtol 1e-8 and atol
+  // 1e-9: restarted every period, BDF runs mostly at orders 1 and 2 (a few steps a period), so its global
+  // error is about its local errors summed; on the intermediate HR120's 4.5 s pick the tool ends
+  // up within 1.5 µm of RK4 at 32 steps a period (8 µm at rtol 1e-7, 0.2 µm at 1e-9), beside a
+  // 1.3 mm peak tracking error.
+  VecX atol(2 * ny);
+  atol.head(ny).setConstant(o.atol);
+  atol.tail(ny).setConstant(o.atol * o.rate);
+  if (bdf)
+    stiff = std::make_unique<BdfIntegrator>(2 * ny, [&](double, const VecX& xs, VecX& xdot) {
+      ye = xs.head(ny);
+      ve = xs.tail(ny);
+      try {
+        plant.accelerations(ye, ve, tau, q, qd, ae);
+      } catch (...) {
+        q = q_good;
+        qd = qd_good;
+        throw;
+      }
+      q_good = q;
+      qd_good = qd;
+      xdot.resize(2 * ny);
+      xdot.head(ny) = ve;
+      xdot.tail(ny) = ae;
+    }, o.rtol, atol);
+
   double seconds = 0.0;
   VecX k1y, k1v, k2y, k2v, k3y, k3v, k4y, k4v, ys, vs;
   for (long k = 0; k < periods; ++k) {
@@ -203,6 +238,20 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
     }
     run.saturated += clipped ? 1 : 0;
     const auto start = std::chrono::steady_clock::now();
+    if (bdf) {
+      // The torque jumps at t: restart there (order 1, the Jacobian kept), stop at the period's end.
+      x.head(ny) = y;
+      x.tail(ny) = yd;
+      try {
+        stiff->restart(t, x);
+        stiff->advance(t + period, x);
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error(std::string("simulate: the BDF integration failed in the control period from t = ") +
+                                 std::to_string(t) + " s: " + e.what() + "; ask for looser tolerances or RK4");
+      }
+      y = x.head(ny);
+      yd = x.tail(ny);
+    }
     for (int s = 0; s < substeps; ++s) {
       // RK4 on (y, ẏ): k1 = f(y, ẏ), k2 = f(y + h/2 k1), k3 = f(y + h/2 k2), k4 = f(y + h k3)
       k1y = yd;
@@ -222,6 +271,7 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
       y += (h / 6.0) * (k1y + 2.0 * k2y + 2.0 * k3y + k4y);
       yd += (h / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
       ++run.steps;
+      run.rhs_evaluations += 4;
       if (!y.allFinite() || !yd.allFinite())
         throw std::runtime_error("simulate: the integration diverged at t = " + std::to_string(t + (s + 1) * h) + " s (" +
                                  std::to_string(substeps) + " RK4 steps a control period): ask for more steps a period");
@@ -231,6 +281,11 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
     record(t + period);
   }
   run.seconds = seconds;
+  if (stiff) {
+    run.steps = static_cast<int>(stiff->steps());
+    run.rhs_evaluations = stiff->evaluations();
+    run.jacobians = stiff->jacobians();
+  }
 
   // Residual vibration: the tool's excursion about where it comes to rest after the motion.
   if (tool && !run.t.empty()) {

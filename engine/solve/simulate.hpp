@@ -8,9 +8,11 @@
 // equal power, τ_u = Cᵀ τ_D (C: the rigid model's main-joint coupling, q̇_D = C q̇_u). Gains per
 // actuator from the rigid reduced mass matrix at the start, m_i = M_r,ii:
 //   K_p = m_i ω_c²,  K_d = 2 ζ m_i ω_c,   ω_c = 2π · bandwidth.
-// sat clips to the actuator's torque limit. Integration: classical Runge–Kutta (RK4) at a fixed
-// step; each stage closes the loops for the dependent coordinates (coordinate partitioning), so
-// the loops and gear rows hold to the loop solver's tolerance at every step.
+// sat clips to the actuator's torque limit. Integration of the state x = (y, ẏ), ẋ = (ẏ, ÿ(y, ẏ, τ)):
+// classical Runge–Kutta (RK4) at a fixed step, or CVODE's BDF (stiff_integrator.hpp) restarted at
+// each period's start, where the held torque jumps, and stopped at its end. Either way every
+// evaluation of ÿ closes the loops for the dependent coordinates (coordinate partitioning: the
+// state holds only y), so the loops and gear rows hold to the loop solver's tolerance throughout.
 #pragma once
 
 #include "engine/solve/motion.hpp"
@@ -24,11 +26,20 @@ namespace rs {
 /// Feed-forward of the controller.
 enum class Controller { PD, ComputedTorque };
 
+/// How the state advances over a control period.
+enum class Integrator {
+  RK4,  ///< classical Runge–Kutta, fixed step: SimulationOptions::substeps a period
+  BDF   ///< CVODE's variable-order, variable-step BDF to rtol and atol (stiff_integrator.hpp)
+};
+
 /// How a simulation runs.
 struct SimulationOptions {
   Controller controller = Controller::ComputedTorque;  ///< PD alone, or PD with inverse-dynamics feed-forward
   double rate = 1000.0;          ///< controller rate [Hz]
+  Integrator integrator = Integrator::RK4;  ///< RK4 at a fixed step, or BDF for a stiff plant
   int substeps = 0;              ///< RK4 steps per control period; 0: from the plant's fastest mode (h ≤ 1/ω_max)
+  double rtol = 1e-8;            ///< BDF: relative tolerance of the local error (see simulate.cpp)
+  double atol = 1e-9;            ///< BDF: absolute tolerance of the positions y [rad, m]; of the rates ẏ, atol · rate
   double settle = 0.5;           ///< simulated time after the motion ends [s]
   double bandwidth = 10.0;       ///< ω_c / 2π of the PD gains [Hz]
   double damping_ratio = 1.0;    ///< ζ of the PD gains
@@ -58,8 +69,11 @@ struct SimulationRun {
   std::vector<double> peak_joint_error;///< per main joint, max |q − q_ref| [rad or m]
   int saturated = 0;                   ///< control periods with some torque clipped
   double max_loop_residual = 0.0;      ///< largest loop residual over every step
-  int steps = 0;                       ///< RK4 steps
-  int substeps = 0;                    ///< RK4 steps a control period used
+  Integrator integrator = Integrator::RK4; ///< the integrator that ran
+  int steps = 0;                       ///< integration steps: RK4's, or BDF's (accepted, over every period)
+  int substeps = 0;                    ///< RK4 steps a control period used (0 under BDF: its step varies)
+  long rhs_evaluations = 0;            ///< evaluations of ÿ(y, ẏ, τ) by the integrator (BDF: its Jacobians' included)
+  long jacobians = 0;                  ///< BDF: difference-quotient Jacobians (2 ny evaluations each)
   double seconds = 0.0;                ///< wall time of the integration (references excluded)
 };
 

@@ -3,7 +3,8 @@
 //     Cholesky) at 256 random states, beside MuJoCo's mj_forward on the exported MJCF in the same
 //     run (every stage of mj_forward: kinematics, inertia, factorisation, velocity, acceleration)
 //   the HR120 at the low level with its output meshes elastic: one RK4 step (4 Plant::accelerations)
-//   the HR120's 4 s pick motion simulated at 1 kHz control (4 RK4 steps a period), its real-time factor
+//   the HR120's 4 s pick motion simulated at 1 kHz control (4 RK4 steps a period), its real-time factor;
+//     the same with BDF (SUNDIALS CVODE), its steps, evaluations and distance from the RK4 run
 //   modal analysis of that plant at the pick's start pose
 #include "engine/exchange/mjcf_export.hpp"
 #include "engine/model/motion_io.hpp"
@@ -114,11 +115,13 @@ BENCHMARK(BM_ForwardDynamicsPuma_MuJoCo);
 /// Stiffness: a reducer's at the joint, K_j = 1e7 N·m/rad on the base axes and 2e5 on the wrist
 /// (the order of the RV-N and CSG sizes the HR120 names; a timing model, not a sizing one),
 /// carried to the mesh's own deflection δ = k·q − offset: ½ K δ² = ½ K_j q_j² when q_j moves
-/// alone, so K = K_j / k_j². Undamped (the timing does not depend on it).
+/// alone, so K = K_j / k_j². Undamped (RK4's timing does not depend on it; BDF's does: it
+/// resolves the ringing that every control period's torque step leaves in undamped modes).
 struct ElasticHr120 {
   Scene scene;
   Model rigid;
   PlantSpec spec;
+  int tool = -1;  // wrist/flange.tool
   ElasticHr120() {
     scene = loadScene(std::string(RSTATION_SOURCE_DIR) + "/scenes/hr120.yaml");
     rigid = compile(flatten(scene, {{"", Level::Low}, {"base", Level::Low}, {"wrist", Level::Low}}));
@@ -134,6 +137,8 @@ struct ElasticHr120 {
         break;
       }
     }
+    for (size_t f = 0; f < rigid.frame_name.size(); ++f)
+      if (rigid.frame_name[f] == "wrist/flange.tool") tool = static_cast<int>(f);
   }
 };
 
@@ -191,6 +196,7 @@ void BM_Hr120LowElasticPickSimulation(benchmark::State& state) {
   options.rate = 1000.0;
   options.substeps = 4;
   double simulated = 0.0, integration = 0.0, whole = 0.0, loop = 0.0, peak_error = 0.0;
+  long evaluations = 0;
   for (auto _ : state) {
     Plant plant(e.rigid, e.spec);
     const auto start = std::chrono::steady_clock::now();
@@ -200,14 +206,61 @@ void BM_Hr120LowElasticPickSimulation(benchmark::State& state) {
     integration += run.seconds;
     loop = std::max(loop, run.max_loop_residual);
     for (double e : run.peak_joint_error) peak_error = std::max(peak_error, e);
+    evaluations = run.rhs_evaluations;
     benchmark::DoNotOptimize(run.q.back().data());
   }
   state.counters["real_time_factor"] = simulated / integration;
   state.counters["whole_call_factor"] = simulated / whole;
   state.counters["max_loop_residual"] = loop;
   state.counters["peak_joint_error_mrad"] = 1e3 * peak_error;
+  state.counters["rhs_evaluations"] = static_cast<double>(evaluations);  // 4 a step
 }
 BENCHMARK(BM_Hr120LowElasticPickSimulation)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+/// The tool's path along the pick under RK4 at 4 steps a period (one run, outside any timing).
+const std::vector<Vec3>& rk4PickToolPath() {
+  static const std::vector<Vec3> path = [] {
+    const ElasticHr120& e = elasticHr120();
+    SimulationOptions options;
+    options.substeps = 4;
+    options.tool_frame = e.tool;
+    Plant plant(e.rigid, e.spec);
+    return simulate(e.rigid, plant, e.rigid, loadSceneMotion(e.scene, "pick"), options).tool_position;
+  }();
+  return path;
+}
+
+/// The pick of BM_Hr120LowElasticPickSimulation by BDF (CVODE, the default tolerances: rtol 1e-8,
+/// atol 1e-9 rad on positions and 1e-6 rad/s on rates), restarted every control period. Counters:
+/// its steps, evaluations (those of its Jacobians included) and Jacobians over the run;
+/// tool_gap_um: the largest |p_BDF − p_RK4| of the tool over the 4,501 samples.
+void BM_Hr120LowElasticPickSimulationBdf(benchmark::State& state) {
+  const ElasticHr120& e = elasticHr120();
+  const Motion motion = loadSceneMotion(e.scene, "pick");
+  const std::vector<Vec3>& reference = rk4PickToolPath();
+  SimulationOptions options;
+  options.integrator = Integrator::BDF;
+  options.tool_frame = e.tool;
+  double simulated = 0.0, integration = 0.0, gap = 0.0, loop = 0.0;
+  SimulationRun last;
+  for (auto _ : state) {
+    Plant plant(e.rigid, e.spec);
+    last = simulate(e.rigid, plant, e.rigid, motion, options);
+    simulated += last.t.back() - last.t.front();
+    integration += last.seconds;
+    loop = std::max(loop, last.max_loop_residual);
+    benchmark::DoNotOptimize(last.q.back().data());
+  }
+  for (size_t n = 0; n < reference.size() && n < last.tool_position.size(); ++n)
+    gap = std::max(gap, (last.tool_position[n] - reference[n]).norm());
+  state.counters["real_time_factor"] = simulated / integration;
+  state.counters["steps"] = last.steps;
+  state.counters["rhs_evaluations"] = static_cast<double>(last.rhs_evaluations);
+  state.counters["jacobians"] = static_cast<double>(last.jacobians);
+  state.counters["tool_gap_um"] = 1e6 * gap;
+  state.counters["max_loop_residual"] = loop;
+}
+BENCHMARK(BM_Hr120LowElasticPickSimulationBdf)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 /// modalAnalysis at the pick's start pose, the actuators holding it (gravity torques).
 void BM_Hr120LowElasticModalAnalysis(benchmark::State& state) {

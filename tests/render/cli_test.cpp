@@ -399,4 +399,79 @@ TEST(CliSimulate, AnUnknownLevelOrMotionIsBadInput) {
   EXPECT_NE(module.err.find("did you mean 'wrist'"), std::string::npos) << module.err;
 }
 
+TEST(CliSimulate, TheBdfIntegratorFollowsRk4OnTheElasticHr120AndSaysWhatItTook) {
+  // The intermediate HR120 (6 elastic joints, modes 16 to 177 Hz) along the pick, by CVODE's BDF
+  // at its default tolerances and by RK4 at its own step (2 steps a period, within 3 nm of RK4 at
+  // 32): the tool's peak error (1.3 mm), residual vibration and final error agree to 2 µm
+  // (0.9 µm measured).
+  const std::string s = scene("hr120.yaml");
+  const CliRun bdf = rstation("simulate " + s + " --motion pick --level intermediate --integrator bdf --json");
+  const CliRun rk4 = rstation("simulate " + s + " --motion pick --level intermediate --json");
+  ASSERT_EQ(bdf.status, 0) << bdf.err;
+  ASSERT_EQ(rk4.status, 0) << rk4.err;
+  const json b = json::parse(bdf.out), r = json::parse(rk4.out);
+  EXPECT_EQ(b["integrator"]["method"], "bdf");
+  EXPECT_EQ(b["integrator"]["rtol"].get<double>(), 1e-8);  // the defaults
+  EXPECT_EQ(b["integrator"]["atol"].get<double>(), 1e-9);
+  EXPECT_GT(b["integrator"]["jacobians"].get<int>(), 0);
+  EXPECT_EQ(r["integrator"]["method"], "rk4");
+  EXPECT_EQ(b["steps_per_period"], 0);  // the step varies
+  EXPECT_GE(b["steps"].get<int>(), 4500);  // at least one a control period
+  EXPECT_GT(b["rhs_evaluations"].get<long>(), b["steps"].get<long>());
+  EXPECT_EQ(r["rhs_evaluations"].get<long>(), 4 * r["steps"].get<long>());
+  for (const char* key : {"peak_position_error_mm", "residual_vibration_mm", "final_error_mm"})
+    EXPECT_NEAR(b["tool"][key].get<double>(), r["tool"][key].get<double>(), 2e-3) << key;
+  EXPECT_LT(b["max_loop_residual"].get<double>(), 1e-10);
+}
+
+TEST(CliSimulate, TheTextNamesTheIntegratorAndAnUnknownOneOrAStrayToleranceIsBadInput) {
+  const std::string s = scene("hr120.yaml");
+  const CliRun text = rstation("simulate " + s + " --motion pick --level high --rate 250 --integrator bdf --rtol 1e-6");
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("zero-order hold; BDF (SUNDIALS CVODE), rtol 1e-06, atol 1e-09 on positions and 2.5e-07 on rates, "
+                          "restarted every period"),
+            std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("right-hand-side evaluations ("), std::string::npos) << text.out;
+  const CliRun unknown = rstation("simulate " + s + " --motion pick --integrator euler");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.err.find("'euler' is none of rk4, bdf"), std::string::npos) << unknown.err;
+  const CliRun stray = rstation("simulate " + s + " --motion pick --atol 1e-9");
+  EXPECT_EQ(stray.status, 2);
+  EXPECT_NE(stray.err.find("add --integrator bdf"), std::string::npos) << stray.err;
+  EXPECT_EQ(rstation("simulate " + s + " --motion pick --integrator bdf --rtol -1").status, 2);
+}
+
+TEST(CliModes, TheFrequencyMapOfTheIntermediateHr120IsDrawnAndItsJsonCarriesTheGrid) {
+  RSTATION_REQUIRE_GL();
+  const fs::path png = testDir() / "map.png";
+  const CliRun r = rstation("modes " + scene("hr120.yaml") + " --level intermediate --map --map-grid 6 -o " + png.string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  const json& map = j["map"];
+  EXPECT_EQ(map["grid"].get<int>(), 6);
+  EXPECT_EQ(map["joints"], json({"base/L", "base/U"}));  // the second and third main joints
+  ASSERT_EQ(map["poses"].size(), 36u);
+  ASSERT_EQ(map["values"][0].size(), 6u);
+  EXPECT_EQ(map["mapped"].get<int>(), 36);
+  // Every f1 positive and between the lowest and the highest reported; the lowest is a pose's.
+  const double lo = map["lowest"]["f1"].get<double>(), hi = map["highest"]["f1"].get<double>();
+  EXPECT_GT(lo, 0.0);
+  for (const json& p : map["poses"]) {
+    ASSERT_TRUE(p["valid"].get<bool>());
+    EXPECT_GE(p["f1"].get<double>(), lo);
+    EXPECT_LE(p["f1"].get<double>(), hi);
+  }
+  EXPECT_EQ(map["poses"][map["lowest"]["pose"].get<int>()]["f1"].get<double>(), lo);
+  const rs::render::Image img = rs::render::readPng(png.string());
+  EXPECT_EQ(img.width, 1200);  // the map's default size
+  EXPECT_EQ(img.height, 900);
+}
+
+TEST(CliModes, AnUnknownMapJointIsBadInputNamingIt) {
+  const CliRun r = rstation("modes " + scene("hr120.yaml") + " --level intermediate --map --map-joints L,elbw");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("no joint 'elbw'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the driven main joints are base/S, base/L"), std::string::npos) << r.err;
+}
+
 }  // namespace
