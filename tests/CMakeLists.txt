@@ -28,9 +28,13 @@ file(GLOB_RECURSE RSTATION_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
 
+# A test file grown past one topic keeps its executable: NAME_test.cpp and the .cpp files in
+# NAME_test/ beside it are one executable (tests/engine/solve/forward_dynamics_test/).
 foreach(src ${RSTATION_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
+  get_filename_component(dir ${src} DIRECTORY)
+  file(GLOB companions CONFIGURE_DEPENDS ${dir}/${name}/*.cpp)
+  add_executable(${name} ${src} ${companions})
   target_link_libraries(${name} PRIVATE rstation_engine GTest::gtest_main)
   rstation_test_compile_options(${name})
   # LABELS engine: the subset tools/test-sanitize runs under ASan/UBSan (no OpenGL in it).

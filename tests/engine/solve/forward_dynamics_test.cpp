@@ -1,11 +1,12 @@
 // Forward dynamics (engine/solve/forward_dynamics.hpp): it inverts the inverse dynamics at random
-// states at every level, the HR120 included, mixed levels and the loop and gear scenes; its mass
-// matrix gives the kinetic energy the links' own twists and inertias give. Free runs by RK4 conserve
-// the energy (PUMA; the HR120 with elastic joints) and keep the parallelogram closed; the elastic
-// HR120 lower arm rings at its modal frequency; a link on an elastic reducer under gravity has its
-// closed-form frequency. MuJoCo (mjcf_export_test) and KDL (urdf_export_test) check it too.
-// The stiff integrator (CVODE's BDF) follows a damped two-inertia spring's closed form and RK4
-// on a stiff elastic parallelogram arm, the loop closed (at the end of the file).
+// states at every level, the HR120 included, mixed levels and the loop and gear scenes, by the
+// articulated-body algorithm on trees; its mass matrix gives the kinetic energy the links' own
+// twists and inertias give. Free runs by RK4 conserve the energy (PUMA; the HR120 with elastic
+// joints) and keep the parallelogram closed. MuJoCo (mjcf_export_test) and KDL
+// (urdf_export_test) check it too. Beside this file, in forward_dynamics_test/ (one executable):
+// the plant (plant.cpp), the stiff integrator (stiff_integration.cpp), the frequency map
+// (frequency_map.cpp).
+
 #include "engine/solve/forward_dynamics.hpp"
 #include "engine/solve/frequency_map.hpp"
 #include "engine/solve/modes.hpp"
@@ -13,12 +14,14 @@
 #include "engine/solve/simulate.hpp"
 #include "engine/solve/stiff_integrator.hpp"
 
+#include "engine/design/catalog.hpp"
 #include "engine/model/scene_io.hpp"
 #include "engine/solve/forces.hpp"
 #include "engine/solve/kinematics.hpp"
 #include "engine/solve/losses.hpp"
 #include "engine/solve/loops.hpp"
 #include "engine/solve/rnea.hpp"
+#include "tests/engine/solve/forward_dynamics_test/fixtures.hpp"
 #include "tests/test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -26,16 +29,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <random>
+
 
 namespace rs {
 namespace {
 
-Model sceneModel(const std::string& name, const LevelOverrides& levels = {}) {
-  return compile(flatten(loadScene(std::string(RSTATION_SOURCE_DIR) + "/scenes/" + name), levels));
-}
-
-LevelOverrides everyModule(Level level) { return {{"", level}, {"base", level}, {"wrist", level}}; }
 
 /// A random closed state: independent coordinates near q_init, rates and accelerations of order 1.
 struct RandomState {
@@ -130,100 +130,9 @@ TEST(ForwardDynamics, InvertsTheInverseDynamicsOfTheHr120AtEveryLevel) {
 
 }  // namespace
 }  // namespace rs
-
 namespace rs {
 namespace {
 
-// One arm on a vertical axis (no gravity torque about it), driven at the intermediate level by a
-// motor rotor through a 10:1 mesh: its reflected rotor inertia is N² J_m. Made elastic at the joint
-// with stiffness k, it is two inertias on a torsional spring.
-const char* kGearedArm = R"(
-module: arm
-ground: base
-links:
-  - name: base
-    ports:
-      - {name: m, xyz: [0.132, 0, 0]}
-  - {name: rotor, role: transmission, host: base, mass: 1.0, com: [0, 0, 0], inertia: [0.001, 0.001, 0.001, 0, 0, 0],
-     gear: {teeth: 12, module: 0.002}, motor: {rotor_inertia: 0.002}}
-  - {name: arm, mass: 4.0, com: [0.5, 0, 0], inertia: [0.01, 0.1, 0.1, 0, 0, 0], gear: {teeth: 120, module: 0.002}}
-joints:
-  - {name: motor, type: revolute, role: transmission, host: base, actuation: motor, parent: base.m, child: rotor, axis: [0, 0, 1]}
-  - {name: q, type: revolute, parent: base, child: arm, axis: [0, 0, 1], actuation: transmission}
-meshes:
-  - {name: mesh, type: spur, a: rotor, b: arm}
-)";
-
-/// The scene read from a file of the running test's own (CTest runs the tests of one file at once).
-Scene sceneFromText(const std::string& text) {
-  test::TempDir dir("rstation_forward_dynamics_");
-  return loadScene(dir.write("arm.yaml", text));
-}
-
-Scene gearedArm() { return sceneFromText(kGearedArm); }
-
-TEST(Plant, AnElasticJointThatIsNoActuatorOrAMeshThatIsNoGearLoopIsRefusedNamingIt) {
-  const Model rigid = compile(flatten(gearedArm(), {{"", Level::Intermediate}}));
-  PlantSpec joint;
-  joint.joints.push_back({"nowhere", rigid.nq + 3, TorsionalCompliance{1e4}, -1.0});
-  try {
-    Plant plant(rigid, joint);
-    FAIL() << "accepted an elastic joint that is no actuator";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("'nowhere' is not an actuated coordinate"), std::string::npos) << e.what();
-  }
-  PlantSpec mesh;
-  mesh.meshes.push_back({5, 1e4, 0.0});
-  try {
-    Plant plant(rigid, mesh);
-    FAIL() << "accepted a gear loop the model does not have";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("no gear loop 5"), std::string::npos) << e.what();
-  }
-}
-
-TEST(Plant, TwoInertiasOnATorsionalSpringVibrateAtTheirClosedFormFrequency) {
-  const Model rigid = compile(flatten(gearedArm(), {{"", Level::Intermediate}}));
-  const int q = rigid.findCoordinate("q");
-  ASSERT_GE(q, 0);
-  const double k = 5.0e4;
-  PlantSpec spec;
-  spec.joints.push_back({"q", q, TorsionalCompliance{k}, -1.0});
-  Plant plant(rigid, spec);
-  // J1: the reflected rotor inertia the intermediate level lumps at q; J2: the arm about its axis.
-  const double J1 = rigid.armature(q, q), J2 = 0.1 + 4.0 * 0.5 * 0.5;
-  const ModalAnalysis free = modalAnalysis(plant, rigid.q_init, VecX::Zero(1), false);
-  ASSERT_EQ(free.modes.size(), 2u);
-  const double w = std::sqrt(k * (J1 + J2) / (J1 * J2));  // ω = √(k (J1 + J2) / (J1 J2))
-  EXPECT_NEAR(free.modes[1].frequency, w / (2 * M_PI), 1e-9 * w);
-  EXPECT_NEAR(free.modes[0].frequency, 0.0, 1e-3);
-  // The motor held: the arm alone on the spring, ω = √(k / J2).
-  const ModalAnalysis held = modalAnalysis(plant, rigid.q_init, VecX::Zero(1));
-  ASSERT_EQ(held.modes.size(), 1u);
-  EXPECT_NEAR(held.modes[0].frequency, std::sqrt(k / J2) / (2 * M_PI), 1e-9 * w);
-}
-
-}  // namespace
-}  // namespace rs
-
-// ---------------------------------------------------------------------------------------------
-// Independent references: the links' own kinetic energy, more scenes and levels, energy
-// conservation, the loops along a free run, the elastic HR120 axis, a link on an elastic reducer.
-// ---------------------------------------------------------------------------------------------
-#include "engine/design/catalog.hpp"
-
-#include <iostream>
-
-namespace rs {
-namespace {
-
-/// Every module of scenes/NAME at `level`.
-Model sceneAtLevel(const std::string& name, Level level) {
-  const Scene scene = loadScene(std::string(RSTATION_SOURCE_DIR) + "/scenes/" + name);
-  LevelOverrides all;
-  for (const FlatModule& m : flatten(scene).modules) all[m.path] = level;
-  return compile(flatten(scene, all));
-}
 
 /// T = Σ_k ½ V_kᵀ J_k⁰ V_k + ½ q̇ᵀ A q̇: V_k the link's twist in the ground frame (forwardVelocity),
 /// J_k⁰ = Ad_{T_0k⁻¹}ᵀ J_k Ad_{T_0k⁻¹} its inertia carried to the ground frame, A the armature.
@@ -348,28 +257,7 @@ TEST(ForwardDynamics, InvertsTheInverseDynamicsOfTheHr120WithMixedLevels) {
   EXPECT_LT(b, 1e-10);
 }
 
-/// The model without friction and with its springs undamped: a conservative system.
-Model conservative(Model m) {
-  for (Friction& f : m.q_friction) f = Friction{};
-  m.reflected_friction.clear();
-  for (SpringDamper& s : m.springs) s.damping = 0.0;
-  return m;
-}
 
-/// One classical Runge–Kutta step of the plant at zero actuator torques:
-/// k1 = f(y), k2 = f(y + h/2 k1), k3 = f(y + h/2 k2), k4 = f(y + h k3), y += h/6 (k1 + 2k2 + 2k3 + k4).
-void rk4Step(Plant& plant, const VecX& tau, double h, VecX& y, VecX& yd, VecX& q, VecX& qd) {
-  VecX a1, a2, a3, a4;
-  plant.accelerations(y, yd, tau, q, qd, a1);
-  const VecX v2 = yd + 0.5 * h * a1;
-  plant.accelerations(y + 0.5 * h * yd, v2, tau, q, qd, a2);
-  const VecX v3 = yd + 0.5 * h * a2;
-  plant.accelerations(y + 0.5 * h * v2, v3, tau, q, qd, a3);
-  const VecX v4 = yd + h * a3;
-  plant.accelerations(y + h * v3, v4, tau, q, qd, a4);
-  y += (h / 6.0) * (yd + 2.0 * v2 + 2.0 * v3 + v4);
-  yd += (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
-}
 
 struct EnergyRun {
   double drift = 0.0;        ///< max_t |E(t) − E(0)| / max_t T(t)
@@ -428,66 +316,6 @@ TEST(ForwardDynamics, ConservesTheEnergyOfTheElasticHr120OverTenSecondsWithRk4) 
   EXPECT_GT(run.peak_elastic, 0.0);
 }
 
-TEST(Plant, ElasticReducersMovingWithTheirJointsKeepTheRigidModelsKineticEnergy) {
-  // HR120 intermediate, S, L and U elastic: with every motor side turning with its joint
-  // (θ̇ = q̇), ½ ẏᵀ M_y ẏ of the plant equals ½ q̇ᵀ M q̇ of the rigid model, whose armature the
-  // formatter sums from the rotors: the split into link side, motor sides and their coupling
-  // loses and doubles no rotor inertia. The U rotor turns with q_L + q_U (parallelogram), so it
-  // couples q_L to the U motor side.
-  const Model rigid = sceneAtLevel("hr120.yaml", Level::Intermediate);
-  PlantSpec spec;
-  for (const char* j : {"base/S", "base/L", "base/U"}) spec.joints.push_back({j, rigid.findCoordinate(j), {1e6}, -1.0});
-  Plant plant(rigid, spec);
-  ForwardDynamics fd(rigid);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> rate(-1.0, 1.0);
-  double worst = 0.0;
-  for (int trial = 0; trial < 20; ++trial) {
-    VecX q = rigid.q_init, qd(rigid.nq), qdd(rigid.nq);
-    for (int i = 0; i < rigid.nq; ++i) qd[i] = rate(rng);
-    fd.accelerations(q, qd, VecX::Zero(rigid.independent.size()), nullptr, qdd);
-    const double T_rigid = fd.kineticEnergy(qd);
-    VecX y = plant.stateOf(q), yd(plant.ny()), ydd(plant.ny());
-    for (int c = 0; c < plant.nu; ++c) yd[c] = qd[plant.model.independent[c]];
-    for (int e = 0; e < plant.ne; ++e) yd[plant.nu + e] = qd[plant.joints[e].q];
-    VecX qp = q, qdp = qd;
-    plant.accelerations(y, yd, VecX::Zero(rigid.independent.size()), qp, qdp, ydd);
-    const double T_plant = 0.5 * yd.dot(plant.massMatrix() * yd);
-    worst = std::max(worst, std::abs(T_plant - T_rigid) / T_rigid);
-  }
-  EXPECT_LT(worst, 1e-12);
-  const int L = rigid.findCoordinate("base/L");
-  EXPECT_GT(std::abs(plant.cross_inertia(L, 2)), 1.0);  // the U rotor's share on q_L and θ_U [kg·m²]
-}
-
-TEST(Plant, TheLowerArmOnItsElasticReducerCarriesTheUpperArmsRotorThatTurnsWithIt) {
-  // HR120 intermediate, L alone elastic, motors held: one free coordinate, q_L, whose inertia is
-  // the rigid model's M_LL less the L rotor's own N²I (which turns with the held motor side).
-  // The U rotor turns with q_L + q_U, so its share stays on q_L.
-  const Model rigid = sceneAtLevel("hr120.yaml", Level::Intermediate);
-  const int L = rigid.findCoordinate("base/L");
-  PlantSpec spec;
-  spec.joints.push_back({"base/L", L, {1e6}, -1.0});
-  Plant plant(rigid, spec);
-  ForwardDynamics fd(rigid);
-  VecX qdd(rigid.nq);
-  fd.accelerations(rigid.q_init, VecX::Zero(rigid.nq), VecX::Zero(rigid.independent.size()), nullptr, qdd);
-  double own = -1.0;
-  for (const ReflectedRotor& r : rigid.reflected_rotors)
-    if (r.joint == L)
-      for (size_t n = 0; n < r.q.size(); ++n)
-        if (r.q[n] == L) own = r.inertia * r.h[n] * r.h[n];
-  ASSERT_GT(own, 0.0);
-  Data data(rigid);
-  rnea(rigid, data, rigid.q_init, VecX::Zero(rigid.nq), VecX::Zero(rigid.nq));
-  VecX hold(rigid.independent.size());
-  for (size_t r = 0; r < rigid.independent.size(); ++r) hold[r] = data.tau[rigid.independent[r]];
-  const ModalAnalysis modal = modalAnalysis(plant, rigid.q_init, hold);
-  ASSERT_EQ(modal.free.size(), 1u);
-  EXPECT_NEAR(modal.mass(0, 0), fd.massMatrix()(L, L) - own, 1e-9 * fd.massMatrix()(L, L));
-  EXPECT_GT(fd.massMatrix()(L, L) - own, fd.massMatrix()(L, L) - rigid.armature(L, L) + 1.0);  // more than the links alone
-}
-
 }  // namespace
 }  // namespace rs
 
@@ -541,395 +369,6 @@ TEST(ForwardDynamics, KeepsTheParallelogramClosedAlongATenSecondFreeRun) {
   EXPECT_LT(branch, 1e-9);
 }
 
-/// ÿ of a plant with every actuator held still (a locked servo: each actuator's torque is what
-/// makes its own acceleration zero): ÿ is affine in the torques, ÿ(τ) = ÿ(0) + B τ, so B's
-/// columns come from unit torques and the holding torques solve B_hh τ = −ÿ_h(0).
-void heldAccelerations(Plant& plant, const VecX& y, const VecX& yd, VecX& q, VecX& qd, VecX& ydd) {
-  const int na = static_cast<int>(plant.actuator.size());
-  VecX tau = VecX::Zero(na), a0, ar;
-  plant.accelerations(y, yd, tau, q, qd, a0);
-  MatX B(plant.ny(), na), Bhh(na, na);
-  for (int r = 0; r < na; ++r) {
-    tau.setZero();
-    tau[r] = 1.0;
-    plant.accelerations(y, yd, tau, q, qd, ar);
-    B.col(r) = ar - a0;
-  }
-  VecX a0h(na);
-  for (int i = 0; i < na; ++i) {
-    Bhh.row(i) = B.row(plant.actuator[i]);
-    a0h[i] = a0[plant.actuator[i]];
-  }
-  ydd = a0 + B * Bhh.partialPivLu().solve(-a0h);
-}
-
-TEST(Plant, TheElasticHr120LowerArmRingsAtTheFrequencyOfItsModalAnalysis) {
-  // The L axis's reducer, from the catalogue: Nabtesco RV-700N i=142.44, K = 2600 N·m/arcmin
-  // (Nabtesco RV N catalogue RVN_E0102, p. 38, as assets/catalog/reducers.yaml gives it), so
-  // K = 2600 · 60 · 180/π N·m/rad.
-  const Reducer* rv = defaultCatalog().findReducer("Nabtesco RV-700N i=142.44");
-  ASSERT_NE(rv, nullptr);
-  const double K = 2600.0 * 60.0 * 180.0 / M_PI;
-  ASSERT_NEAR(rv->stiffness.k1, K, 1e-9 * K);
-  const Model rigid = conservative(sceneAtLevel("hr120.yaml", Level::Intermediate));
-  const int L = rigid.findCoordinate("base/L");
-  const PiecewiseStiffness& s = rv->stiffness;
-  PlantSpec spec;
-  spec.joints.push_back({"base/L", L, TorsionalCompliance{s.k1, s.k2, s.k3, s.t1, s.t2, 0.0}, -1.0});
-  Plant plant(rigid, spec);
-  // The pick motion's start pose (the scene's initial pose), its actuators holding it.
-  const VecX q0 = rigid.q_init;
-  Data data(rigid);
-  rnea(rigid, data, q0, VecX::Zero(rigid.nq), VecX::Zero(rigid.nq));
-  VecX hold(rigid.independent.size());
-  for (size_t r = 0; r < rigid.independent.size(); ++r) hold[r] = data.tau[rigid.independent[r]];
-  const ModalAnalysis modal = modalAnalysis(plant, q0, hold);
-  ASSERT_EQ(modal.modes.size(), 1u);  // the lower arm on its reducer, every motor held
-  const double f = modal.modes[0].frequency;
-  // Released undeflected (θ = q) with every actuator held: the lower arm rings about its
-  // deflected rest. 20 periods by RK4 at 200 steps a period; frequency from the zero crossings
-  // of its rate (linearly interpolated), (n − 1) half periods between the first and the last.
-  const int free = modal.free[0];
-  VecX q = q0, qd = VecX::Zero(rigid.nq), y = plant.stateOf(q0), yd = VecX::Zero(plant.ny());
-  const double h = 1.0 / (200.0 * f);
-  VecX a1, a2, a3, a4;
-  std::vector<double> crossings;
-  double amplitude = 0.0;
-  for (int n = 0; n < 4000; ++n) {
-    const double v_before = yd[free];
-    heldAccelerations(plant, y, yd, q, qd, a1);
-    const VecX v2 = yd + 0.5 * h * a1;
-    heldAccelerations(plant, y + 0.5 * h * yd, v2, q, qd, a2);
-    const VecX v3 = yd + 0.5 * h * a2;
-    heldAccelerations(plant, y + 0.5 * h * v2, v3, q, qd, a3);
-    const VecX v4 = yd + h * a3;
-    heldAccelerations(plant, y + h * v3, v4, q, qd, a4);
-    y += (h / 6.0) * (yd + 2.0 * v2 + 2.0 * v3 + v4);
-    yd += (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
-    amplitude = std::max(amplitude, std::abs(y[free] - q0[L]));
-    if (n > 0 && (v_before < 0.0) != (yd[free] < 0.0))
-      crossings.push_back(h * (n + v_before / (v_before - yd[free])));
-  }
-  ASSERT_GE(crossings.size(), 30u);
-  const double f_run = (crossings.size() - 1) / (2.0 * (crossings.back() - crossings.front()));
-  const double J = modal.mass(0, 0);
-  std::cout << "[ elastic L ] RV-700N K = " << rv->stiffness.k1 << " N·m/rad, link side " << J
-            << " kg·m²: modal " << f << " Hz, step response " << f_run << " Hz (" << crossings.size()
-            << " crossings, swing " << amplitude << " rad), √(K/J)/2π " << std::sqrt(K / J) / (2 * M_PI) << " Hz\n";
-  EXPECT_NEAR(f_run, f, 0.01 * f);
-}
-
-// The same arm with its axes horizontal (y), so that gravity swings it: the arm's centre of mass
-// at d = 0.5 m along its x axis turns as R_y(q) x̂ = (cos q, 0, −sin q), so V = −m g d sin q and
-// the gravity stiffness is V'' = m g d sin q = m g d cos φ, φ = q − π/2 its angle from hanging
-// straight down.
-Scene horizontalGearedArm() {
-  std::string text = kGearedArm;
-  const std::string vertical = "axis: [0, 0, 1]", horizontal = "axis: [0, 1, 0]";
-  for (size_t at = text.find(vertical); at != std::string::npos; at = text.find(vertical, at))
-    text.replace(at, vertical.size(), horizontal);
-  return sceneFromText(text);
-}
-
-TEST(Plant, ALinkOnAnElasticReducerUnderGravityVibratesAtItsClosedFormFrequency) {
-  const Model rigid = compile(flatten(horizontalGearedArm(), {{"", Level::Intermediate}}));
-  const int q = rigid.findCoordinate("q");
-  ASSERT_GE(q, 0);
-  const double k = 50.0, m = 4.0, d = 0.5, g = 9.81, J = 0.1 + m * d * d;  // J = I_yy + m d² about the axis
-  PlantSpec spec;
-  spec.joints.push_back({"q", q, TorsionalCompliance{k}, -1.0});
-  Plant plant(rigid, spec);
-  for (double phi : {0.0, 0.6, -1.1}) {
-    VecX q0 = rigid.q_init;
-    q0[q] = M_PI / 2 + phi;
-    const VecX hold = VecX::Constant(1, -m * g * d * std::cos(q0[q]));  // τ = −τ_g = ∂V/∂q
-    const ModalAnalysis held = modalAnalysis(plant, q0, hold);
-    ASSERT_EQ(held.modes.size(), 1u);
-    const double f = std::sqrt((k + m * g * d * std::cos(phi)) / J) / (2 * M_PI);  // ω² = (k + m g d cos φ)/J
-    std::cout << "[ geared arm ] φ = " << phi << ": modal " << held.modes[0].frequency << " Hz, closed form " << f
-              << " Hz, relative " << held.modes[0].frequency / f - 1 << "\n";
-    EXPECT_NEAR(held.modes[0].frequency, f, 1e-6 * f);
-  }
-}
-
-}  // namespace
-}  // namespace rs
-
-// The stiff integrator (engine/solve/stiff_integrator.hpp, CVODE's BDF) and simulate() with it:
-// two inertias on a stiff damped spring against the closed-form damped oscillation; the
-// parallelogram arm on a stiff elastic shoulder against RK4 at a fine step, with far fewer
-// evaluations than RK4 at the step its stability needs, and the parallelogram closed throughout.
-namespace rs {
-namespace {
-
-// One arm on a vertical axis (no gravity torque about it) driven by a motor rotor through a
-// 10:1 mesh: at the intermediate level the rotor's inertia is reflected onto the arm's joint,
-// N² (J_m + I_zz).
-const char* kBdfToolArm = R"(
-module: arm
-ground: base
-links:
-  - name: base
-    ports:
-      - {name: m, xyz: [0.132, 0, 0]}
-  - {name: rotor, role: transmission, host: base, mass: 1.0, com: [0, 0, 0], inertia: [0.001, 0.001, 0.001, 0, 0, 0],
-     gear: {teeth: 12, module: 0.002}, motor: {rotor_inertia: 0.002}}
-  - {name: arm, mass: 4.0, com: [0.5, 0, 0], inertia: [0.01, 0.1, 0.1, 0, 0, 0], gear: {teeth: 120, module: 0.002}}
-joints:
-  - {name: motor, type: revolute, role: transmission, host: base, actuation: motor, parent: base.m, child: rotor, axis: [0, 0, 1]}
-  - {name: q, type: revolute, parent: base, child: arm, axis: [0, 0, 1], actuation: transmission}
-meshes:
-  - {name: mesh, type: spur, a: rotor, b: arm}
-)";
-
-TEST(BdfIntegrator, TwoInertiasOnAStiffDampedSpringFollowTheClosedFormDampedOscillation) {
-  test::TempDir dir("rstation_bdf_");
-  const Model rigid = compile(flatten(loadScene(dir.write("arm.yaml", kBdfToolArm)), {{"", Level::Intermediate}}));
-  const int q = rigid.findCoordinate("q");
-  ASSERT_GE(q, 0);
-  // J1: the motor side, the reflected rotor inertia; J2: the arm about its axis, I_zz + m d².
-  const double J1 = rigid.armature(q, q), J2 = 0.1 + 4.0 * 0.5 * 0.5;
-  // δ = θ − q obeys μ δ̈ = −k δ − c δ̇, μ = J1 J2 / (J1 + J2): ω0 = √(k/μ), c = 2 ζ √(k μ).
-  const double k = 2e6, zeta = 0.02, mu = J1 * J2 / (J1 + J2), w0 = std::sqrt(k / mu);
-  PlantSpec spec;
-  spec.joints.push_back({"q", q, TorsionalCompliance{k, 0.0, 0.0, 0.0, 0.0, 2.0 * zeta * std::sqrt(k * mu)}, -1.0});
-  Plant plant(rigid, spec);
-  ASSERT_EQ(plant.ny(), 2);
-  // Released at rest with the spring wound by δ0, no torque; closed form
-  //   δ(t) = δ0 e^(−ζ ω0 t) (cos ω_d t + ζ ω0 / ω_d sin ω_d t),  ω_d = ω0 √(1 − ζ²),
-  // and the momentum J1 θ̇ + J2 q̇ stays 0, so J1 θ + J2 q stays J1 δ0.
-  const double d0 = 1e-3, wd = w0 * std::sqrt(1.0 - zeta * zeta);
-  VecX qq = rigid.q_init, qd = VecX::Zero(rigid.nq), a(2);
-  const VecX tau = VecX::Zero(rigid.independent.size());
-  OdeRhs f = [&](double, const VecX& x, VecX& xdot) {
-    plant.accelerations(x.head(2), x.tail(2), tau, qq, qd, a);
-    xdot.resize(4);
-    xdot << x.tail(2), a;
-  };
-  // 50 ms (27 cycles of the mode), restarted every 1 ms as simulate() does at each control
-  // period: at 10 times simulate()'s default tolerances at 1 kHz (rtol 1e-8; atol 1e-9 on
-  // positions, 1e-6 on rates), then at a tenth of them: the error follows the tolerance.
-  // A frequency off by a relative ε puts δ off by about δ0 e^(−ζ ω0 t) ε ω0 t, 17 ε δ0 at 10 ms:
-  // the bound 1e-3 δ0 catches ε = 1e-4.
-  struct Case {
-    double rtol, atol, bound;
-  };
-  for (const Case& c : {Case{1e-7, 1e-8, 1e-3 * d0}, Case{1e-9, 1e-10, 3e-5 * d0}}) {
-    VecX atol(4);
-    atol << c.atol, c.atol, 1e3 * c.atol, 1e3 * c.atol;
-    BdfIntegrator bdf(4, f, c.rtol, atol);
-    VecX x(4);
-    x << 0.0, d0, 0.0, 0.0;
-    double worst = 0.0, drift = 0.0;
-    for (int n = 0; n < 50; ++n) {
-      bdf.restart(n * 1e-3, x);
-      bdf.advance((n + 1) * 1e-3, x);
-      const double t = (n + 1) * 1e-3;
-      const double exact = d0 * std::exp(-zeta * w0 * t) * (std::cos(wd * t) + zeta * w0 / wd * std::sin(wd * t));
-      worst = std::max(worst, std::abs((x[1] - x[0]) - exact));
-      drift = std::max(drift, std::abs(J1 * x[1] + J2 * x[0] - J1 * d0));
-    }
-    std::cout << "[ bdf ] two inertias, k " << k << " N·m/rad (" << w0 / (2 * M_PI) << " Hz, ζ " << zeta << "), rtol "
-              << c.rtol << ", atol " << c.atol << ", 50 ms: |δ − δ_exact| ≤ " << worst << " rad (" << worst / d0
-              << " δ0), momentum drift " << drift << "; " << bdf.steps() << " steps, " << bdf.evaluations()
-              << " evaluations, " << bdf.jacobians() << " Jacobians\n";
-    EXPECT_LT(worst, c.bound) << "rtol " << c.rtol;
-    EXPECT_LT(drift, 1e-12) << "rtol " << c.rtol;
-  }
-}
-
-/// The parallelogram arm at the low level (crank, rod and the loop present) with its shoulder on
-/// a stiff elastic drive: K = 1e9 N·m/rad (as stiff as a gear mesh, not a reducer), a motor side
-/// of 0.5 kg·m² (a rotor of 1e-4 kg·m² behind a 70:1 reducer), damping ratio 0.05 of the
-/// motor-held mode: a mode at 7.5 kHz, against a 10 Hz PD at 1 kHz. The crank is rigid. Plain
-/// PD (no feed-forward), so that the tool lags the reference by about a millimetre.
-struct StiffParallelogram {
-  Scene scene;
-  Model rigid;
-  PlantSpec spec;
-  Motion motion;
-  int tool = -1;
-  StiffParallelogram() {
-    scene = loadScene(std::string(RSTATION_SOURCE_DIR) + "/scenes/parallelogram_arm.yaml");
-    rigid = compile(flatten(scene, {{"", Level::Low}}));
-    const int s = rigid.findCoordinate("shoulder");
-    const double k = 1e9;
-    const Model determined = withDeterminingCoordinates(rigid);
-    ForwardDynamics fd(determined);
-    VecX qdd(rigid.nq);
-    fd.accelerations(rigid.q_init, VecX::Zero(rigid.nq), VecX::Zero(fd.model.independent.size()), nullptr, qdd);
-    const int r = static_cast<int>(std::find(fd.model.independent.begin(), fd.model.independent.end(), s) -
-                                   fd.model.independent.begin());
-    const double J = fd.reducedMassMatrix()(r, r);  // the link side about the shoulder, the crank held
-    spec.joints.push_back({"shoulder", s, TorsionalCompliance{k, 0.0, 0.0, 0.0, 0.0, 2.0 * 0.05 * std::sqrt(k * J)}, 0.5});
-    // 0.25 s: shoulder +0.15 rad, elbow −0.2 rad from the initial pose, quintic.
-    Eigen::VectorXd start(2), target(2);
-    start << 0.2, 0.3;
-    target << 0.35, 0.1;
-    motion = Motion::fromSegments({"shoulder", "elbow"}, start, {{target, 0.25}});
-    for (size_t f = 0; f < rigid.frame_name.size(); ++f)
-      if (rigid.frame_name[f].find("tip") != std::string::npos) tool = static_cast<int>(f);
-  }
-  SimulationRun run(Integrator integrator, int substeps) const {
-    SimulationOptions o;
-    o.integrator = integrator;
-    o.substeps = substeps;
-    o.settle = 0.1;
-    o.tool_frame = tool;
-    o.controller = Controller::PD;
-    Plant plant(rigid, spec);
-    return simulate(rigid, plant, rigid, motion, o);
-  }
-};
-
-TEST(Simulate, BdfFollowsFineRk4OnAStiffElasticShoulderWithFarFewerEvaluations) {
-  // RK4 at the step simulate() gives it (h ω_max ≤ 1, 47 steps a period here: its stability
-  // needs h ω_max < 2.8) and at half that step, the reference; BDF at its default tolerances.
-  const StiffParallelogram arm;
-  ASSERT_GE(arm.tool, 0);
-  const SimulationRun rk4 = arm.run(Integrator::RK4, 0);
-  const SimulationRun fine = arm.run(Integrator::RK4, 2 * rk4.substeps);
-  const SimulationRun bdf = arm.run(Integrator::BDF, 0);
-  ASSERT_EQ(bdf.t.size(), fine.t.size());
-  double gap = 0.0, gap_rk4 = 0.0, peak = 0.0;
-  for (size_t n = 0; n < bdf.t.size(); ++n) {
-    gap = std::max(gap, (bdf.tool_position[n] - fine.tool_position[n]).norm());
-    gap_rk4 = std::max(gap_rk4, (rk4.tool_position[n] - fine.tool_position[n]).norm());
-    peak = std::max(peak, fine.tool_error[n]);
-  }
-  std::cout << "[ bdf ] stiff shoulder, " << bdf.t.size() - 1 << " periods: RK4 " << rk4.substeps << " steps a period, "
-            << rk4.rhs_evaluations << " evaluations (" << rk4.seconds << " s), off the fine RK4 by " << gap_rk4
-            << " m; BDF " << bdf.steps << " steps, " << bdf.rhs_evaluations << " evaluations, " << bdf.jacobians
-            << " Jacobians (" << bdf.seconds << " s), off by " << gap << " m; peak tool error " << peak
-            << " m; loop residual " << bdf.max_loop_residual << "\n";
-  // The tool's path: BDF within 0.1 µm of the fine RK4 (15 nm measured) where the tool lags the
-  // reference by 0.93 mm; RK4 at its own step within 1 nm. BDF at a third of RK4's evaluations
-  // or fewer (3.8 times fewer measured: BDF's cost hardly depends on K, RK4's grows as √K).
-  EXPECT_GT(peak, 5e-4);
-  EXPECT_LT(gap, 1e-7);
-  EXPECT_LT(gap_rk4, 1e-9);
-  EXPECT_EQ(bdf.substeps, 0);
-  EXPECT_GT(bdf.steps, 0);
-  EXPECT_EQ(rk4.rhs_evaluations, 4L * rk4.steps);
-  EXPECT_LT(3 * bdf.rhs_evaluations, rk4.rhs_evaluations);
-}
-
-TEST(Simulate, BdfKeepsTheParallelogramClosedOnAStiffElasticShoulder) {
-  // The scene's closed form of its parallelogram branch, q_e = q_c − q_s (scenes/parallelogram_arm.yaml),
-  // on every sample: the elbow from the loop, the crank (rigid: its motor position is q_c) and the
-  // shoulder from the state.
-  const StiffParallelogram arm;
-  const SimulationRun bdf = arm.run(Integrator::BDF, 0);
-  ASSERT_EQ(bdf.joints.size(), 2u);
-  ASSERT_EQ(bdf.actuators.size(), 2u);
-  const int elbow = bdf.joints[0] == "elbow" ? 0 : 1, shoulder = 1 - elbow;
-  const int crank = bdf.actuators[0] == "crank" ? 0 : 1;
-  ASSERT_EQ(bdf.joints[shoulder], "shoulder");
-  ASSERT_EQ(bdf.actuators[crank], "crank");
-  double off = 0.0;
-  for (size_t n = 0; n < bdf.t.size(); ++n)
-    off = std::max(off, std::abs(bdf.q[n][elbow] - (bdf.motor[n][crank] - bdf.q[n][shoulder])));
-  std::cout << "[ bdf ] parallelogram: |q_e − (q_c − q_s)| ≤ " << off << " rad, loop residual " << bdf.max_loop_residual << "\n";
-  EXPECT_LT(off, 1e-10);
-  EXPECT_LT(bdf.max_loop_residual, 1e-10);
-}
-
-}  // namespace
-}  // namespace rs
-
-namespace rs {
-namespace {
-
-// A planar two-link arm on vertical axes (gravity along them: no gravity stiffness), its shoulder
-// on an elastic reducer of stiffness k, its elbow held by its actuator. The shoulder's link side
-// then swings alone with the whole arm about the shoulder axis, at the elbow angle q2,
-//   J(q2) = Izz1 + m1 c1² + Izz2 + m2 (l1² + c2² + 2 l1 c2 cos q2),   ω = √(k / J(q2)),
-// and the tip at (l1 cos q1 + l2 cos(q1 + q2), l1 sin q1 + l2 sin(q1 + q2), 0).
-const char* kTwoLinkArm = R"(
-module: arm
-ground: base
-links:
-  - name: base
-  - name: upper
-    mass: 3.0
-    com: [0.2, 0, 0]
-    inertia: [0.012, 0.05, 0.06, 0, 0, 0]
-    ports:
-      - {name: elbow, xyz: [0.5, 0, 0]}
-  - name: fore
-    mass: 2.0
-    com: [0.3, 0, 0]
-    inertia: [0.006, 0.03, 0.035, 0, 0, 0]
-    ports:
-      - {name: tip, xyz: [0.6, 0, 0]}
-joints:
-  - {name: shoulder, type: revolute, parent: base, child: upper, axis: [0, 0, 1], actuation: direct,
-     limits: {lower_deg: -90, upper_deg: 90}}
-  - {name: elbow, type: revolute, parent: upper.elbow, child: fore, axis: [0, 0, 1], actuation: direct,
-     limits: {lower_deg: -150, upper_deg: 150}}
-)";
-
-TEST(FrequencyMap, TheFirstFrequencyOfATwoLinkArmOnAnElasticShoulderFollowsItsInertiaAboutTheShoulder) {
-  const Model rigid = compile(flatten(sceneFromText(kTwoLinkArm), {{"", Level::High}}));
-  const int q1 = rigid.findCoordinate("shoulder"), q2 = rigid.findCoordinate("elbow");
-  ASSERT_GE(q1, 0);
-  ASSERT_GE(q2, 0);
-  const double k = 2.0e4, m1 = 3.0, c1 = 0.2, I1 = 0.06, m2 = 2.0, c2 = 0.3, I2 = 0.035, l1 = 0.5, l2 = 0.6;
-  PlantSpec spec;
-  spec.joints.push_back({"shoulder", q1, TorsionalCompliance{k}, 0.05});  // the motor side: 0.05 kg·m²
-  FrequencyMapOptions o;
-  o.joints = {q1, q2};
-  o.grid = 5;
-  o.frame = rigid.findFrame("fore.tip");
-  ASSERT_GE(o.frame, 0);
-  const FrequencyMap map = frequencyMap(rigid, spec, o);
-  ASSERT_EQ(map.poses.size(), 25u);
-  EXPECT_EQ(map.valid, 25);
-  EXPECT_EQ(map.open_loops + map.outside_limits + map.failed, 0);
-  EXPECT_NEAR(map.values[0].front(), -M_PI / 2, 1e-12);  // the grid spans the limits
-  EXPECT_NEAR(map.values[1].back(), 150.0 * M_PI / 180.0, 1e-12);
-  double worst = 0.0;
-  for (const FrequencyMapPose& p : map.poses) {
-    ASSERT_TRUE(p.valid);
-    const double J = I1 + m1 * c1 * c1 + I2 + m2 * (l1 * l1 + c2 * c2 + 2 * l1 * c2 * std::cos(p.q[1]));
-    const double f = std::sqrt(k / J) / (2 * M_PI);  // f = √(k / J(q2)) / 2π
-    worst = std::max(worst, std::abs(p.frequency / f - 1));
-    EXPECT_NEAR(p.frequency, f, 1e-6 * f) << "q = " << p.q[0] << ", " << p.q[1];
-    EXPECT_EQ(p.joint, q1);  // the shoulder swings: its mode
-    const Vec3 tip(l1 * std::cos(p.q[0]) + l2 * std::cos(p.q[0] + p.q[1]), l1 * std::sin(p.q[0]) + l2 * std::sin(p.q[0] + p.q[1]), 0);
-    EXPECT_LT((p.point - tip).norm(), 1e-12);
-  }
-  std::cout << "[ frequency map ] two-link arm, 5 × 5: f1 from " << map.poses[map.lowest].frequency << " to "
-            << map.poses[map.highest].frequency << " Hz, largest relative error " << worst << "\n";
-  // Softest with the arm stretched (cos q2 largest), stiffest folded furthest.
-  EXPECT_NEAR(map.poses[map.lowest].q[1], 0.0, 1e-12);
-  EXPECT_NEAR(std::abs(map.poses[map.highest].q[1]), 150.0 * M_PI / 180.0, 1e-12);
-  // Every pose is closed from the same start: two threads give the same map bit for bit.
-  o.threads = 2;
-  const FrequencyMap again = frequencyMap(rigid, spec, o);
-  for (size_t p = 0; p < map.poses.size(); ++p) EXPECT_EQ(again.poses[p].frequency, map.poses[p].frequency);
-}
-
-TEST(FrequencyMap, ARigidPlantOrAJointSteppedTwiceIsRefusedNamingWhy) {
-  const Model rigid = compile(flatten(sceneFromText(kTwoLinkArm), {{"", Level::High}}));
-  FrequencyMapOptions o;
-  o.grid = 3;
-  try {
-    frequencyMap(rigid, PlantSpec{}, o);
-    FAIL() << "mapped a rigid plant";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("rigid"), std::string::npos) << e.what();
-  }
-  PlantSpec spec;
-  spec.joints.push_back({"shoulder", rigid.findCoordinate("shoulder"), TorsionalCompliance{1e4}, 0.05});
-  o.joints = {rigid.findCoordinate("elbow"), rigid.findCoordinate("elbow")};
-  try {
-    frequencyMap(rigid, spec, o);
-    FAIL() << "stepped one joint twice";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("'elbow' is stepped twice"), std::string::npos) << e.what();
-  }
-}
 
 }  // namespace
 }  // namespace rs
