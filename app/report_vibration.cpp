@@ -183,7 +183,7 @@ std::string vibrationSection(const Scene& scene, const Motion& motion, const std
   // ---- the first modes per level set
   std::ostringstream modes_md;
   modes_md << "The first modes at the motion's first pose, motors held by the torques that hold it at rest (the elastic "
-              "elements linearised at zero deflection); \"moves most\" is the main joint with the largest share of the "
+              "elements linearised where the links come to rest under the load, each reducer on its loaded slope); \"moves most\" is the main joint with the largest share of the "
               "mode, δq = Γ̃ φ, \"largest entry\" the plant's own coordinate with the largest share:\n\n";
   modes_md << "| levels | mode | f [Hz] | damping ratio ζ | moves most | largest entry |\n|---|---|---|---|---|---|\n";
   for (const VibrationRun& r : runs) {

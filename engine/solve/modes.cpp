@@ -2,11 +2,41 @@
 #include "engine/solve/modes.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
 
 namespace rs {
+
+void staticEquilibrium(Plant& plant, VecX& y, const VecX& tau, VecX& q, VecX& qd) {
+  const int ny = plant.ny();
+  std::vector<bool> held(ny, false);
+  for (int a : plant.actuator) held[a] = true;
+  std::vector<int> free;
+  for (int i = 0; i < ny; ++i)
+    if (!held[i]) free.push_back(i);
+  if (free.empty()) return;
+  const int nf = static_cast<int>(free.size());
+  const VecX zero = VecX::Zero(ny);
+  VecX a(ny), a2(ny), f(nf);
+  MatX J(nf, nf);
+  // Newton on ÿ_free(y) = 0, the Jacobian by forward differences.
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    plant.accelerations(y, zero, tau, q, qd, a);
+    for (int r = 0; r < nf; ++r) f[r] = a[free[r]];
+    if (f.cwiseAbs().maxCoeff() < 1e-9) return;
+    for (int c = 0; c < nf; ++c) {
+      const double h = 1e-7 * std::max(1.0, std::abs(y[free[c]]));
+      VecX yp = y;
+      yp[free[c]] += h;
+      plant.accelerations(yp, zero, tau, q, qd, a2);
+      for (int r = 0; r < nf; ++r) J(r, c) = (a2[free[r]] - a[free[r]]) / h;
+    }
+    const VecX step = J.fullPivLu().solve(-f);
+    for (int r = 0; r < nf; ++r) y[free[r]] += step[r];
+  }
+}
 
 ModalAnalysis modalAnalysis(Plant& plant, const VecX& q0, const VecX& tau, bool hold_actuators) {
   ModalAnalysis out;
@@ -23,7 +53,12 @@ ModalAnalysis modalAnalysis(Plant& plant, const VecX& q0, const VecX& tau, bool 
   const int nf = static_cast<int>(out.free.size());
   if (nf == 0) return out;
   VecX q = q0, qd = VecX::Zero(plant.model.nq);
-  const VecX y0 = plant.stateOf(q0), yd0 = VecX::Zero(ny);
+  VecX y0 = plant.stateOf(q0);
+  const VecX yd0 = VecX::Zero(ny);
+  // Held: about where the free coordinates come to rest under the load, the elastic elements
+  // deflected (a reducer loaded past T1 vibrates on its K2 slope).
+  if (hold_actuators) staticEquilibrium(plant, y0, tau, q, qd);
+  out.rest = y0;
   // F = M_y ÿ = τ − h at (y, ẏ), M_y the inertia of links and motor sides (Plant::massMatrix).
   VecX a(ny);
   auto force = [&](const VecX& y, const VecX& yd) {

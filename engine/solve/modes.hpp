@@ -29,10 +29,19 @@ struct ModalAnalysis {
   std::vector<int> free;                 ///< their indices in y
   std::vector<Mode> modes;               ///< lowest frequency first
   MatX mass, stiffness, damping;         ///< M_f, K_f, C_f
+  VecX rest;                             ///< y linearised about (held: the free coordinates at rest under the load)
 };
 
+/// Moves the free coordinates of y (those no actuator holds) to rest under the actuators'
+/// torques tau, the held ones where they are: Newton on ÿ_free(y, ẏ = 0) = 0 with a
+/// forward-difference Jacobian (to |ÿ| < 1e-9, at most 30 steps). The elastic elements end up
+/// deflected under the load. `q`, `qd`: the plant's coordinates, warm start and scratch.
+void staticEquilibrium(Plant& plant, VecX& y, const VecX& tau_actuators, VecX& q, VecX& qd);
+
 /// Modes about the pose q of the plant's coordinates (closed; rates zero), the actuators holding
-/// it with the forces tau_actuators (the rigid model's independent order: the holding torques).
+/// it with the forces tau_actuators (the rigid model's independent order: the holding torques):
+/// linearised where the free coordinates come to rest (staticEquilibrium), so each elastic
+/// element on the slope of its load.
 /// Empty when every coordinate is held (a rigid model with every joint actuated has no modes).
 /// With hold_actuators false every coordinate of y is free (a free drive train: its rigid-body
 /// modes come out at 0 Hz, or as the gravity's pendulum modes).

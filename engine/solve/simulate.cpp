@@ -20,38 +20,6 @@ namespace rs {
 
 namespace {
 
-/// Positions of the plant's free coordinates (those no actuator holds) at rest under the
-/// actuators' torques: Newton on ÿ_free(y) = 0 with a finite-difference Jacobian. The elastic
-/// elements start deflected under the load instead of released from undeflected.
-void staticEquilibrium(Plant& plant, VecX& y, const VecX& tau, VecX& q, VecX& qd) {
-  const int ny = plant.ny();
-  std::vector<bool> held(ny, false);
-  for (int a : plant.actuator) held[a] = true;
-  std::vector<int> free;
-  for (int i = 0; i < ny; ++i)
-    if (!held[i]) free.push_back(i);
-  if (free.empty()) return;
-  const int nf = static_cast<int>(free.size());
-  const VecX zero = VecX::Zero(ny);
-  VecX a(ny), a2(ny);
-  MatX J(nf, nf);
-  for (int iteration = 0; iteration < 30; ++iteration) {
-    plant.accelerations(y, zero, tau, q, qd, a);
-    VecX f(nf);
-    for (int r = 0; r < nf; ++r) f[r] = a[free[r]];
-    if (f.cwiseAbs().maxCoeff() < 1e-9) return;
-    for (int c = 0; c < nf; ++c) {
-      const double h = 1e-7 * std::max(1.0, std::abs(y[free[c]]));
-      VecX yp = y;
-      yp[free[c]] += h;
-      plant.accelerations(yp, zero, tau, q, qd, a2);
-      for (int r = 0; r < nf; ++r) J(r, c) = (a2[free[r]] - a[free[r]]) / h;
-    }
-    const VecX step = J.fullPivLu().solve(-f);
-    for (int r = 0; r < nf; ++r) y[free[r]] += step[r];
-  }
-}
-
 /// Angle of the rotation between two frames, |log(R_aᵀ R_b)| [rad].
 double angleBetween(const Mat3& Ra, const Mat3& Rb) {
   const double c = std::clamp(0.5 * ((Ra.transpose() * Rb).trace() - 1.0), -1.0, 1.0);

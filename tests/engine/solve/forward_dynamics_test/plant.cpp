@@ -271,9 +271,15 @@ TEST(Plant, ALinkOnAnElasticReducerUnderGravityVibratesAtItsClosedFormFrequency)
     const VecX hold = VecX::Constant(1, -m * g * d * std::cos(q0[q]));  // τ = −τ_g = ∂V/∂q
     const ModalAnalysis held = modalAnalysis(plant, q0, hold);
     ASSERT_EQ(held.modes.size(), 1u);
-    const double f = std::sqrt((k + m * g * d * std::cos(phi)) / J) / (2 * M_PI);  // ω² = (k + m g d cos φ)/J
-    std::cout << "[ geared arm ] φ = " << phi << ": modal " << held.modes[0].frequency << " Hz, closed form " << f
-              << " Hz, relative " << held.modes[0].frequency / f - 1 << "\n";
+    // The motor side held at q0, the link side sags until the reducer carries the arm's weight,
+    // k (q0 − q) + m g d cos q = 0 (Newton), and vibrates about there: ω² = (k + m g d sin q)/J.
+    double rest = q0[q];
+    for (int it = 0; it < 50; ++it)
+      rest -= (k * (q0[q] - rest) + m * g * d * std::cos(rest)) / (-k - m * g * d * std::sin(rest));
+    EXPECT_NEAR(held.rest[held.free[0]], rest, 1e-9);
+    const double f = std::sqrt((k + m * g * d * std::sin(rest)) / J) / (2 * M_PI);
+    std::cout << "[ geared arm ] φ = " << phi << ": sags " << q0[q] - rest << " rad, modal " << held.modes[0].frequency
+              << " Hz, closed form " << f << " Hz, relative " << held.modes[0].frequency / f - 1 << "\n";
     EXPECT_NEAR(held.modes[0].frequency, f, 1e-6 * f);
   }
 }
