@@ -143,6 +143,13 @@ void DynamicsSampler::sample(double t) {
   const int np = static_cast<int>(prescribed.size());
   const bool first = samples == 0;
   motion.sample(t, qp_, qdp_, qddp_);
+  for (int c = 0; c < np; ++c)
+    if (!std::isfinite(qp_[c]) || !std::isfinite(qdp_[c]) || !std::isfinite(qddp_[c])) {
+      std::ostringstream msg;
+      msg << "at t = " << t << " s the motion gives joint '" << model.q_name[prescribed[c]] << "' q = " << qp_[c]
+          << ", q̇ = " << qdp_[c] << ", q̈ = " << qddp_[c] << ": not a finite number";
+      throw std::runtime_error(msg.str());
+    }
   const auto start = std::chrono::steady_clock::now();
   // Positions, rates and accelerations of every coordinate from the prescribed ones.
   q_last_ = q;
@@ -174,8 +181,9 @@ void DynamicsSampler::sample(double t) {
     }
     if (!closed.converged) {
       std::ostringstream msg;
-      msg << "at t = " << t << " s the constraints do not close for the motion's joints (residual " << closed.residual
-          << "); the motion leaves the mechanism's reach or the joints do not determine it";
+      msg << "at t = " << t << " s the constraints do not close for the motion's joints: "
+          << describeLoopGap(driven_, largestLoopGap(driven_, ddata_, q))
+          << "; the motion leaves the mechanism's reach or the joints do not determine it";
       throw std::runtime_error(msg.str());
     }
     if (first) {

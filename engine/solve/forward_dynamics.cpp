@@ -58,6 +58,26 @@ Mat6 inertiaInParent(const SE3& T, const Mat6& J) {
   return out;
 }
 
+/// Throws naming the first input that is not a finite number (NaN or ±inf): where the solve gave
+/// no finite q̈, the inputs are looked at first, so that the error says what was wrong.
+void refuseNonFiniteInputs(const Model& model, const VecX& q, const VecX& qd, const VecX& tau_u, const VecX* q_extra) {
+  auto check = [&](const VecX& v, const char* what, bool by_actuator) {
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+      if (!std::isfinite(v[i])) {
+        const int c = by_actuator ? model.independent[i] : static_cast<int>(i);
+        std::ostringstream msg;
+        msg << "forward dynamics: " << what << " of '" << model.q_name[c] << "' is " << v[i] << ", not a finite number";
+        throw std::runtime_error(msg.str());
+      }
+  };
+  check(q, "the position", false);
+  check(qd, "the rate", false);
+  check(tau_u, "the actuator force", true);
+  if (q_extra) check(*q_extra, "the generalized force", false);
+}
+
+bool allFinite(const VecX& v) { return v.allFinite(); }
+
 }  // namespace
 
 /// M from the joint transforms already in data.joint_rel (the RNEA's forward pass leaves them).
@@ -178,7 +198,8 @@ double ForwardDynamics::closeLoops(VecX& q, VecX& qd) {
   const LoopSolveResult r = solveLoops(model, data, q, 1e-12, 50);
   if (!r.converged) {
     std::ostringstream msg;
-    msg << "the loops do not close (residual " << r.residual << " after " << r.iterations << " Newton steps)";
+    msg << "the loops do not close after " << r.iterations << " Newton steps: "
+        << describeLoopGap(model, largestLoopGap(model, data, q));
     throw std::runtime_error(msg.str());
   }
   // The poses at q are those of solveLoops' last residual: Γ without another forward kinematics,
@@ -214,9 +235,10 @@ void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& t
     // wrenches on the links; M and h only when asked for (formMatrices).
     tau_full_ = tau_u + q_force;
     articulatedBodyAccelerations(model, data, q, qd, tau_full_, &f_ext_, qdd, aba_);
-    for (int i = 0; i < model.nq; ++i)
-      if (!std::isfinite(qdd[i]))
-        throw std::runtime_error("forward dynamics: the mass matrix is not positive definite (a coordinate moves no mass)");
+    if (!allFinite(qdd)) {
+      refuseNonFiniteInputs(model, q, qd, tau_u, q_extra);
+      throw std::runtime_error("forward dynamics: the mass matrix is not positive definite (a coordinate moves no mass)");
+    }
     last_q_ = q;
     last_qd_ = qd;
     matrices_current_ = false;
@@ -232,10 +254,12 @@ void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& t
     M_r_ = M_;
     h_r_ = h_ - q_force;
     llt_.compute(M_r_);
-    if (llt_.info() != Eigen::Success)
-      throw std::runtime_error("forward dynamics: the mass matrix is not positive definite (a coordinate moves no mass)");
     rhs_ = tau_u - h_r_;
-    qdd = llt_.solve(rhs_);
+    if (llt_.info() == Eigen::Success) qdd = llt_.solve(rhs_);
+    if (llt_.info() != Eigen::Success || !allFinite(qdd)) {
+      refuseNonFiniteInputs(model, q, qd, tau_u, q_extra);
+      throw std::runtime_error("forward dynamics: the mass matrix is not positive definite (a coordinate moves no mass)");
+    }
     return;
   }
   // M_r = Γ̃ᵀ M Γ̃, h_r = Γ̃ᵀ (h − Q + M γ̃)
@@ -246,10 +270,12 @@ void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& t
   h_r_.noalias() = gamma_full.transpose() * work_;
   // M_r q̈_u = τ_u − h_r
   llt_.compute(M_r_);
-  if (llt_.info() != Eigen::Success)
-    throw std::runtime_error("forward dynamics: the reduced mass matrix is not positive definite (a coordinate moves no mass)");
   rhs_ = tau_u - h_r_;
-  qdd_u_ = llt_.solve(rhs_);
+  if (llt_.info() == Eigen::Success) qdd_u_ = llt_.solve(rhs_);
+  if (llt_.info() != Eigen::Success || !allFinite(qdd_u_)) {
+    refuseNonFiniteInputs(model, q, qd, tau_u, q_extra);
+    throw std::runtime_error("forward dynamics: the reduced mass matrix is not positive definite (a coordinate moves no mass)");
+  }
   qdd.noalias() = gamma_full * qdd_u_;
   qdd += gamma_bias_full;
 }

@@ -7,6 +7,8 @@
 #include <Eigen/SVD>
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 
 namespace rs {
 
@@ -227,6 +229,45 @@ MatX mainCoupling(const Model& model, Data& data, const VecX& q, std::vector<int
   }
   if (rows) *rows = main;
   return C;
+}
+
+LoopGap largestLoopGap(const Model& model, const Data& data, const VecX& q) {
+  LoopGap gap;
+  double worst = 0.0;
+  for (int c = 0; c < model.ncut; ++c) {
+    const CutJoint& cut = model.cuts[c];
+    const Vec6 e = logSE3(parentSide(cut, data, q).inverseTimes(childSide(cut, data)));  // (ω, v) in X_a
+    if (e.norm() > worst) {
+      worst = e.norm();
+      gap = LoopGap{c, e.head<3>().norm(), e.tail<3>().norm()};
+    }
+  }
+  for (int g = 0; g < model.ngear; ++g) {
+    const GearLoop& gl = model.gear_loops[g];
+    double e = gl.offset;
+    for (size_t n = 0; n < gl.q.size(); ++n) e -= gl.k[n] * q[gl.q[n]];
+    if (std::abs(e) > worst) {
+      worst = std::abs(e);
+      gap = LoopGap{model.ncut + g, std::abs(e), 0.0};
+    }
+  }
+  return gap;
+}
+
+std::string describeLoopGap(const Model& model, const LoopGap& gap) {
+  if (gap.loop < 0) return "every loop closed";
+  std::ostringstream s;
+  s.precision(3);
+  if (gap.loop >= model.ncut) {
+    s << "gear mesh '" << model.gear_loops[gap.loop - model.ncut].name << "' stays " << gap.angle << " rad from meshing";
+    return s.str();
+  }
+  const CutJoint& cut = model.cuts[gap.loop];
+  const std::string between = model.link_name[cut.link_a] + " and " + model.link_name[cut.link_b];
+  s << "the loop closed by " << (cut.q >= 0 ? "joint '" + model.q_name[cut.q] + "' (between " + between + ")"
+                                            : "the fixed joint between " + between)
+    << " stays " << 1e3 * gap.distance << " mm and " << gap.angle * 180.0 / M_PI << "° from closing";
+  return s.str();
 }
 
 int numericalRank(const MatX& A, double rel_tol) {

@@ -18,6 +18,8 @@
 
 #include "engine/format/model.hpp"
 
+#include <string>
+
 namespace rs {
 
 /// Outcome of a loop-closure solve.
@@ -63,6 +65,20 @@ void loopAccelerationBiasAtPoses(const Model& model, Data& data, const VecX& q, 
 /// At the low level this is the map from motor rates to joint rates through the gear trains.
 /// Runs loopVelocityMap (data.gamma).
 MatX mainCoupling(const Model& model, Data& data, const VecX& q, std::vector<int>* rows = nullptr);
+
+/// How far the loop that is furthest from closing stays open, at the poses in data.link_pose.
+struct LoopGap {
+  int loop = -1;          ///< a joint loop (0 … ncut − 1) or a gear loop (ncut + g); −1: none open
+  double angle = 0.0;     ///< joint loop: |ω| of log(X_a⁻¹ X_b) [rad]; gear loop: |offset − k·q| [rad of gear a]
+  double distance = 0.0;  ///< joint loop: |v| of log(X_a⁻¹ X_b) [m]
+};
+
+/// The loop furthest from closing at q (data.link_pose at q: after loopResidual or solveLoops).
+LoopGap largestLoopGap(const Model& model, const Data& data, const VecX& q);
+
+/// "the loop closed by joint 'J' (between links A and B)" or "gear mesh 'M'", and how far it
+/// stays open: for error messages.
+std::string describeLoopGap(const Model& model, const LoopGap& gap);
 
 /// Numerical rank of a matrix by SVD: singular values above rel_tol · max(1, σ_max).
 int numericalRank(const MatX& A, double rel_tol = 1e-9);

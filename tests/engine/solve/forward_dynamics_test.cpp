@@ -95,6 +95,31 @@ TEST(ForwardDynamics, InvertsTheInverseDynamicsOfThePumaAtAThousandStates) {
   EXPECT_LT(worstInversionError(puma, 1000, 1), 1e-10);
 }
 
+TEST(ForwardDynamics, ANonFiniteInputIsRefusedNamingTheCoordinateNotPassedOnAsNaN) {
+  // NaN or ±inf in q, q̇ or a force gives no q̈: an error naming what and whose, on the tree
+  // (articulated bodies) and on a closed chain (the reduced system).
+  for (const char* scene : {"puma560.yaml", "hr120.yaml"}) {
+    const Model m = sceneAtLevel(scene, std::string(scene) == "hr120.yaml" ? Level::Low : Level::High);
+    const Model determined = withDeterminingCoordinates(m);
+    ForwardDynamics fd(determined);
+    VecX q = determined.q_init, qd = VecX::Zero(determined.nq), qdd(determined.nq);
+    fd.closeLoops(q, qd);
+    VecX tau = VecX::Zero(determined.independent.size());
+    tau[0] = std::numeric_limits<double>::infinity();
+    try {
+      fd.accelerations(q, qd, tau, nullptr, qdd);
+      ADD_FAILURE() << scene << ": no error";
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("the actuator force of '" + determined.q_name[determined.independent[0]] + "' is inf"),
+                std::string::npos) << what;
+    }
+    tau[0] = 0.0;
+    qd[determined.independent[0]] = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW(fd.accelerations(q, qd, tau, nullptr, qdd), std::runtime_error) << scene;
+  }
+}
+
 TEST(ForwardDynamics, TheArticulatedBodyAlgorithmSolvesTheMassMatrixEquationOfTheLoadedHr120) {
   // HR120 high level (a tree) carrying its rated 120 kg payload: q̈ by the articulated-body
   // algorithm against q̈ = M⁻¹ (τ − h), M by the composite rigid bodies and h by the RNEA, at

@@ -49,6 +49,28 @@ TEST(FourBar, HasOneLoopAndOneDegreeOfFreedomFromTheRankOfAPlanarLoop) {
   EXPECT_EQ(m.q_name[m.independent[0]], "crank");
 }
 
+TEST(FourBar, TurningTheCutJointAloneOpensTheLoopByThatAngleAndTheErrorNamesTheJoint) {
+  // The cut joint's own coordinate turned by δ from a closed pose, the rest unchanged: its two
+  // frames part by the rotation exp([S] δ) about the joint axis, which passes through them, so
+  // the loop stays exactly δ open in angle and 0 m apart; the message names that joint.
+  const Model m = loadModel("fourbar.yaml");
+  ASSERT_EQ(m.ncut, 1);
+  ASSERT_GE(m.cuts[0].q, 0);
+  Data data(m);
+  VecX q = m.q_init;
+  ASSERT_TRUE(solveLoops(m, data, q).converged);
+  const double delta = 0.25;
+  q[m.cuts[0].q] += delta;
+  loopResidual(m, data, q);
+  const LoopGap gap = largestLoopGap(m, data, q);
+  EXPECT_EQ(gap.loop, 0);
+  EXPECT_NEAR(gap.angle, delta, 1e-12);
+  EXPECT_NEAR(gap.distance, 0.0, 1e-12);
+  const std::string text = describeLoopGap(m, gap);
+  EXPECT_NE(text.find("joint '" + m.q_name[m.cuts[0].q] + "'"), std::string::npos) << text;
+  EXPECT_NE(text.find("14.3°"), std::string::npos) << text;  // 0.25 rad
+}
+
 TEST(FourBar, DependentAnglesMatchTheClosedFormOverAFullCrankTurn) {
   const Model m = loadModel("fourbar.yaml");
   Data data(m);
