@@ -21,6 +21,7 @@ add_library(rstation_engine STATIC
   solve/limits.cpp
   solve/losses.cpp
   solve/workspace.cpp
+  solve/singular_set.cpp
   solve/forward_dynamics.cpp
   solve/articulated_body.cpp
   solve/plant.cpp

@@ -13,25 +13,20 @@
 // a voxel keeps its hit count and its largest w. The volume is the occupied voxels times v³
 // (v² when the grid is one voxel thick: a planar workspace, its area); a boundary voxel is an
 // occupied one with an empty face neighbour (the thin axis of a planar grid not counted).
-// Singular surfaces: a sample with σ_m(J_p) below the threshold is moved onto σ_m = 0 by Newton
-// steps in the manner of Haug's boundary mapping, q ← q − σ_m ∇σ_m / |∇σ_m|² (∇ by central
-// differences in q_u, limits respected), and kept as a singular point when it gets there.
-// Singular curves (Haug, Luh, Adkins & Wang 1996): from the singular points the singular set is
-// traced by predictor–corrector continuation on the smooth augmented system
+// Singular set (engine/solve/singular_set.hpp): where rank J_p < m over the coordinates that
+// move the frame (for a wrist centre in effect the 3 × 3 of the arm's joints; for a tool point
+// with the wrist free the 3 × 6), the zero set of the smooth augmented system
 //   G(q, η) = [ J_pᵀ E η ; (ηᵀη − 1) / 2 ] = 0      (E: 3 × m, the basis of the plane of motion
 //                                                    when m = 2, I when m = 3)
-// in the coordinates that move the frame (columns of J_p not identically zero): J_pᵀ E η = 0 with
-// |η| = 1 says that η ⊥ range(J_p), i.e. σ_m = 0. The solutions form an (m − 1)-manifold: a
-// curve for a planar arm; for m = 3 a surface, sliced into curves by holding one coordinate
-// fixed (one family of curves per coordinate: for the PUMA's wrist centre q1 fixed gives
-// meridians, q2 fixed circles about axis 1). Predictor: the tangent, the null vector of ∂G/∂x
-// (∂J_p/∂q by central differences); corrector: chord-Newton minimum-norm steps
-// x ← x − (∂G/∂x)⁺ G(x) to |G| ≤ tol; the step halves on a failed correction or a tangent that
-// turns more than 25°, and grows by 1.5 after an easy one; a branch stops at a joint limit
-// (landing on it), where ∂G/∂x loses rank (singular set meeting itself, or the slice not
-// transversal) or back at its start (a closed curve). A start within trace_spacing of a curve
-// already traced in the same family is skipped. The curves map to task space by p(q). Not
-// traced: m = 1, and m = 2 without a fixed plane of motion (a tool point on a sphere).
+// A sample with σ_m(J_p) below the threshold is moved onto it by minimum-norm Newton steps on G
+// in (q, η), projected onto the joint limits, and kept as a singular point when it gets there.
+// From the singular points the set is traced (Haug, Luh, Adkins & Wang 1996) by
+// predictor–corrector continuation on G: curves for a planar arm; for m = 3 a surface, sliced
+// into curves by holding one coordinate fixed (one family of curves per coordinate: for the
+// PUMA's wrist centre q1 fixed gives meridians, q2 fixed circles about axis 1); a branch stops
+// at a joint limit, where ∂G/∂x loses rank, or back at its start. The curves map to task space
+// by p(q). Not traced: m = 1, and m = 2 without a fixed plane of motion (a tool point on a
+// sphere).
 // Samples are drawn in fixed chunks, each with its own generator seeded from (seed, chunk), and
 // per-thread accumulators are merged at the end: the result depends on the seed only, not on
 // the number of threads.

@@ -1,7 +1,9 @@
 // Workspace by sampling, checked against closed forms: the planar two-link arm's annulus
 // (area, inner and outer boundary radii, manipulability l1 l2 |sin q2|, singular circles), the
 // PUMA 560's reach from its published DH parameters and its elbow and shoulder singular
-// surfaces, refined and traced by continuation; determinism across thread counts; bad input.
+// surfaces, refined and traced by continuation; the HR120's singular set for its wrist centre
+// and its tool point (on the S axis within its limits, the straight elbow at full stretch with
+// the U limit opened) against its arm-plane geometry; determinism across thread counts; bad input.
 #include "engine/solve/workspace.hpp"
 
 #include "engine/model/scene_io.hpp"
@@ -379,6 +381,151 @@ TEST(Workspace, TheHr120ReachesTheSamePointsThroughItsGearTrainsAtTheLowLevel) {
   EXPECT_NEAR(a.reach, b.reach, 1e-9);
   EXPECT_EQ(a.occupied, b.occupied);
   EXPECT_NEAR(a.volume, b.volume, 1e-12);
+}
+
+}  // namespace
+}  // namespace rs
+
+namespace rs {
+namespace {
+
+// ---- The HR120's singular set (issue 16). Its arm plane from scenes/hr120_base.yaml and
+// hr120_wrist.yaml: the shoulder axis L (along the waist's y) a1 = 0.30 m ahead of the S axis and
+// h = 0.75 m above the floor (waist.shoulder 0.30 over base.s_axis 0.45); the lower arm l2 = 1.05 m
+// (lower_arm.elbow); from the elbow to the wrist centre (d4, a3) = (0.35 + 0.80, 0.20) in the upper
+// arm's frame (upper_arm.wrist_mount, then forearm.b); the tool point 0.20 m beyond the wrist
+// centre along R2 (wristbody.r2 + flange.tool). A positive angle about +y turns +z towards +x.
+constexpr double kA1 = 0.30, kH = 0.75, kL2 = 1.05, kD4 = 1.15, kA3 = 0.20, kTool = 0.20;
+
+Model hr120(Level level) {
+  const Scene scene = loadScene(kSource + "/scenes/hr120.yaml");
+  return compile(flatten(scene, {{"", Level::High}, {"base", level}, {"wrist", Level::High}}));
+}
+
+int coordinate(const Model& m, const std::string& name) {
+  for (int i = 0; i < m.nq; ++i)
+    if (m.q_name[i] == name) return i;
+  ADD_FAILURE() << "no coordinate " << name;
+  return 0;
+}
+
+// The wrist centre in closed form from q_S, q_L, q_U: in the waist frame
+//   W = (a1, 0, h) + l2 (sin q_L, 0, cos q_L) + R_y(q_L + q_U) (d4, 0, a3),
+// turned by q_S about the vertical S axis through the origin.
+Vec3 wristCentre(double qS, double qL, double qU) {
+  const double c = qL + qU;
+  const Vec3 w(kA1 + kL2 * std::sin(qL) + kD4 * std::cos(c) + kA3 * std::sin(c), 0.0,
+               kH + kL2 * std::cos(qL) - kD4 * std::sin(c) + kA3 * std::cos(c));
+  return Vec3(std::cos(qS) * w.x(), std::sin(qS) * w.x(), w.z());
+}
+
+// Distance of p from the shoulder axis L: through (a1, 0, h) along y, turned by q_S.
+double fromShoulderAxis(const Vec3& p, double qS) {
+  const Vec3 o(kA1 * std::cos(qS), kA1 * std::sin(qS), kH), axis(-std::sin(qS), std::cos(qS), 0.0);
+  const Vec3 d = p - o;
+  return (d - d.dot(axis) * axis).norm();
+}
+
+double fromSAxis(const Vec3& p) { return std::hypot(p.x(), p.y()); }
+
+WorkspaceResult hr120Workspace(const Model& m, const std::string& frame, long long samples) {
+  WorkspaceOptions o;
+  o.frame = frame;
+  o.samples = samples;
+  o.threads = 2;
+  return computeWorkspace(m, o);
+}
+
+// The outer boundary at full stretch. The elbow is straight when the upper arm's (d4, a3) lies
+// along the lower arm: R_y(q_U)(d4, 0, a3) ∥ +z, i.e. d4 cos q_U + a3 sin q_U = 0, so
+// q_U* = −atan2(d4, a3) = −80.13°, past the scene's −70° limit: there the arm cannot stretch
+// and its outer boundary is the limit (the singular set within the limits is on the S axis,
+// next test). With the limit opened to −100° the stretched arm's positional Jacobian loses rank
+// (the L and U columns in line), and the traced set of the wrist centre is that and the S axis
+// only: every traced point has q_U = q_U* and is l2 + sqrt(d4² + a3²) = 2.2173 m from the
+// shoulder axis, or is on the S axis (to 1e-6); both are traced. The tool point 0.20 m further
+// out, the wrist free (rank of the 3 × 6 J_p): its full stretch is the straight elbow with the
+// tool in line, l2 + sqrt(d4² + a3²) + 0.20 m from the shoulder axis; every traced point of the
+// tool is that, or B = 0 with elbow and tool in line (q_U = −atan2(d4 + 0.20, a3), at
+// l2 + sqrt((d4 + 0.20)² + a3²)), or has the tool or the wrist centre on the S axis.
+TEST(Hr120SingularSet, TracesTheOuterBoundaryAtFullStretchWhereTheElbowIsStraight) {
+  Model m = hr120(Level::High);
+  const int S = coordinate(m, "base/S"), L = coordinate(m, "base/L"), U = coordinate(m, "base/U");
+  const int B = coordinate(m, "wrist/B");
+  m.q_lower[U] = -100.0 * M_PI / 180.0;
+  const double straight = -std::atan2(kD4, kA3), stretch = kL2 + std::hypot(kD4, kA3);
+  {
+    const WorkspaceResult r = hr120Workspace(m, "wrist/wristbody", 40000);
+    ASSERT_GT(r.singular.size(), 0u);
+    ASSERT_GT(r.singular_curves.size(), 0u);
+    long long stretched = 0, on_axis = 0;
+    for (const SingularCurve& c : r.singular_curves)
+      for (std::size_t i = 0; i < c.points.size(); ++i) {
+        const VecX& q = c.q[i];
+        EXPECT_NEAR((c.points[i] - wristCentre(q[S], q[L], q[U])).norm(), 0.0, 1e-9);
+        const bool is_stretched =
+            std::abs(q[U] - straight) < 1e-6 && std::abs(fromShoulderAxis(c.points[i], q[S]) - stretch) < 1e-6;
+        const bool is_on_axis = fromSAxis(c.points[i]) < 1e-6;
+        EXPECT_TRUE(is_stretched || is_on_axis) << "traced point " << c.points[i].transpose() << ", q_U " << q[U];
+        stretched += is_stretched, on_axis += is_on_axis;
+      }
+    EXPECT_GT(stretched, 100);
+    EXPECT_GT(on_axis, 100);
+  }
+  {
+    const WorkspaceResult r = hr120Workspace(m, "wrist/flange.tool", 30000);
+    ASSERT_GT(r.singular.size(), 0u);
+    ASSERT_GT(r.singular_curves.size(), 0u);
+    const double tool_straight = -std::atan2(kD4 + kTool, kA3), tool_stretch = kL2 + std::hypot(kD4 + kTool, kA3);
+    long long full_stretch = 0;
+    for (const SingularCurve& c : r.singular_curves)
+      for (std::size_t i = 0; i < c.points.size(); ++i) {
+        const VecX& q = c.q[i];
+        const Vec3& p = c.points[i];
+        const bool at_full_stretch = std::abs(q[U] - straight) < 1e-6 && std::abs(fromShoulderAxis(p, q[S]) - (stretch + kTool)) < 1e-6;
+        const bool in_line = std::abs(q[B]) < 1e-6 && std::abs(q[U] - tool_straight) < 1e-6 &&
+                             std::abs(fromShoulderAxis(p, q[S]) - tool_stretch) < 1e-6;
+        const bool on_axis = fromSAxis(p) < 1e-6 || fromSAxis(wristCentre(q[S], q[L], q[U])) < 1e-6;
+        EXPECT_TRUE(at_full_stretch || in_line || on_axis) << "traced tool point " << p.transpose();
+        full_stretch += at_full_stretch;
+      }
+    EXPECT_GT(full_stretch, 50);
+  }
+}
+
+// Within the scene's limits the elbow does not straighten, and the singular set is where the
+// S axis cannot help: the wrist centre on it (its 3 × 3 J_p loses the S column), every traced
+// point on the S axis to 1e-6; for the tool point with the wrist free, the tool on the S axis
+// (B = 0, R1 ∈ {0, π}: the wrist moves the tool only across the arm plane) or 0.20 m from it
+// (the wrist centre on the axis and the tool along the shoulder axis: nothing moves it along
+// that axis). With the base at the low level (the parallelogram closed, U following from the
+// crank through it) the wrist centre's set is the same.
+TEST(Hr120SingularSet, WithinTheLimitsTheSetIsOnTheSAxisForTheWristCentreAndTheTool) {
+  const Model high = hr120(Level::High);
+  for (const std::string frame : {"wrist/wristbody", "wrist/flange.tool"}) {
+    const bool tool = frame == "wrist/flange.tool";
+    const WorkspaceResult r = hr120Workspace(high, frame, tool ? 60000 : 20000);
+    EXPECT_GT(r.singular.size(), 0u) << frame;
+    EXPECT_GT(r.singular_curves.size(), 0u) << frame;
+    long long off = 0, on = 0;
+    for (const SingularCurve& c : r.singular_curves)
+      for (const Vec3& p : c.points) {
+        const double rho = fromSAxis(p);
+        const bool ok = rho < 1e-6 || (tool && std::abs(rho - kTool) < 1e-6);
+        EXPECT_TRUE(ok) << frame << ": traced point " << p.transpose() << " at " << rho << " m from the S axis";
+        off += tool && std::abs(rho - kTool) < 1e-6, on += rho < 1e-6;
+      }
+    EXPECT_GT(on, 100) << frame;
+    if (tool) {
+      EXPECT_GT(off, 100);
+    }
+  }
+  const WorkspaceResult low = hr120Workspace(hr120(Level::Low), "wrist/wristbody", 6000);
+  EXPECT_EQ(low.rejected_loops, 0);
+  EXPECT_GT(low.singular.size(), 0u);
+  ASSERT_GT(low.singular_curves.size(), 0u);
+  for (const SingularCurve& c : low.singular_curves)
+    for (const Vec3& p : c.points) EXPECT_LT(fromSAxis(p), 1e-6) << "low level: traced point " << p.transpose();
 }
 
 }  // namespace
