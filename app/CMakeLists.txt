@@ -35,10 +35,17 @@ add_library(rstation_editor STATIC
   editor/analysis_panel.cpp
   editor/sizing_panel.cpp
   editor/document.cpp
+  editor/dynamics_panel.cpp
   editor/editor.cpp
   editor/ik_drag.cpp
+  editor/inspector_fields.cpp
+  editor/inspector_panel.cpp
+  editor/main_menu.cpp
+  editor/scene_view.cpp
+  editor/status_bar.cpp
   editor/structure_actions.cpp
   editor/tree_panel.cpp
+  editor/viewport.cpp
   editor/script.cpp
   edit_command.cpp
 )

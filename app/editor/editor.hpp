@@ -7,7 +7,8 @@
 //
 // Every widget a script may address is registered each frame under a stable name with its
 // rectangle ("Tree/base/lower_arm", "Inspector/mass", "Menu/Edit/Undo"): see widgets().
-// ImGui and GLFW stay inside editor.cpp.
+// ImGui stays inside the editor's .cpp files (a file per panel: the index in editor.cpp), GLFW
+// inside editor.cpp.
 #pragma once
 
 #include "app/editor/document.hpp"

@@ -781,7 +781,7 @@ void StructureActions::dialogs() {
         const double inertia = d.rotor_inertia;
         const bool set_actuation = d.set_motor_actuation, check = doc_.compileErrors().empty();
         done = apply("make link '" + joinPath(module, link) + "' a motor rotor", [=](Scene& s) {
-          linkIn(s, module, link)->motor = MotorSpec{inertia};
+          linkIn(s, module, link)->motor = MotorSpec{inertia, std::nullopt};
           EditNotes notes;
           if (set_actuation && !joint.empty())
             for (Joint& j : findModule(s, module)->joints)
