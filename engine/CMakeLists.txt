@@ -2,8 +2,13 @@
 add_library(rstation_engine STATIC
   lie/se3.cpp
   model/graph.cpp
+  model/flatten.cpp
+  model/flatten_transmission.cpp
   model/library_modules.cpp
-  model/scene_io.cpp
+  model/scene_load.cpp
+  model/scene_load_links.cpp
+  model/scene_load_dynamics.cpp
+  model/scene_emit.cpp
   model/scene_save.cpp
   model/yaml_patch.cpp
   model/scene_edit.cpp

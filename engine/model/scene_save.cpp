@@ -6,6 +6,11 @@
 #include "engine/model/scene_save_detail.hpp"
 #include "engine/model/yaml_patch.hpp"
 
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -70,6 +75,43 @@ void listModules(const Module& m, const std::string& prefix, const fs::path& own
                                                       : f.own;
     out.push_back(f);
     listModules(sub, path, fs::path(f.own).parent_path(), fs::path(f.target).parent_path(), options, out);
+  }
+}
+
+// Writes every (target, content) to a temporary beside it, then renames them all; on any
+// failure the temporaries are removed and the old files stay as they were.
+void writeFiles(const std::vector<std::pair<std::string, std::string>>& files) {
+  static std::atomic<unsigned> counter{0};
+  std::vector<fs::path> temps;
+  auto cleanup = [&](size_t from) {
+    std::error_code ec;
+    for (size_t i = from; i < temps.size(); ++i) fs::remove(temps[i], ec);
+  };
+  for (const auto& [target, content] : files) {
+    fs::path tmp = target;
+    tmp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) {
+      const std::string reason = std::strerror(errno);
+      cleanup(0);
+      throw std::runtime_error("cannot write scene file '" + target + "': " + reason);
+    }
+    temps.push_back(tmp);
+    out << content;
+    out.flush();
+    out.close();
+    if (!out) {
+      cleanup(0);
+      throw std::runtime_error("cannot write scene file '" + target + "': write failed");
+    }
+  }
+  for (size_t i = 0; i < files.size(); ++i) {
+    std::error_code ec;
+    fs::rename(temps[i], files[i].first, ec);
+    if (ec) {
+      cleanup(i);
+      throw std::runtime_error("cannot write scene file '" + files[i].first + "': " + ec.message());
+    }
   }
 }
 
@@ -269,7 +311,7 @@ void writeSave(const SavePlan& plan) {
   std::vector<std::pair<std::string, std::string>> files;
   for (const PlannedFile& f : plan.files)
     if (f.state != PlannedFile::State::Unchanged) files.emplace_back(f.path, f.content);
-  detail::writeFiles(files);
+  writeFiles(files);
 }
 
 void adoptSave(Scene& scene, const SavePlan& plan) {

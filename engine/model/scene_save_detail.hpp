@@ -1,12 +1,11 @@
-// Internal to the engine: what the save planner (scene_save.cpp) uses of the loader and the
-// emitter in scene_io.cpp. Public headers must not include this file.
+// Internal to the engine: what the save planner (scene_save.cpp) uses of the loader
+// (scene_load.cpp) and the emitter (scene_emit.cpp). Public headers must not include this file.
 #pragma once
 
 #include "engine/model/graph.hpp"
 
 #include <map>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace rs::detail {
@@ -38,9 +37,5 @@ Scene loadSceneFrom(const std::string& path, const std::map<std::string, std::st
 
 /// loadModuleFile with the same differences as loadSceneFrom.
 Module loadModuleFrom(const std::string& path, const std::string& name, const std::map<std::string, std::string>& texts);
-
-/// Writes (target, content) pairs atomically: temporaries, then renames; on failure every old
-/// file stays and no temporary is left. Throws std::runtime_error naming the file.
-void writeFiles(const std::vector<std::pair<std::string, std::string>>& files);
 
 }  // namespace rs::detail
