@@ -38,6 +38,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -526,27 +527,59 @@ std::string workspaceSection(const Scene& scene, const fs::path& dir, std::vecto
 
 // [SECTION] interference along the motion ----------------------------------------------------
 
-/// The interference section: every pair of bodies that may not touch, at the scene's own levels,
-/// checked densely along the motion against a design margin; the closest moment drawn with the
-/// pairs that came within the margin red (interference.png).
-std::string interferenceSection(const Scene& scene, const Motion& motion, const fs::path& dir,
-                                std::vector<Diagnostic>& warnings) {
-  constexpr double kMargin = kDefaultDesignMargin;  // [m], as rstation interference and the editor
-  std::ostringstream md;
+/// The interference check along the motion, computed apart from its section: it is the report's
+/// longest step (mesh–mesh distances), so it runs on a worker thread beside the others. Holds
+/// what the section needs; nothing in it is shared with the rest of the report.
+struct InterferenceRun {
+  FlatGraph graph;
+  Model model;
+  std::unique_ptr<render::MeshCache> meshes = std::make_unique<render::MeshCache>();
+  std::vector<ExcludedPair> excluded;   ///< pairs that may touch, with why
+  std::size_t checked = 0;              ///< pairs checked
+  MotionInterference result;
+  std::vector<Diagnostic> warnings;     ///< the collision shapes' (merged into the report's afterwards)
+  std::string error;                    ///< "" or why it was not computed
+};
+
+/// Every pair of bodies that may not touch, at the scene's own levels, checked densely along the
+/// motion against a design margin (no picture: see interferenceSection).
+InterferenceRun interferenceAlongMotion(const Scene& scene, const Motion& motion) {
+  InterferenceRun run;
   try {
-    const FlatGraph graph = flatten(scene, {});
-    const Model model = compile(graph);
-    render::MeshCache meshes;
-    const InterferenceChecker checker(model, graph, collisionShapes(graph, model, meshes, warnings), {});
+    run.graph = flatten(scene, {});
+    run.model = compile(run.graph);
+    const InterferenceChecker checker(run.model, run.graph, collisionShapes(run.graph, run.model, *run.meshes, run.warnings), {});
     MotionCheckOptions mo;
-    mo.margin = kMargin;
-    const MotionInterference r = checker.alongMotion(motion, mo);
-    md << checker.checked().size() << " pairs of bodies checked at the scene's own levels along the motion, "
+    mo.margin = kDefaultDesignMargin;  // [m], as rstation interference and the editor
+    run.result = checker.alongMotion(motion, mo);
+    run.excluded = checker.excluded();
+    run.checked = checker.checked().size();
+  } catch (const std::exception& e) {
+    run.error = e.what();
+  }
+  return run;
+}
+
+/// The interference section from its run: the pairs checked and excluded, those that came within
+/// the margin; the closest moment drawn with them red (interference.png).
+std::string interferenceSection(const InterferenceRun& run, const Motion& motion, const fs::path& dir,
+                                std::vector<Diagnostic>& warnings) {
+  constexpr double kMargin = kDefaultDesignMargin;
+  std::ostringstream md;
+  warnings.insert(warnings.end(), run.warnings.begin(), run.warnings.end());
+  if (!run.error.empty()) {
+    md << "Not computed: " << run.error << "\n";
+    return md.str();
+  }
+  const Model& model = run.model;
+  const MotionInterference& r = run.result;
+  try {
+    md << run.checked << " pairs of bodies checked at the scene's own levels along the motion, "
        << r.samples << " samples (no point moves more than " << number(1000 * r.step_distance, 3)
        << " mm between two), design margin " << number(1000 * kMargin, 3) << " mm (`rstation interference` for "
-       << "other levels, poses and margins). " << checker.excluded().size() << " pairs may touch:\n\n";
+       << "other levels, poses and margins). " << run.excluded.size() << " pairs may touch:\n\n";
     md << "| pair | why it is not checked |\n|---|---|\n";
-    for (const ExcludedPair& p : checker.excluded())
+    for (const ExcludedPair& p : run.excluded)
       md << "| " << model.link_name[p.a] << " – " << model.link_name[p.b] << " | " << p.reason << " |\n";
     md << "\n";
     for (const std::string& w : r.warnings) md << "Note: " << w << ".\n\n";
@@ -572,7 +605,7 @@ std::string interferenceSection(const Scene& scene, const Motion& motion, const 
       std::sort(red.begin(), red.end());
       red.erase(std::unique(red.begin(), red.end()), red.end());
       so.highlight = red;
-      const RenderSceneBuilder builder(graph, model, so, meshes, warnings);
+      const RenderSceneBuilder builder(run.graph, model, so, *run.meshes, warnings);
       const render::Scene rs = builder.build(data);
       render::OffscreenContext context;
       render::Renderer renderer;
@@ -711,6 +744,9 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     const fs::path dir = folder.path();
 
     const std::vector<LevelSet> sets = levelSets(graph);
+    // The interference check along the motion, the longest step, on a worker thread meanwhile.
+    std::future<InterferenceRun> interference_run =
+        std::async(std::launch::async, [&scene, &motion] { return interferenceAlongMotion(scene, motion); });
     Progress progress(err, static_cast<int>(sets.size()) + 10, o.progress);
     progress.step("pictures: the robot");
     std::vector<Diagnostic> warnings = graph.warnings;
@@ -737,14 +773,14 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     const CouplingComparison coupling = compareCoupling(scene, graph, motion, dir);
     progress.step("workspace");
     const std::string workspace = workspaceSection(scene, dir, warnings);
-    progress.step("interference");
-    const std::string interference = interferenceSection(scene, motion, dir, warnings);
     progress.step("sizing");
     const std::string sizing = sizingSection(scene, dir);
     progress.step("vibration");
     std::vector<VibrationLevelSet> vibration_sets;
     for (const LevelSet& set : sets) vibration_sets.push_back({set.name, set.key, set.levels});
     const std::string vibration = vibrationSection(scene, motion, vibration_sets, dir);
+    progress.step("interference");  // last: its worker has had every other section's time
+    const std::string interference = interferenceSection(interference_run.get(), motion, dir, warnings);
 
     // ---- the document
     std::ostringstream md;
