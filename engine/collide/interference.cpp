@@ -76,8 +76,6 @@ fcl::Transform3d toFcl(const SE3& T) {
   return X;
 }
 
-std::string pairKey(const Model& m, int a, int b) { return m.link_name[a] + " – " + m.link_name[b]; }
-
 /// Closest points of segments [p0, p1] and [q0, q1] (Ericson, Real-Time Collision Detection
 /// 5.1.9): minimises |p(s) − q(t)| over s, t ∈ [0, 1].
 std::pair<Vec3, Vec3> closestPointsOfSegments(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
