@@ -227,11 +227,40 @@ std::string vibrationSection(const Scene& scene, const Motion& motion, const std
       for (double e : r.run->tool_error) s.y.push_back(1e3 * e);
       panel.series.push_back(s);
     }
+    // Headroom above the largest error, so that the legend's five rows (top left, inside the axes)
+    // cover no curve.
+    double peak = 0.0;
+    for (const render::Series& s : panel.series)
+      for (double y : s.y) peak = std::max(peak, y);
+    if (peak > 0.0) panel.y.max = 1.7 * peak;
     plot.panels.push_back(panel);
+    // After the motion ends, on its own scale: the ringing about each level's rest.
+    const double t_end = motion.start_time() + motion.duration();
+    render::Panel after;
+    after.title = "after the motion ends";
+    after.x = {"t", "s", t_end - 0.05, {}};
+    after.y = {"tool position error", "mm", {}, {}};
+    after.legend = false;
+    for (size_t k = 0; k < panel.series.size(); ++k) {
+      const render::Series& full = panel.series[k];
+      plot.panels.front().series[k].color = render::paletteColor(static_cast<int>(k));  // the same colour in both panels
+      render::Series tail;
+      tail.name = full.name;
+      tail.color = render::paletteColor(static_cast<int>(k));
+      for (size_t n = 0; n < full.x.size(); ++n)
+        if (full.x[n] >= t_end - 0.05) {
+          tail.x.push_back(full.x[n]);
+          tail.y.push_back(full.y[n]);
+        }
+      after.series.push_back(tail);
+    }
+    plot.panels.push_back(after);
+    po.height = 720;
     render::writePng(renderer.renderPlot(plot, po), (dir / "vibration_tool_error.png").string());
-    plot_md << "![The tool point's position error at each level set: the rigid high level follows closely and comes "
-               "to rest; the elastic levels lag and ring after the motion ends (the paper's finding: vibration "
-               "comes from the transmissions).](vibration_tool_error.png)\n\n";
+    plot_md << "![The tool point's position error at each level set, along the motion (top) and after it ends "
+               "(bottom, on its own scale): the rigid high level follows closely and comes to rest; the elastic "
+               "levels lag and ring about their deflected rest after the motion ends (the paper's finding: "
+               "vibration comes from the transmissions).](vibration_tool_error.png)\n\n";
     if (map && map->map) {
       const FrequencyMap& f = *map->map;
       const auto drawn = std::chrono::steady_clock::now();
