@@ -7,6 +7,8 @@ add_library(rstation_app STATIC
   dynamics_command.cpp
   limit_checks.cpp
   report_command.cpp
+  report_document.cpp
+  report_sections.cpp
   report_vibration.cpp
   gears_command.cpp
   exchange_command.cpp
@@ -44,6 +46,7 @@ add_library(rstation_editor STATIC
   editor/scene_view.cpp
   editor/status_bar.cpp
   editor/structure_actions.cpp
+  editor/structure_dialogs.cpp
   editor/tree_panel.cpp
   editor/viewport.cpp
   editor/script.cpp

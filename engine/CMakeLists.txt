@@ -41,6 +41,7 @@ add_library(rstation_engine STATIC
   exchange/urdf_export.cpp
   exchange/urdf_import.cpp
   design/catalog.cpp
+  design/catalog_figures.cpp
   design/sizing.cpp
   design/drives.cpp
   design/mesh_loads.cpp

@@ -12,7 +12,7 @@
 // ".../Insert", ".../Rename", ".../Delete", ".../AddLink", ".../AddPort", ".../AddJoint",
 // ".../AddGear", ".../AddMotor", ".../AddMesh", ".../AddSpring", ".../Open"; "Dialog/Group/name", "Dialog/Group/gateway/L3.tool", "Dialog/Group/OK",
 // "Dialog/Group/error"; "Dialog/Rename/name"; "Dialog/Delete/dependents"; "Dialog/<kind>/OK",
-// "Dialog/<kind>/Cancel". ImGui stays inside structure_actions.cpp.
+// "Dialog/<kind>/Cancel". ImGui stays inside structure_actions.cpp and structure_dialogs.cpp.
 #pragma once
 
 #include "app/editor/document.hpp"
