@@ -12,6 +12,7 @@ add_library(rstation_engine STATIC
   model/scene_save.cpp
   model/yaml_patch.cpp
   model/scene_edit.cpp
+  model/scene_edit_group.cpp
   model/mesh_inertia.cpp
   model/yaml_util.cpp
   format/formatter.cpp
@@ -43,6 +44,8 @@ add_library(rstation_engine STATIC
   design/catalog.cpp
   design/catalog_figures.cpp
   design/sizing.cpp
+  design/sizing_sampling.cpp
+  design/sizing_axis.cpp
   design/drives.cpp
   design/mesh_loads.cpp
   design/elastic_drives.cpp
