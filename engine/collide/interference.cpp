@@ -409,6 +409,8 @@ MotionInterference InterferenceChecker::alongMotion(const Motion& motion, const 
   // moves. Per sample they close by at most δ_ab = 1.5 v_ab Δt (≤ δ).
   std::vector<double> pair_step(static_cast<size_t>(model.nlinks) * model.nlinks, result.step_distance);
   const double sample_dt = n > 1 ? motion.duration() / (n - 1) : 0.0;
+  // Each checked pair's path: the links below their common ancestor on either side.
+  std::vector<std::vector<int>> paths;
   std::vector<bool> on_a(model.nlinks);
   for (const auto& [a, b] : m.checked) {
     std::vector<int> path;
@@ -417,12 +419,16 @@ MotionInterference InterferenceChecker::alongMotion(const Motion& motion, const 
     int common = b;
     for (; common > 0 && !on_a[common]; common = model.link_parent[common]) path.push_back(common);
     for (int k = a; k > 0 && k != common; k = model.link_parent[k]) path.push_back(k);
-    double v_pair = 0.0;
-    for (int c = 0; c < coarse_n; ++c) {
-      forwardKinematics(model, data, coarse_run.q_all[c]);
-      m.place(data);
+    paths.push_back(std::move(path));
+  }
+  std::vector<double> v_pair(m.checked.size(), 0.0);
+  for (int c = 0; c < coarse_n; ++c) {
+    forwardKinematics(model, data, coarse_run.q_all[c]);
+    m.place(data);
+    for (size_t pr = 0; pr < m.checked.size(); ++pr) {
+      const auto& [a, b] = m.checked[pr];
       double v = 0.0;
-      for (int link : path) {
+      for (int link : paths[pr]) {
         const int i = model.link_q[link];
         if (i < 0) continue;
         const JointFrame& f = model.link_joint_frame[link];
@@ -430,9 +436,12 @@ MotionInterference InterferenceChecker::alongMotion(const Motion& motion, const 
         const double rho = std::abs(f.w) > 0.0 ? m.reachFrom(axis_point, {a, b}) : 0.0;
         v += std::abs(coarse_run.qd_all[c][i]) * (std::abs(f.w) * rho + std::abs(f.v));
       }
-      v_pair = std::max(v_pair, v);
+      v_pair[pr] = std::max(v_pair[pr], v);
     }
-    const double step = 1.5 * v_pair * sample_dt;
+  }
+  for (size_t pr = 0; pr < m.checked.size(); ++pr) {
+    const auto& [a, b] = m.checked[pr];
+    const double step = 1.5 * v_pair[pr] * sample_dt;
     if (step > 0.0) pair_step[static_cast<size_t>(a) * model.nlinks + b] = std::min(step, result.step_distance);
   }
   std::vector<double> times(n);

@@ -76,8 +76,6 @@ void refuseNonFiniteInputs(const Model& model, const VecX& q, const VecX& qd, co
   if (q_extra) check(*q_extra, "the generalized force", false);
 }
 
-bool allFinite(const VecX& v) { return v.allFinite(); }
-
 }  // namespace
 
 /// M from the joint transforms already in data.joint_rel (the RNEA's forward pass leaves them).
@@ -235,7 +233,7 @@ void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& t
     // wrenches on the links; M and h only when asked for (formMatrices).
     tau_full_ = tau_u + q_force;
     articulatedBodyAccelerations(model, data, q, qd, tau_full_, &f_ext_, qdd, aba_);
-    if (!allFinite(qdd)) {
+    if (!qdd.allFinite()) {
       refuseNonFiniteInputs(model, q, qd, tau_u, q_extra);
       throw std::runtime_error("forward dynamics: the mass matrix is not positive definite (a coordinate moves no mass)");
     }
@@ -256,7 +254,7 @@ void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& t
     llt_.compute(M_r_);
     rhs_ = tau_u - h_r_;
     if (llt_.info() == Eigen::Success) qdd = llt_.solve(rhs_);
-    if (llt_.info() != Eigen::Success || !allFinite(qdd)) {
+    if (llt_.info() != Eigen::Success || !qdd.allFinite()) {
       refuseNonFiniteInputs(model, q, qd, tau_u, q_extra);
       throw std::runtime_error("forward dynamics: the mass matrix is not positive definite (a coordinate moves no mass)");
     }
@@ -272,7 +270,7 @@ void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& t
   llt_.compute(M_r_);
   rhs_ = tau_u - h_r_;
   if (llt_.info() == Eigen::Success) qdd_u_ = llt_.solve(rhs_);
-  if (llt_.info() != Eigen::Success || !allFinite(qdd_u_)) {
+  if (llt_.info() != Eigen::Success || !qdd_u_.allFinite()) {
     refuseNonFiniteInputs(model, q, qd, tau_u, q_extra);
     throw std::runtime_error("forward dynamics: the reduced mass matrix is not positive definite (a coordinate moves no mass)");
   }

@@ -31,27 +31,6 @@
 namespace rs {
 namespace {
 
-// One arm on a vertical axis (no gravity torque about it), driven at the intermediate level by a
-// motor rotor through a 10:1 mesh: its reflected rotor inertia is N² J_m. Made elastic at the joint
-// with stiffness k, it is two inertias on a torsional spring.
-const char* kGearedArm = R"(
-module: arm
-ground: base
-links:
-  - name: base
-    ports:
-      - {name: m, xyz: [0.132, 0, 0]}
-  - {name: rotor, role: transmission, host: base, mass: 1.0, com: [0, 0, 0], inertia: [0.001, 0.001, 0.001, 0, 0, 0],
-     gear: {teeth: 12, module: 0.002}, motor: {rotor_inertia: 0.002}}
-  - {name: arm, mass: 4.0, com: [0.5, 0, 0], inertia: [0.01, 0.1, 0.1, 0, 0, 0], gear: {teeth: 120, module: 0.002}}
-joints:
-  - {name: motor, type: revolute, role: transmission, host: base, actuation: motor, parent: base.m, child: rotor, axis: [0, 0, 1]}
-  - {name: q, type: revolute, parent: base, child: arm, axis: [0, 0, 1], actuation: transmission}
-meshes:
-  - {name: mesh, type: spur, a: rotor, b: arm}
-)";
-
-
 Scene gearedArm() { return sceneFromText(kGearedArm); }
 
 TEST(Plant, AnElasticJointThatIsNoActuatorOrAMeshThatIsNoGearLoopIsRefusedNamingIt) {

@@ -31,29 +31,9 @@
 namespace rs {
 namespace {
 
-// One arm on a vertical axis (no gravity torque about it) driven by a motor rotor through a
-// 10:1 mesh: at the intermediate level the rotor's inertia is reflected onto the arm's joint,
-// N² (J_m + I_zz).
-const char* kBdfToolArm = R"(
-module: arm
-ground: base
-links:
-  - name: base
-    ports:
-      - {name: m, xyz: [0.132, 0, 0]}
-  - {name: rotor, role: transmission, host: base, mass: 1.0, com: [0, 0, 0], inertia: [0.001, 0.001, 0.001, 0, 0, 0],
-     gear: {teeth: 12, module: 0.002}, motor: {rotor_inertia: 0.002}}
-  - {name: arm, mass: 4.0, com: [0.5, 0, 0], inertia: [0.01, 0.1, 0.1, 0, 0, 0], gear: {teeth: 120, module: 0.002}}
-joints:
-  - {name: motor, type: revolute, role: transmission, host: base, actuation: motor, parent: base.m, child: rotor, axis: [0, 0, 1]}
-  - {name: q, type: revolute, parent: base, child: arm, axis: [0, 0, 1], actuation: transmission}
-meshes:
-  - {name: mesh, type: spur, a: rotor, b: arm}
-)";
-
 TEST(BdfIntegrator, TwoInertiasOnAStiffDampedSpringFollowTheClosedFormDampedOscillation) {
   test::TempDir dir("rstation_bdf_");
-  const Model rigid = compile(flatten(loadScene(dir.write("arm.yaml", kBdfToolArm)), {{"", Level::Intermediate}}));
+  const Model rigid = compile(flatten(loadScene(dir.write("arm.yaml", kGearedArm)), {{"", Level::Intermediate}}));
   const int q = rigid.findCoordinate("q");
   ASSERT_GE(q, 0);
   // J1: the motor side, the reflected rotor inertia; J2: the arm about its axis, I_zz + m d².
