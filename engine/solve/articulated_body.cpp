@@ -14,13 +14,20 @@ namespace {
 /// congruence, by 3×3 blocks (two 6×6 products with Ad_{T⁻¹} measured slower).
 void addCongruenceToParent(const SE3& T, const Mat6& I, Mat6& parent) {
   const Mat3& R = T.R;
+  const Vec3& p = T.p;
   const Mat3 A = R * I.topLeftCorner<3, 3>() * R.transpose();
   const Mat3 B = R * I.topRightCorner<3, 3>() * R.transpose();
   const Mat3 C = R * I.bottomRightCorner<3, 3>() * R.transpose();
-  const Mat3 PC = skew(T.p) * C;
-  const Mat3 PBt = skew(T.p) * B.transpose();
+  // The products with P = [p] column by column as cross products (P X)_j = p × X_j, and
+  // (X Pᵀ) row by row, (X Pᵀ)_i = p × X_iᵀ: half the multiplications of a dense [p].
+  Mat3 PC, PBt, PCPt;
+  for (int j = 0; j < 3; ++j) {
+    PC.col(j) = p.cross(C.col(j));
+    PBt.col(j) = p.cross(B.row(j).transpose());
+  }
+  for (int i = 0; i < 3; ++i) PCPt.row(i) = p.cross(PC.row(i).transpose()).transpose();
   const Mat3 BPC = B + PC;
-  parent.topLeftCorner<3, 3>() += A + PBt + PBt.transpose() + PC * skew(T.p).transpose();  // −B'P = (P B'ᵀ)ᵀ, −P C' P = P C' Pᵀ
+  parent.topLeftCorner<3, 3>() += A + PBt + PBt.transpose() + PCPt;  // −B'P = (P B'ᵀ)ᵀ, −P C' P = P C' Pᵀ
   parent.topRightCorner<3, 3>() += BPC;
   parent.bottomLeftCorner<3, 3>() += BPC.transpose();
   parent.bottomRightCorner<3, 3>() += C;

@@ -183,6 +183,7 @@ ForwardDynamics::ForwardDynamics(const Model& m)
   identity_ = m.nc == 0 && static_cast<int>(m.independent.size()) == m.nq;
   for (int c = 0; identity_ && c < m.nq; ++c) identity_ = m.independent[c] == c;
   articulated_ = identity_ && articulatedBodyApplies(m);
+  for (const SpringDamper& s : m.springs) link_wrenches_ = link_wrenches_ || !s.torsional;
   if (articulated_) {
     aba_ = ArticulatedBodyScratch(m);
     last_q_.setZero(m.nq);
@@ -220,7 +221,7 @@ void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& t
     }
   }
   // Q: springs, dampers and friction, as the inverse dynamics applies them.
-  std::fill(f_ext_.begin(), f_ext_.end(), Vec6::Zero());
+  if (link_wrenches_) std::fill(f_ext_.begin(), f_ext_.end(), Vec6::Zero());
   q_force.setZero();
   // With loops, the bias's velocity pass left the poses and twists at (q, q̇) in data.
   if (model.nc > 0) springDamperForcesAtVelocities(model, data, q, qd, f_ext_, q_force);
@@ -232,7 +233,7 @@ void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& t
     // A tree in its own coordinates: the articulated-body algorithm under τ + Q, the springs'
     // wrenches on the links; M and h only when asked for (formMatrices).
     tau_full_ = tau_u + q_force;
-    articulatedBodyAccelerations(model, data, q, qd, tau_full_, &f_ext_, qdd, aba_);
+    articulatedBodyAccelerations(model, data, q, qd, tau_full_, link_wrenches_ ? &f_ext_ : nullptr, qdd, aba_);
     if (!qdd.allFinite()) {
       refuseNonFiniteInputs(model, q, qd, tau_u, q_extra);
       throw std::runtime_error("forward dynamics: the mass matrix is not positive definite (a coordinate moves no mass)");
