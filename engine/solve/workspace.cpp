@@ -11,12 +11,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <thread>
-#include <unordered_map>
 
 namespace rs {
 
@@ -62,9 +62,63 @@ long long keyAxis(std::uint64_t key, int a) {
   return static_cast<long long>((key >> (kKeyBits * a)) & ((1ULL << kKeyBits) - 1)) - kKeyBias;
 }
 
+/// Voxel key → Cell: open addressing with linear probing in a power-of-two table (a key has
+/// 63 bits; ~0 marks an empty slot), grown at half full. No allocation per voxel.
+class CellMap {
+ public:
+  /// The cell of a key, inserted empty when new.
+  Cell& operator[](std::uint64_t key) {
+    if (2 * (size_ + 1) > slots_.size()) grow();
+    std::size_t i = slot(key);
+    while (slots_[i].key != kEmpty && slots_[i].key != key) i = (i + 1) & (slots_.size() - 1);
+    if (slots_[i].key == kEmpty) slots_[i].key = key, ++size_;
+    return slots_[i].cell;
+  }
+  /// Occupied cells.
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  /// Room for n cells without growing.
+  void reserve(std::size_t n) {
+    while (slots_.size() < 2 * n) grow();
+  }
+  /// f(key, cell) for every cell, in table order.
+  template <class F>
+  void forEach(F&& f) const {
+    for (const Slot& s : slots_)
+      if (s.key != kEmpty) f(s.key, s.cell);
+  }
+  void swap(CellMap& o) {
+    slots_.swap(o.slots_);
+    std::swap(size_, o.size_);
+    std::swap(shift_, o.shift_);
+  }
+  void clear() { slots_.clear(), size_ = 0, shift_ = 64; }
+
+ private:
+  static constexpr std::uint64_t kEmpty = ~0ULL;
+  struct Slot {
+    std::uint64_t key = kEmpty;
+    Cell cell;
+  };
+  std::size_t slot(std::uint64_t key) const {
+    return static_cast<std::size_t>((key * 0x9e3779b97f4a7c15ULL) >> shift_);  // Fibonacci hashing: the top bits
+  }
+  void grow() {
+    std::vector<Slot> old(std::max<std::size_t>(64, 2 * slots_.size()));
+    old.swap(slots_);
+    shift_ = 64 - std::countr_zero(slots_.size());
+    size_ = 0;
+    for (const Slot& s : old)
+      if (s.key != kEmpty) (*this)[s.key] = s.cell;
+  }
+  std::vector<Slot> slots_;
+  std::size_t size_ = 0;
+  int shift_ = 64;  // 64 − log2(slots)
+};
+
 /// Everything one thread accumulates.
 struct Accumulator {
-  std::unordered_map<std::uint64_t, Cell> cells;
+  CellMap cells;
   long long accepted = 0, rejected_loops = 0, rejected_limits = 0, rejected_filter = 0, candidates = 0;
   double reach = 0.0, reach_origin = 0.0, w_max = 0.0;
 };
@@ -73,6 +127,87 @@ struct Accumulator {
 double axisDistance(const Vec3& p, const Vec3& point, const Vec3& axis) {
   const Vec3 d = p - point;
   return (d - d.dot(axis) * axis).norm();
+}
+
+/// The frame's position and J_p J_pᵀ on an open tree in one pass along the path ground → frame
+/// (the links off the path do not move the frame, and their columns of J_p are zero): no 6 × n
+/// Jacobian, no frame transform of it, no FK of the rest of the tree.
+class ChainSampler {
+ public:
+  /// For the frame of an open tree.
+  ChainSampler(const Model& m, int frame) : m_(m), frame_pose_(m.frame_pose[frame]) {
+    for (int k = m.frame_link[frame]; k > 0; k = m.link_parent[k]) path_.push_back(k);
+    std::reverse(path_.begin(), path_.end());
+    pose_.resize(path_.size());
+  }
+
+  /// True when no two links on the path share a coordinate (each column of J_p is one joint's).
+  static bool applies(const Model& m, int frame) {
+    std::vector<int> seen;
+    for (int k = m.frame_link[frame]; k > 0; k = m.link_parent[k]) {
+      if (m.link_q[k] < 0) continue;
+      if (std::find(seen.begin(), seen.end(), m.link_q[k]) != seen.end()) return false;
+      seen.push_back(m.link_q[k]);
+    }
+    return true;
+  }
+
+  /// p = p_0F(q) and JJt = J_p J_pᵀ = Σ_j c_j c_jᵀ over the joints j on the path, with
+  ///   c_j = v_j + ω_j × p = R_0j v_Sj + ω_j × (p − p_0j),  ω_j = R_0j ω_Sj
+  /// the joint's screw ξ_j = Ad_{T_0j} S_j taken at the frame's point (= R_0F × the linear rows
+  /// of the body Jacobian's column j).
+  Vec3 evaluate(const VecX& q, Mat3& JJt) {
+    SE3 T;  // T_0k = T_0,parent · M_k · exp([S_k] q_k), as forwardKinematics
+    for (std::size_t n = 0; n < path_.size(); ++n) {
+      const int k = path_[n], i = m_.link_q[k];
+      T = i < 0 ? T * m_.link_M[k] : T * m_.link_motion[k].at(q[i]);
+      pose_[n] = T;
+    }
+    const Vec3 p = T.act(frame_pose_.p);
+    JJt.setZero();
+    for (std::size_t n = 0; n < path_.size(); ++n) {
+      const int k = path_[n];
+      if (m_.link_q[k] < 0) continue;
+      const Vec3 w = pose_[n].R * m_.link_S[k].head<3>();
+      const Vec3 c = pose_[n].R * m_.link_S[k].tail<3>() + w.cross(p - pose_[n].p);
+      JJt.noalias() += c * c.transpose();
+    }
+    return p;
+  }
+
+ private:
+  const Model& m_;
+  SE3 frame_pose_;
+  std::vector<int> path_;   // links ground → frame
+  std::vector<SE3> pose_;   // T_0k along the path
+};
+
+/// w = σ_1 ⋯ σ_m from JJt = J_p J_pᵀ, and whether σ_m < threshold. For m = 3
+///   w = sqrt(det JJt),  σ_3² = λ_min = det / (λ_2 λ_3) ≥ det / e_2,
+///   e_2 = λ_1λ_2 + λ_1λ_3 + λ_2λ_3 (the sum of the principal 2 × 2 minors),
+/// so det > t² e_2 says σ_3 > t without the eigenvalues; they are computed only otherwise.
+void manipulability(const Mat3& JJt, int m, double threshold, double& w, bool& below) {
+  if (m == 3) {
+    const double det = JJt.determinant();
+    w = std::sqrt(std::max(0.0, det));
+    const double e2 = JJt(0, 0) * JJt(1, 1) - JJt(0, 1) * JJt(1, 0) + JJt(0, 0) * JJt(2, 2) - JJt(0, 2) * JJt(2, 0) +
+                      JJt(1, 1) * JJt(2, 2) - JJt(1, 2) * JJt(2, 1);
+    if (det > threshold * threshold * e2 * (1.0 + 1e-9)) {
+      below = false;
+      return;
+    }
+  }
+  // Eigenvalues of J_p J_pᵀ (ascending) are σ_3², σ_2², σ_1².
+  Eigen::SelfAdjointEigenSolver<Mat3> eig;
+  eig.computeDirect(JJt, Eigen::EigenvaluesOnly);
+  const Vec3 lambda = eig.eigenvalues();
+  double prod = 1.0, sigma_m = 0.0;
+  for (int i = 0; i < m; ++i) {
+    sigma_m = std::sqrt(std::max(0.0, lambda[2 - i]));
+    prod *= sigma_m;
+  }
+  if (m < 3) w = m == 0 ? 0.0 : prod;
+  below = sigma_m < threshold;
 }
 
 }  // namespace
@@ -250,8 +385,11 @@ WorkspaceResult computeWorkspace(const Model& model, const WorkspaceOptions& o) 
   std::vector<Accumulator> acc(threads);
   std::vector<std::vector<VecX>> candidates(nchunks);
   std::atomic<long long> next{0};
+  const bool use_chain = !loops && ChainSampler::applies(m, r.frame_index);  // open tree: one pass along the path
   runThreads(threads, [&](int t) {
     PositionEvaluator ev(problem);
+    ChainSampler chain(m, r.frame_index);
+    Mat3 JJt;
     Accumulator& a = acc[t];
     a.cells.reserve(1 << 16);
     VecX q = m.q_init;
@@ -264,9 +402,16 @@ WorkspaceResult computeWorkspace(const Model& model, const WorkspaceOptions& o) 
         if (closure == PositionEvaluator::Closure::NoClose) { ++a.rejected_loops; continue; }
         if (closure == PositionEvaluator::Closure::Limits) { ++a.rejected_limits; continue; }
         if (o.filter && !o.filter(q)) { ++a.rejected_filter; continue; }
-        const Vec3 p = ev.evaluate(q);
-        double w = 0.0, sigma = 0.0;
-        positionalSingularValues(ev.jacobian(), rank, w, sigma);
+        Vec3 p;
+        if (use_chain) {
+          p = chain.evaluate(q, JJt);
+        } else {
+          p = ev.evaluate(q);
+          JJt.noalias() = ev.jacobian() * ev.jacobian().transpose();
+        }
+        double w = 0.0;
+        bool below = false;
+        manipulability(JJt, rank, r.singular_threshold, w, below);
         ++a.accepted;
         Cell& cell = a.cells[voxelKey(p, anchor, v)];
         ++cell.hits;
@@ -274,7 +419,7 @@ WorkspaceResult computeWorkspace(const Model& model, const WorkspaceOptions& o) 
         a.w_max = std::max(a.w_max, w);
         a.reach = std::max(a.reach, axisDistance(p, r.axis_point, r.axis));
         a.reach_origin = std::max(a.reach_origin, p.norm());
-        if (sigma < r.singular_threshold) {
+        if (below) {
           ++a.candidates;
           if (static_cast<long long>(candidates[chunk].size()) < cap) candidates[chunk].push_back(q);
         }
@@ -283,7 +428,7 @@ WorkspaceResult computeWorkspace(const Model& model, const WorkspaceOptions& o) 
   });
 
   // ---- merge
-  std::unordered_map<std::uint64_t, Cell> cells;
+  CellMap cells;
   for (Accumulator& a : acc) {
     r.accepted += a.accepted;
     r.rejected_loops += a.rejected_loops;
@@ -297,11 +442,11 @@ WorkspaceResult computeWorkspace(const Model& model, const WorkspaceOptions& o) 
       cells.swap(a.cells);
       continue;
     }
-    for (const auto& [key, c] : a.cells) {
+    a.cells.forEach([&](std::uint64_t key, const Cell& c) {
       Cell& to = cells[key];
       to.hits += c.hits;
       to.w = std::max(to.w, c.w);
-    }
+    });
     a.cells.clear();
   }
   r.samples = o.samples;
@@ -310,8 +455,9 @@ WorkspaceResult computeWorkspace(const Model& model, const WorkspaceOptions& o) 
   VoxelGrid& g = r.grid;
   long long kmin[3], kmax[3];
   for (int a = 0; a < 3; ++a) kmin[a] = std::numeric_limits<long long>::max(), kmax[a] = std::numeric_limits<long long>::min();
-  for (const auto& [key, c] : cells)
+  cells.forEach([&](std::uint64_t key, const Cell&) {
     for (int a = 0; a < 3; ++a) kmin[a] = std::min(kmin[a], keyAxis(key, a)), kmax[a] = std::max(kmax[a], keyAxis(key, a));
+  });
   g.size = v;
   for (int a = 0; a < 3; ++a) {
     g.dims[a] = static_cast<int>(kmax[a] - kmin[a] + 1);
@@ -320,12 +466,12 @@ WorkspaceResult computeWorkspace(const Model& model, const WorkspaceOptions& o) 
   const std::size_t total = static_cast<std::size_t>(g.dims[0]) * g.dims[1] * g.dims[2];
   g.hits.assign(total, 0);
   g.manipulability.assign(total, 0.0f);
-  for (const auto& [key, c] : cells) {
+  cells.forEach([&](std::uint64_t key, const Cell& c) {
     const std::size_t n = g.index(static_cast<int>(keyAxis(key, 0) - kmin[0]), static_cast<int>(keyAxis(key, 1) - kmin[1]),
                                   static_cast<int>(keyAxis(key, 2) - kmin[2]));
     g.hits[n] = c.hits;
     g.manipulability[n] = c.w;
-  }
+  });
   r.occupied = static_cast<long long>(cells.size());
 
   // Boundary: an occupied voxel with an empty face neighbour; an axis one voxel thick is the
