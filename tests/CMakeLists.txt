@@ -44,24 +44,30 @@ endforeach()
 
 # Render tests: tests/render/*_test.cpp, linked with the renderer and the app (they need an
 # OSMesa context and skip themselves where none can be made).
+# LABELS cli: the command-line tests (they run the rstation binary) that tools/test-sanitize
+# also runs under ASan/UBSan; the editor's and the renderer's own tests are not among them.
+set(RSTATION_CLI_TESTS cli_test check_command_test exchange_command_test limits_command_test
+  size_command_test workspace_command_test interference_command_test)
 file(GLOB RSTATION_RENDER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp)
 foreach(src ${RSTATION_RENDER_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE rstation_app rstation_render GTest::gtest_main)
   rstation_test_compile_options(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "RSTATION_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(name IN_LIST RSTATION_CLI_TESTS)
+    add_dependencies(${name} rstation)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+      PROPERTIES ENVIRONMENT "RSTATION_SOURCE_DIR=${PROJECT_SOURCE_DIR}" LABELS cli)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+      PROPERTIES ENVIRONMENT "RSTATION_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endif()
 endforeach()
 
 # The editor's scripted tests drive `rstation edit` in-process and through the binary.
 if(TARGET editor_test)
   target_link_libraries(editor_test PRIVATE rstation_editor)
   add_dependencies(editor_test rstation)
-endif()
-# The command-line tests run the built binary.
-if(TARGET cli_test)
-  add_dependencies(cli_test rstation)
 endif()
 if(TARGET editor_structure_test)
   target_link_libraries(editor_structure_test PRIVATE rstation_editor)
@@ -99,10 +105,7 @@ if(TARGET cad_command_test)
   add_dependencies(cad_command_test rstation)
 endif()
 
-# `rstation size` through the binary, and the editor's Analyse › Size actuators.
-if(TARGET size_command_test)
-  add_dependencies(size_command_test rstation)
-endif()
+# The editor's Analyse › Size actuators.
 if(TARGET editor_sizing_test)
   target_link_libraries(editor_sizing_test PRIVATE rstation_editor)
 endif()
