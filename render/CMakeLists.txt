@@ -41,11 +41,14 @@ add_library(rstation_render STATIC
   math.cpp
   mesh_loader.cpp
   overlay.cpp
+  ground_shadow.cpp
   pick.cpp
   plot.cpp
+  post_process.cpp
   procedural.cpp
   renderer.cpp
   scene.cpp
+  shader_program.cpp
   texture_target.cpp
   ${RSTATION_GLAD_DIR}/src/gl.c
   ${RSTATION_GLAD_DIR}/include/glad/gl.h

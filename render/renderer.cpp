@@ -1,14 +1,19 @@
 // The OpenGL 3.3 core renderer (see renderer.hpp).
 //
-// A frame: background gradient (a full-screen triangle, no depth), ground grid (lines),
-// opaque bodies (Blinn–Phong, two camera-fixed lights), triads (lit arrows), translucent bodies
-// (X-ray: back to front, blended, no depth writes), then — after the multisampled colour is
+// A frame: background gradient (a full-screen triangle, no depth), opaque lit bodies
+// (Blinn–Phong, two camera-fixed lights), triads (lit arrows), the edge pass (outlines from
+// the depth so far: post_process.hpp), unlit bodies, the ground grid (lines), the ground
+// shadow (ground_shadow.hpp), translucent bodies (X-ray: back to front, blended, no depth
+// writes, over the outlines of what they hold), then — after the multisampled colour is
 // resolved — labels, the colour legend and plots through the ImGui overlay, and the read-back
 // (rows flipped: GL's first row is the bottom one).
 #include "render/renderer.hpp"
 
+#include "render/ground_shadow.hpp"
 #include "render/overlay.hpp"
+#include "render/post_process.hpp"
 #include "render/procedural.hpp"
+#include "render/shader_program.hpp"
 
 #include <glad/gl.h>
 #include <imgui.h>
@@ -109,41 +114,6 @@ out vec4 frag_color;
 void main() { frag_color = mix(u_bottom, u_top, clamp(v_t, 0.0, 1.0)); }
 )";
 
-GLuint compileShader(GLenum type, const char* source) {
-  const GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &source, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {};
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    glDeleteShader(s);
-    throw std::runtime_error(std::string("renderer: shader does not compile: ") + log);
-  }
-  return s;
-}
-
-GLuint linkProgram(const char* vertex, const char* fragment) {
-  const GLuint vs = compileShader(GL_VERTEX_SHADER, vertex);
-  const GLuint fs = compileShader(GL_FRAGMENT_SHADER, fragment);
-  const GLuint p = glCreateProgram();
-  glAttachShader(p, vs);
-  glAttachShader(p, fs);
-  glLinkProgram(p);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {};
-    glGetProgramInfoLog(p, sizeof log, nullptr, log);
-    glDeleteProgram(p);
-    throw std::runtime_error(std::string("renderer: program does not link: ") + log);
-  }
-  return p;
-}
-
 /// The upper-left 3×3 of M as a column-major float[9].
 void upper3x3(const Mat4f& m, float out[9]) {
   for (int c = 0; c < 3; ++c)
@@ -219,9 +189,13 @@ struct Renderer::Impl {
   std::vector<LineVertex> lines;
   std::vector<std::uint8_t> readback;
   std::vector<std::pair<float, std::size_t>> translucent;  ///< (view depth, body) of this frame's translucent bodies
+  std::vector<std::size_t> unlit;                          ///< this frame's unlit bodies (drawn after the outlines)
+  std::vector<ShadowCaster> casters;                       ///< this frame's shadow casters
+  std::unique_ptr<EdgePass> edges;                         ///< made on first use
+  std::unique_ptr<GroundShadow> shadow;                    ///< made on first use
 
   Impl() {
-    mesh_program = linkProgram(kMeshVertex, kMeshFragment);
+    mesh_program = linkShaderProgram(kMeshVertex, kMeshFragment);
     u_mvp = glGetUniformLocation(mesh_program, "u_mvp");
     u_model_view = glGetUniformLocation(mesh_program, "u_model_view");
     u_normal_matrix = glGetUniformLocation(mesh_program, "u_normal_matrix");
@@ -229,9 +203,9 @@ struct Renderer::Impl {
     u_unlit = glGetUniformLocation(mesh_program, "u_unlit");
     u_ortho = glGetUniformLocation(mesh_program, "u_ortho");
     u_xray = glGetUniformLocation(mesh_program, "u_xray");
-    line_program = linkProgram(kLineVertex, kLineFragment);
+    line_program = linkShaderProgram(kLineVertex, kLineFragment);
     u_line_mvp = glGetUniformLocation(line_program, "u_mvp");
-    background_program = linkProgram(kBackgroundVertex, kBackgroundFragment);
+    background_program = linkShaderProgram(kBackgroundVertex, kBackgroundFragment);
     u_top = glGetUniformLocation(background_program, "u_top");
     u_bottom = glGetUniformLocation(background_program, "u_bottom");
     glGenVertexArrays(1, &empty_vao);
@@ -251,6 +225,8 @@ struct Renderer::Impl {
     multisampled.release();
     resolved.release();
     overlay.reset();
+    edges.reset();
+    shadow.reset();
     glDeleteBuffers(1, &line_vbo);
     glDeleteVertexArrays(1, &line_vao);
     glDeleteVertexArrays(1, &empty_vao);
@@ -377,9 +353,36 @@ struct Renderer::Impl {
     grid_bounds.add(Vec3f{static_cast<float>(cx + half), static_cast<float>(cy + half), z});
   }
 
+  /// The bodies that cast a ground shadow: lit ones with a mesh, as dark as they are opaque.
+  void collectCasters(const Scene& scene) {
+    casters.clear();
+    for (const Body& body : scene.bodies) {
+      if (body.unlit || !body.mesh || body.mesh->indices.empty()) continue;
+      const GpuMesh& gpu = upload(body.mesh);
+      casters.push_back({gpu.vao, gpu.count, body.transform, std::clamp(body.color.a, 0.0f, 1.0f)});
+    }
+  }
+
   /// Draws the scene into the bound framebuffer (everything but the labels).
   void drawScene(const Scene& scene, const Camera& camera, const RenderOptions& o, Mat4f& view_proj) {
     collectGarbage();
+    const Bounds bounds = boundsOf(scene);
+    Bounds all = bounds;
+    if (scene.grid) buildGrid(bounds, o.grid_color, all);
+    const float aspect = static_cast<float>(o.width) / static_cast<float>(std::max(1, o.height));
+    const Mat4f view = camera.view();
+    const Mat4f proj = camera.projection(aspect, all);
+    view_proj = proj * view;
+    // The ground shadow lies in the grid's plane, seen from above it only.
+    const float ground_z = std::min(0.0f, bounds.min.z);
+    const bool from_above = camera.orthographic ? camera.target.z < camera.eye.z : camera.eye.z > ground_z;
+    const bool shadow_on = o.ground_shadow && scene.grid && !bounds.empty() && from_above;
+    if (shadow_on) {
+      collectCasters(scene);
+      if (!shadow) shadow = std::make_unique<GroundShadow>();
+      shadow->update(casters, bounds, ground_z);  // its own framebuffer; ours stays bound
+    }
+
     glViewport(0, 0, o.width, o.height);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_BLEND);
@@ -400,31 +403,14 @@ struct Renderer::Impl {
       glDrawArrays(GL_TRIANGLES, 0, 3);
     }
 
-    const Bounds bounds = boundsOf(scene);
-    Bounds all = bounds;
-    if (scene.grid) buildGrid(bounds, o.grid_color, all);
-    const float aspect = static_cast<float>(o.width) / static_cast<float>(std::max(1, o.height));
-    const Mat4f view = camera.view();
-    const Mat4f proj = camera.projection(aspect, all);
-    view_proj = proj * view;
-
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    if (scene.grid && !lines.empty()) {
-      glUseProgram(line_program);
-      glUniformMatrix4fv(u_line_mvp, 1, GL_FALSE, view_proj.m);
-      glBindVertexArray(line_vao);
-      glBindBuffer(GL_ARRAY_BUFFER, line_vbo);
-      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(LineVertex)), lines.data(),
-                   GL_STREAM_DRAW);
-      glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size()));
-    }
-
     glUseProgram(mesh_program);
     glUniform1i(u_ortho, camera.orthographic ? 1 : 0);
     glUniform1i(u_xray, 0);
-    // Opaque bodies first, then the translucent ones (alpha < 1).
+    // Opaque lit bodies first; the unlit and the translucent ones (alpha < 1) later.
     translucent.clear();
+    unlit.clear();
     for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
       const Body& body = scene.bodies[i];
       if (body.color.a < 1.0f && !body.unlit && body.mesh && !body.mesh->indices.empty()) {
@@ -433,7 +419,11 @@ struct Renderer::Impl {
         translucent.push_back({-c.z, i});
         continue;
       }
-      drawMesh(body.mesh, body.transform, view, proj, body.highlight ? kHighlightColor : body.color, body.unlit);
+      if (body.unlit) {
+        unlit.push_back(i);
+        continue;
+      }
+      drawMesh(body.mesh, body.transform, view, proj, body.highlight ? kHighlightColor : body.color, false);
     }
     // Triads: the shared unit arrow along +z turned onto x, y and z and scaled to length.
     const float to_x[9] = {0, 0, 1, 0, 1, 0, -1, 0, 0};   // Ry(+90°): z → x
@@ -444,6 +434,29 @@ struct Renderer::Impl {
       for (int a = 0; a < 3; ++a)
         drawMesh(arrow, t.pose * axes[a] * Mat4f::scaling({t.length, t.length, t.length}), view, proj, axis_colors[a],
                  false);
+    if (o.edges && !bounds.empty()) {
+      glBindVertexArray(0);
+      if (!edges) edges = std::make_unique<EdgePass>();
+      edges->apply({o.width, o.height, proj, camera.orthographic, std::max(bounds.diagonal(), 1e-4f)});
+      glEnable(GL_DEPTH_TEST);
+      glDepthFunc(GL_LESS);
+      glUseProgram(mesh_program);
+    }
+    for (std::size_t i : unlit) {
+      const Body& body = scene.bodies[i];
+      drawMesh(body.mesh, body.transform, view, proj, body.highlight ? kHighlightColor : body.color, true);
+    }
+    if (scene.grid && !lines.empty()) {
+      glUseProgram(line_program);
+      glUniformMatrix4fv(u_line_mvp, 1, GL_FALSE, view_proj.m);
+      glBindVertexArray(line_vao);
+      glBindBuffer(GL_ARRAY_BUFFER, line_vbo);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(LineVertex)), lines.data(),
+                   GL_STREAM_DRAW);
+      glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size()));
+    }
+    if (shadow_on) shadow->draw(view_proj);
+    glUseProgram(mesh_program);
     if (!translucent.empty()) {
       // Back to front, blended over what is drawn, without writing depth (so that what lies
       // behind a translucent body in the list still shows); front faces only: one layer per
@@ -635,5 +648,7 @@ Image Renderer::readWindow(int width, int height) {
 }
 
 std::size_t Renderer::uploadedMeshes() const { return impl_->meshes.size(); }
+
+int Renderer::groundShadowUpdates() const { return impl_->shadow ? impl_->shadow->maskUpdates() : 0; }
 
 }  // namespace rs::render

@@ -1,6 +1,8 @@
 // The OpenGL 3.3 core renderer: draws a Scene (Blinn–Phong shading, ground grid, axis
-// triads, highlighted bodies, translucent X-ray bodies, labels, a colour legend) and Plots, into images through a multisampled
-// framebuffer (resolved before read-back), or into the framebuffer bound by a window.
+// triads, highlighted bodies, translucent X-ray bodies, labels, a colour legend; as depth
+// cues, outlines and a ground shadow, each switchable) and Plots, into images through a
+// multisampled framebuffer (resolved before read-back), or into the framebuffer bound by a
+// window.
 //
 // A Renderer needs a current GL context (OffscreenContext, or a window's later) for its
 // whole life; it keeps its shaders, framebuffers and the GPU copies of meshes, uploaded once
@@ -24,6 +26,8 @@ struct RenderOptions {
   Color background_top{0.86f, 0.89f, 0.93f, 1};   ///< background at the top edge
   Color background_bottom{0.98f, 0.98f, 0.99f, 1};///< background at the bottom edge
   Color grid_color{0.62f, 0.65f, 0.70f, 1};       ///< ground grid lines
+  bool edges = true;          ///< dark outlines at silhouettes and creases of opaque lit bodies (post_process.hpp)
+  bool ground_shadow = true;  ///< soft shadow of the bodies on the ground, with the grid only (ground_shadow.hpp)
 };
 
 /// How a plot is drawn.
@@ -58,6 +62,9 @@ class Renderer {
 
   /// Number of meshes whose GPU copy is held.
   std::size_t uploadedMeshes() const;
+
+  /// Times the ground shadow's mask was drawn (it is kept while only the camera moves).
+  int groundShadowUpdates() const;
 
  private:
   struct Impl;

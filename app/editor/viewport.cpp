@@ -130,7 +130,9 @@ void Viewport::render() {
   // Drawn on demand: only when the scene, the camera or the size changed. While the camera
   // moves, frames are drawn without multisampling and at half the width and height (llvmpipe
   // is bound by the pixels it fills), and shown stretched; the first still frame after is
-  // drawn again in full.
+  // drawn again in full. The depth cues (outlines, the ground shadow) stay on while moving:
+  // the outline pass costs little at half size and the shadow's mask is kept while only the
+  // camera moves (README, the editor's frame rate).
   const render::Camera cam = orbit_.camera();
   const float key[8] = {cam.eye.x, cam.eye.y, cam.eye.z, cam.target.x, cam.target.y, cam.target.z,
                         float(width_), float(height_)};

@@ -1,16 +1,22 @@
 // The renderer on frames whose pixels are known exactly: an unlit quad under an orthographic
 // camera without multisampling covers a computable rectangle in a flat background, rows top
 // first. Also: multisampling blends edges, highlighted bodies are red, meshes are uploaded
-// once and freed when dropped, labels draw text.
+// once and freed when dropped, labels draw text. The depth cues: outlines fall on a body's
+// projected border and on its convex creases, not across flat faces nor between the facets
+// of a tessellated round; the ground shadow falls where the slanted light puts it and is
+// drawn again only when a body moves.
 #include "render_test_util.hpp"
 
 #include "render/procedural.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <set>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -153,6 +159,143 @@ TEST(Renderer, LabelsDrawText) {
   scene.labels.push_back({{0, 0, 0}, "L2", {0, 0, 0, 1}});
   const Image text = rs::test::GlFixture::get().renderer->render(scene, topOrtho(), o);
   EXPECT_NE(empty.rgba, text.rgba);
+}
+
+/// Pixels that differ between two frames of the same size.
+std::vector<std::pair<int, int>> changedPixels(const Image& a, const Image& b) {
+  std::vector<std::pair<int, int>> out;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      if (!std::equal(a.at(x, y), a.at(x, y) + 3, b.at(x, y))) out.push_back({x, y});
+  return out;
+}
+
+/// A frame with the outlines on or off (no multisampling, no ground shadow).
+Image withEdges(const Scene& scene, const Camera& cam, bool edges) {
+  RenderOptions o = flatOptions(0);
+  o.edges = edges;
+  o.ground_shadow = false;
+  return rs::test::GlFixture::get().renderer->render(scene, cam, o);
+}
+
+TEST(RendererEdges, OutlineOfABoxSeenFromAboveIsItsProjectedBorder) {
+  RSTATION_REQUIRE_GL();
+  // A unit cube at the origin under topOrtho (120 px a unit): its top face covers columns
+  // 160 ± 60 and rows 120 ± 60 exactly. The outline darkens pixels of the cube's border ring,
+  // on the nearer (the cube's) side; the flat top and the background are left as they are.
+  Scene scene;
+  scene.grid = false;
+  Body body;
+  body.mesh = std::make_shared<const Mesh>(boxMesh({1, 1, 1}));
+  body.color = {0.3f, 0.6f, 0.9f, 1};
+  scene.bodies.push_back(body);
+  const Image plain = withEdges(scene, topOrtho(), false), outlined = withEdges(scene, topOrtho(), true);
+  int off_border = 0, darker = 0;
+  for (const auto& [x, y] : changedPixels(plain, outlined)) {
+    const bool border = x >= 100 && x < 220 && y >= 60 && y < 180 && (x < 102 || x >= 218 || y < 62 || y >= 178);
+    off_border += border ? 0 : 1;
+    darker += outlined.at(x, y)[2] < plain.at(x, y)[2] ? 1 : 0;
+  }
+  EXPECT_EQ(off_border, 0) << "changed pixels outside the 2-pixel ring inside the cube's border";
+  // The ring's outer pixels (4 · 120 − 4 of them) are all outlined, and darker.
+  int ring = 0;
+  for (int i = 0; i < 120; ++i)
+    for (const auto& [x, y] : {std::pair{100 + i, 60}, {100 + i, 179}, {100, 60 + i}, {219, 60 + i}})
+      ring += outlined.at(x, y)[2] < plain.at(x, y)[2] ? 1 : 0;
+  EXPECT_EQ(ring, 4 * 120);
+  EXPECT_GE(darker, 4 * 120 - 4);
+}
+
+TEST(RendererEdges, FacetsOfATessellatedCylinderAreNotOutlined) {
+  RSTATION_REQUIRE_GL();
+  // A 24-segment cylinder (15° between facets) of radius 0.4 lying along x from −0.8 to 0.8,
+  // seen from above: its projection is the rectangle of columns 160 ± 96, rows 120 ± 48. Only
+  // pixels within 3 of that border may change (the outline, and the grazing rows at its long
+  // sides); none across the 23 facet edges in between.
+  Scene scene;
+  scene.grid = false;
+  Body body;
+  body.mesh = std::make_shared<const Mesh>(cylinderMesh(0.4f, 1.6f, 24));
+  const float to_x[9] = {0, 0, 1, 0, 1, 0, -1, 0, 0};  // z → x
+  body.transform = Mat4f::rigid(to_x, {-0.8f, 0, 0});
+  body.color = {0.8f, 0.7f, 0.4f, 1};
+  scene.bodies.push_back(body);
+  const Image plain = withEdges(scene, topOrtho(), false), outlined = withEdges(scene, topOrtho(), true);
+  const std::vector<std::pair<int, int>> changed = changedPixels(plain, outlined);
+  int inner = 0;
+  for (const auto& [x, y] : changed) inner += x >= 67 && x < 253 && y >= 75 && y < 165 ? 1 : 0;
+  EXPECT_EQ(inner, 0) << "pixels outlined more than 3 px inside the cylinder's projection";
+  // The outline itself: every pixel of the projection's outer ring, 2 · (192 + 96) − 4 of them.
+  int ring = 0;
+  for (int y = 72; y < 168; ++y)
+    for (int x = 64; x < 256; ++x)
+      if (x == 64 || x == 255 || y == 72 || y == 167) ring += outlined.at(x, y)[0] < plain.at(x, y)[0] ? 1 : 0;
+  EXPECT_EQ(ring, 2 * (192 + 96) - 4);
+}
+
+TEST(RendererEdges, ConvexCreaseOfABoxIsOutlinedItsFacesAreNot) {
+  RSTATION_REQUIRE_GL();
+  // The unit cube seen level along (−1, 1, 0), orthographic: two side faces at 45°, meeting in
+  // the vertical edge nearest the eye, projected onto the centre column (x = 160) over rows
+  // 120 ± 60. A 90° convex crease: outlined along its length; the middle of each face is not.
+  Scene scene;
+  scene.grid = false;
+  Body body;
+  body.mesh = std::make_shared<const Mesh>(boxMesh({1, 1, 1}));
+  body.color = {0.6f, 0.6f, 0.6f, 1};
+  scene.bodies.push_back(body);
+  Camera cam = topOrtho();
+  cam.eye = {3, -3, 0};
+  cam.up = {0, 0, 1};
+  const Image plain = withEdges(scene, cam, false), outlined = withEdges(scene, cam, true);
+  int crease_rows = 0;
+  for (int y = 70; y < 170; ++y) {
+    bool dark = false;
+    for (int x = 159; x <= 161; ++x) dark = dark || outlined.at(x, y)[0] + 20 < plain.at(x, y)[0];
+    crease_rows += dark ? 1 : 0;
+  }
+  EXPECT_EQ(crease_rows, 100) << "rows along the crease with an outline";
+  int faces = 0;
+  for (const auto& [x, y] : changedPixels(plain, outlined)) faces += std::abs(x - 160) > 3 && std::abs(x - 160) < 80 && y > 65 && y < 175;
+  EXPECT_EQ(faces, 0) << "pixels changed on the faces away from the crease and the outline";
+}
+
+TEST(RendererShadow, FallsWhereTheSlantedLightPutsItAndIsKeptWhileTheCameraMoves) {
+  RSTATION_REQUIRE_GL();
+  // A 0.2 m cube whose bottom is 0.5 m above the ground (z = 0), seen from above. The light is
+  // 30° off the vertical (ground_shadow.hpp): the bottom's shadow falls at
+  // 0.5 · tan 30° · (0.8, −0.6) = (0.231, −0.173) m from the cube's axis, i.e. pixel
+  // (160 + 27.7, 120 + 20.8); the mirror point (132, 99) and a far corner stay unshadowed.
+  Scene scene;
+  Body body;
+  body.mesh = std::make_shared<const Mesh>(boxMesh({0.2f, 0.2f, 0.2f}));
+  body.transform = Mat4f::translation({0, 0, 0.6f});
+  body.color = {0.3f, 0.6f, 0.9f, 1};
+  scene.bodies.push_back(body);
+  RenderOptions o = flatOptions(0);
+  o.background_top = o.background_bottom = {200 / 255.0f, 200 / 255.0f, 200 / 255.0f, 1};
+  o.grid_color = o.background_top;  // grid lines invisible
+  o.edges = false;
+  Renderer& r = *rs::test::GlFixture::get().renderer;
+  const int before = r.groundShadowUpdates();
+  const Image lit = r.render(scene, topOrtho(), o);
+  EXPECT_EQ(r.groundShadowUpdates(), before + 1);
+  EXPECT_LT(lit.at(188, 141)[0], 190) << "the shadow under the cube's bottom";
+  EXPECT_EQ(lit.at(132, 99)[0], 200) << "no shadow on the side the light comes from";
+  EXPECT_EQ(lit.at(10, 10)[0], 200);
+  o.ground_shadow = false;
+  const Image unshadowed = r.render(scene, topOrtho(), o);
+  EXPECT_EQ(unshadowed.at(188, 141)[0], 200);
+  EXPECT_TRUE(std::equal(lit.at(160, 120), lit.at(160, 120) + 3, unshadowed.at(160, 120))) << "the cube keeps its colour";
+  // Another camera: the same mask; the cube moved: drawn again.
+  o.ground_shadow = true;
+  Camera tilted = topOrtho();
+  tilted.eye = {0.5f, -1, 5};
+  r.render(scene, tilted, o);
+  EXPECT_EQ(r.groundShadowUpdates(), before + 1);
+  scene.bodies[0].transform = Mat4f::translation({0.1f, 0, 0.6f});
+  r.render(scene, tilted, o);
+  EXPECT_EQ(r.groundShadowUpdates(), before + 2);
 }
 
 TEST(Renderer, RejectsAnEmptyImageSize) {
