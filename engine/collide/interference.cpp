@@ -14,6 +14,8 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/detail/traversal/collision_node.h>
+#include <fcl/narrowphase/detail/traversal/distance/mesh_distance_traversal_node.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
@@ -129,6 +131,9 @@ struct InterferenceChecker::Impl {
   std::vector<std::array<int, 2>> checked;
   std::set<std::pair<int, int>> excluded_set;
   std::vector<std::vector<int>> outboard;              ///< links in the subtree of each link (itself included)
+  std::vector<std::vector<Vec3>> object_hull;          ///< points whose convex hull, grown by object_pad, holds each object's shape (shape frame)
+  std::vector<std::vector<Vec3>> object_corners;       ///< at most 8 such points (a mesh's: the corners of its root OBB)
+  std::vector<double> object_pad;                      ///< that growth of each object [m]
 
   explicit Impl(const Model& m) : model(m) {}
 
@@ -206,6 +211,61 @@ struct InterferenceChecker::Impl {
       }
     return r;
   }
+
+  /// Farthest distance of link k's shapes from the line through `point` along the unit vector
+  /// `axis`, the link placed at T (the line in the same frame): |(p − point) − ((p − point)·axis)
+  /// axis| is convex in p, so its largest value over a shape is at a point of the hull it is grown
+  /// from, plus the growth. `exact`: every hull point (a mesh's vertices), else ≤ 8 per shape.
+  double reachFromLine(int k, const SE3& T, const Vec3& point, const Vec3& axis, bool exact) const {
+    double r = 0.0;
+    for (int o : link_objects[k]) {
+      const SE3 X = T * object_offset[o];
+      for (const Vec3& h : exact ? object_hull[o] : object_corners[o]) {
+        const Vec3 d = X.R * h + X.p - point;
+        r = std::max(r, (d - d.dot(axis) * axis).norm() + object_pad[o]);
+      }
+    }
+    return r;
+  }
+
+  /// A lower bound on the distance between links a and b (as last placed), from a BVH traversal
+  /// allowed to stop early: it prunes a pair of bounding volumes c apart (c is a lower bound on
+  /// the distance of what they hold) once c ≥ d − abs_err and c (1 + rel_err) ≥ d, d the
+  /// nearest triangles found so far, so the true distance is ≥ max(d − abs_err, d / (1 + rel_err)).
+  /// Far cheaper than the exact distance on meshes whose faces run parallel at a small gap (a
+  /// shaft in its bore). Pairs with a primitive are measured exactly (less the GJK tolerance).
+  /// ≤ 0 when they may touch.
+  double lowerBound(int a, int b, double abs_err, double rel_err) const {
+    constexpr double kSolverTolerance = 1e-6;  // [m] FCL's GJK distance tolerance (GJKSolver_libccd)
+    double bound = std::numeric_limits<double>::infinity();
+    for (int oa : link_objects[a])
+      for (int ob : link_objects[b]) {
+        fcl::DistanceRequestd request(false);
+        fcl::DistanceResultd result;
+        double d = 0.0;
+        if (object_shape[oa].kind == CollisionShape::Kind::Mesh && object_shape[ob].kind == CollisionShape::Kind::Mesh) {
+          // fcl::distance would ignore the tolerances for two meshes: FCL 0.7's traversal node
+          // copies them from a default request when constructed and initialize() does not set
+          // them (fcl/narrowphase/detail/traversal/distance/mesh_distance_traversal_node-inl.h),
+          // so the node is set up here with them.
+          using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
+          fcl::detail::MeshDistanceTraversalNodeOBBRSS<double> node;
+          fcl::detail::initialize(node, static_cast<const Bvh&>(*objects[oa]->collisionGeometry()), objects[oa]->getTransform(),
+                                  static_cast<const Bvh&>(*objects[ob]->collisionGeometry()), objects[ob]->getTransform(),
+                                  request, result);
+          node.abs_err = abs_err;
+          node.rel_err = rel_err;
+          fcl::detail::distance(&node);
+          d = std::max(result.min_distance - abs_err, result.min_distance / (1.0 + rel_err));
+        } else {
+          fcl::distance(objects[oa].get(), objects[ob].get(), request, result);
+          d = result.min_distance - kSolverTolerance;
+        }
+        bound = std::min(bound, d);
+        if (bound <= 0.0) return bound;
+      }
+    return bound;
+  }
 };
 
 InterferenceChecker::InterferenceChecker(const Model& model, const FlatGraph& graph,
@@ -272,6 +332,45 @@ InterferenceChecker::InterferenceChecker(const Model& model, const FlatGraph& gr
       m.object_link.push_back(k);
       m.object_offset.push_back(s.pose);
       m.object_shape.push_back(s);
+      // The points whose convex hull (grown by the pad) holds the shape.
+      std::vector<Vec3> hull;
+      double pad = 0.0;
+      switch (s.kind) {
+        case CollisionShape::Kind::Box:
+        case CollisionShape::Kind::Cylinder: {
+          // A cylinder within its box: half extents (r, r, l/2).
+          const Vec3 half = s.kind == CollisionShape::Kind::Box ? Vec3(0.5 * s.size)
+                                                                : Vec3(s.size.x(), s.size.x(), 0.5 * s.size.y());
+          for (int c = 0; c < 8; ++c)
+            hull.push_back(Vec3(c & 1 ? half.x() : -half.x(), c & 2 ? half.y() : -half.y(), c & 4 ? half.z() : -half.z()));
+          break;
+        }
+        case CollisionShape::Kind::Sphere:
+          hull.push_back(Vec3::Zero());
+          pad = s.size.x();
+          break;
+        case CollisionShape::Kind::Capsule:
+          hull.push_back(Vec3(0, 0, -0.5 * std::max(0.0, s.size.y())));
+          hull.push_back(Vec3(0, 0, 0.5 * std::max(0.0, s.size.y())));
+          pad = s.size.x();
+          break;
+        case CollisionShape::Kind::Mesh:
+          hull = s.mesh->vertices;
+          break;
+      }
+      std::vector<Vec3> corners = hull;
+      if (s.kind == CollisionShape::Kind::Mesh) {
+        // The root OBB of the mesh's BVH holds every vertex: its 8 corners, To ± Σ e_i a_i.
+        const fcl::OBBd& box = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*g).getBV(0).bv.obb;
+        corners.clear();
+        for (int c = 0; c < 8; ++c)
+          corners.push_back(box.To + box.axis.col(0) * (c & 1 ? box.extent[0] : -box.extent[0]) +
+                            box.axis.col(1) * (c & 2 ? box.extent[1] : -box.extent[1]) +
+                            box.axis.col(2) * (c & 4 ? box.extent[2] : -box.extent[2]));
+      }
+      m.object_hull.push_back(std::move(hull));
+      m.object_corners.push_back(std::move(corners));
+      m.object_pad.push_back(pad);
     }
   }
 
@@ -402,52 +501,86 @@ MotionInterference InterferenceChecker::alongMotion(const Motion& motion, const 
   int n = coarse_n;
   if (v_max > 0.0)
     n = std::max(n, static_cast<int>(std::ceil(motion.duration() * 1.5 * v_max / result.step_distance)) + 1);
-  // Per checked pair, the same bound on how fast its two bodies close on each other, from the
-  // joints between them alone (the tree path through their common ancestor): b moves against a
-  // with the twist Σ_path ±ξ_j q̇_j, so v_ab = Σ_path |q̇_j| (|w_j| ρ_j + |v_j|), ρ_j the reach of
-  // the two bodies from joint j's axis. The two bodies of a wrist close far slower than the tool
-  // moves. Per sample they close by at most δ_ab = 1.5 v_ab Δt (≤ δ).
-  std::vector<double> pair_step(static_cast<size_t>(model.nlinks) * model.nlinks, result.step_distance);
-  const double sample_dt = n > 1 ? motion.duration() / (n - 1) : 0.0;
-  // Each checked pair's path: the links below their common ancestor on either side.
-  std::vector<std::vector<int>> paths;
-  std::vector<bool> on_a(model.nlinks);
-  for (const auto& [a, b] : m.checked) {
-    std::vector<int> path;
-    std::fill(on_a.begin(), on_a.end(), false);
-    for (int k = a; k > 0; k = model.link_parent[k]) on_a[k] = true;
-    int common = b;
-    for (; common > 0 && !on_a[common]; common = model.link_parent[common]) path.push_back(common);
-    for (int k = a; k > 0 && k != common; k = model.link_parent[k]) path.push_back(k);
-    paths.push_back(std::move(path));
-  }
-  std::vector<double> v_pair(m.checked.size(), 0.0);
-  for (int c = 0; c < coarse_n; ++c) {
-    forwardKinematics(model, data, coarse_run.q_all[c]);
-    m.place(data);
-    for (size_t pr = 0; pr < m.checked.size(); ++pr) {
-      const auto& [a, b] = m.checked[pr];
-      double v = 0.0;
-      for (int link : paths[pr]) {
-        const int i = model.link_q[link];
-        if (i < 0) continue;
-        const JointFrame& f = model.link_joint_frame[link];
-        const Vec3 axis_point = data.link_pose[link].R * f.X.p + data.link_pose[link].p;
-        const double rho = std::abs(f.w) > 0.0 ? m.reachFrom(axis_point, {a, b}) : 0.0;
-        v += std::abs(coarse_run.qd_all[c][i]) * (std::abs(f.w) * rho + std::abs(f.v));
-      }
-      v_pair[pr] = std::max(v_pair[pr], v);
-    }
-  }
-  for (size_t pr = 0; pr < m.checked.size(); ++pr) {
-    const auto& [a, b] = m.checked[pr];
-    const double step = 1.5 * v_pair[pr] * sample_dt;
-    if (step > 0.0) pair_step[static_cast<size_t>(a) * model.nlinks + b] = std::min(step, result.step_distance);
-  }
   std::vector<double> times(n);
   for (int k = 0; k < n; ++k) times[k] = motion.start_time() + motion.duration() * k / (n - 1);
   const DynamicsRun run = inverseDynamicsAt(model, motion, times);
   result.samples = n;
+  const double dt = n > 1 ? motion.duration() / (n - 1) : 0.0;
+
+  // Per checked pair, a bound on how fast its two links close on each other. In the frame of
+  // their common ancestor (whose own motion carries both rigidly and leaves their distance as it
+  // is) only the joints of the tree path between them move them: a point p of the link a path
+  // joint j carries (b on b's side, a on a's) has the velocity Σ_path q̇_j (w_j u_j × (p − o_j) +
+  // v_j u_j), so the distance closes no faster than v_ab = Σ_path |q̇_j| (|w_j| ρ_j + |v_j|), ρ_j
+  // the reach of that link from joint j's axis line. ρ_j of a link's own joint is fixed in its
+  // frame (every vertex); of a joint further in, it is taken at each sample from the corners of
+  // the boxes holding the link's shapes. Over a step the two links close by at most
+  // δ_ab = 1.5 Δt Σ_path max(|q̇_j|) max(|w_j| ρ_j + |v_j|) (the larger of the step's two ends;
+  // 1.5 covers growth within it), and never more than the step distance δ. The two bodies of a
+  // wrist close far slower than the tool moves; a shaft turning in its bore closes by the reach
+  // of its own section; a pair whose joints stand still does not close at all.
+  struct PathJoint {
+    int link = -1;   ///< the link whose tree joint it is
+    int moved = -1;  ///< a or b: the one of the pair it carries
+    double own = -1; ///< ρ of `moved` when it is the joint's own link (fixed), else −1
+  };
+  std::vector<std::vector<PathJoint>> paths;
+  std::vector<bool> on_a(model.nlinks);
+  for (const auto& [a, b] : m.checked) {
+    std::vector<PathJoint> path;
+    std::fill(on_a.begin(), on_a.end(), false);
+    for (int k = a; k > 0; k = model.link_parent[k]) on_a[k] = true;
+    int common = b;
+    for (; common > 0 && !on_a[common]; common = model.link_parent[common]) path.push_back({common, b});
+    for (int k = a; k > 0 && k != common; k = model.link_parent[k]) path.push_back({k, a});
+    std::erase_if(path, [&](const PathJoint& j) { return model.link_q[j.link] < 0; });  // fixed joints
+    for (PathJoint& j : path) {
+      const JointFrame& f = model.link_joint_frame[j.link];
+      if (j.link == j.moved) j.own = f.w == 0.0 ? 0.0 : m.reachFromLine(j.moved, SE3(), f.X.p, f.X.R.col(2).normalized(), true);
+    }
+    paths.push_back(std::move(path));
+  }
+  // |w_j| ρ_j + |v_j| of each path joint of a pair, at sample lever_at[pr] and the one before
+  // (kept only for the pairs being skipped).
+  std::vector<std::vector<double>> lever(paths.size()), lever_before(paths.size());
+  std::vector<int> lever_at(paths.size(), -1);
+  std::vector<double> reach_now(static_cast<size_t>(model.nlinks) * model.nlinks);  // [joint link][moved link]
+  std::vector<int> reach_at(reach_now.size(), -1);
+  auto levers = [&](size_t pr, int k) {
+    if (lever_at[pr] == k) return;
+    std::swap(lever[pr], lever_before[pr]);
+    lever[pr].resize(paths[pr].size());
+    lever_at[pr] = k;
+    for (size_t j = 0; j < paths[pr].size(); ++j) {
+      const PathJoint& pj = paths[pr][j];
+      const JointFrame& f = model.link_joint_frame[pj.link];
+      double rho = pj.own;
+      if (rho < 0.0 && f.w != 0.0) {
+        const size_t key = static_cast<size_t>(pj.link) * model.nlinks + pj.moved;
+        if (reach_at[key] != k) {
+          const SE3& T = data.link_pose[pj.link];
+          reach_now[key] = m.reachFromLine(pj.moved, data.link_pose[pj.moved], T.R * f.X.p + T.p,
+                                           (T.R * f.X.R.col(2)).normalized(), false);
+          reach_at[key] = k;
+        }
+        rho = reach_now[key];
+      }
+      lever[pr][j] = std::abs(f.w) * std::max(rho, 0.0) + std::abs(f.v);
+    }
+  };
+  // δ_ab from sample k − 1 to k (the levers at both).
+  auto closing = [&](size_t pr, int k) {
+    levers(pr, k);
+    double v = 0.0;
+    for (size_t j = 0; j < paths[pr].size(); ++j) {
+      const int i = model.link_q[paths[pr][j].link];
+      v += std::max(std::abs(run.qd_all[k - 1][i]), std::abs(run.qd_all[k][i])) * std::max(lever[pr][j], lever_before[pr][j]);
+    }
+    return std::min(1.5 * v * dt, result.step_distance);
+  };
+  std::vector<int> pair_index(static_cast<size_t>(model.nlinks) * model.nlinks, -1);
+  for (size_t pr = 0; pr < m.checked.size(); ++pr)
+    pair_index[static_cast<size_t>(m.checked[pr][0]) * model.nlinks + m.checked[pr][1]] = static_cast<int>(pr);
 
   // Broad phase: FCL's dynamic AABB tree over every object, boxes grown by half the threshold.
   fcl::DynamicAABBTreeCollisionManagerd manager;
@@ -459,12 +592,21 @@ MotionInterference InterferenceChecker::alongMotion(const Motion& motion, const 
   manager.registerObjects(raw);
   std::map<std::pair<int, int>, PairAlongMotion> seen;
   std::vector<std::pair<int, int>> order;
-  // Conservative advancement per pair: a pair's bodies close by at most δ_ab between two samples
-  // (pair_step), so at distance d > threshold they cannot come within the threshold for the next
-  // ⌈(d − threshold)/δ_ab⌉ − 1 samples, and its query is skipped there: the result is the same as
-  // querying it at every sample.
-  std::vector<int> next_query(static_cast<size_t>(model.nlinks) * model.nlinks, 0);
+  // Conservative advancement per pair: after a lower bound d > threshold on its distance, the
+  // pair's slack d − threshold shrinks by δ_ab at every sample, and while it is positive the pair
+  // cannot be within the threshold and is not queried: the result is the same as measuring it at
+  // every sample. The bound comes from a BVH traversal allowed an error of a quarter of the
+  // pair's last slack (1/1.25 of the distance at its first query): it gives up a quarter of the
+  // skip and prunes most of the traversal (on the HR120's pick 385 queries instead of 308 exact
+  // ones, 10–15 % less time). Only a pair whose bound is within the threshold is measured
+  // exactly (contact, depth, distance). FCL's distances at poses that differ carry rounding
+  // (1e-15 m): a slack is trusted down to 1 nm.
+  constexpr double kLengthTolerance = 1e-9;                 // [m]
+  std::vector<double> slack(m.checked.size(), 0.0);        // > kLengthTolerance: skipped while it lasts
+  std::vector<double> last_slack(m.checked.size(), -1.0);  // at its last query; −1: none yet
   std::vector<bool> past_limit(model.nq, false);
+  BroadPhaseVisit visit;
+  visit.excluded = &m.excluded_set;
   for (int k = 0; k < n; ++k) {
     for (int i = 0; i < model.nq; ++i) {
       const double qi = run.q_all[k][i];
@@ -475,28 +617,40 @@ MotionInterference InterferenceChecker::alongMotion(const Motion& motion, const 
                                 std::to_string(model.q_upper[i]) + "], at t = " + std::to_string(times[k]) + " s");
     }
     forwardKinematics(model, data, run.q_all[k]);
+    for (size_t pr = 0; pr < slack.size(); ++pr)
+      if (slack[pr] > kLengthTolerance) slack[pr] -= closing(pr, k);
     for (size_t o = 0; o < m.objects.size(); ++o) {
       m.objects[o]->setTransform(toFcl(data.link_pose[m.object_link[o]] * m.object_offset[o]));
       m.objects[o]->computeGrownAABB(0.5 * threshold);
     }
     if (k == 0) manager.setup(); else manager.update();
-    BroadPhaseVisit visit;
-    visit.excluded = &m.excluded_set;
+    visit.candidates.clear();
     manager.collide(&visit, collectCandidate);
     // The narrow phase measures at the true (not grown) boxes.
     for (auto& o : m.objects) o->computeAABB();
     for (const auto& [a, b] : visit.candidates) {
-      if (m.link_objects[a].empty() || m.link_objects[b].empty()) continue;
-      int& next = next_query[static_cast<size_t>(a) * model.nlinks + b];
-      if (k < next) {
+      const int pr = pair_index[static_cast<size_t>(a) * model.nlinks + b];
+      if (pr < 0) continue;  // not a checked pair
+      if (slack[pr] > kLengthTolerance) {
         ++result.narrow_phase_skipped;
         continue;
       }
       ++result.narrow_phase_queries;
-      const double step = pair_step[static_cast<size_t>(a) * model.nlinks + b];
+      double bound = 0.0;
+      if (last_slack[pr] > 0.0) {
+        bound = m.lowerBound(a, b, 0.25 * last_slack[pr], std::numeric_limits<double>::infinity());
+      } else if (last_slack[pr] < 0.0) {
+        bound = m.lowerBound(a, b, std::numeric_limits<double>::infinity(), 0.25);
+      }
+      if (bound > threshold) {
+        slack[pr] = last_slack[pr] = bound - threshold;
+        levers(pr, k);
+        continue;
+      }
       const PairClearance c = m.measure(a, b);
+      slack[pr] = last_slack[pr] = std::max(0.0, c.distance - threshold);
       if (c.distance > threshold) {
-        next = k + static_cast<int>(std::clamp(std::ceil((c.distance - threshold) / step), 1.0, static_cast<double>(n)));
+        levers(pr, k);
         continue;
       }
       auto [it, fresh] = seen.try_emplace({a, b});

@@ -15,7 +15,10 @@
 // and for colliding pairs the penetration depth and a contact point.
 // Along a motion: a broad phase (FCL's dynamic AABB tree, each box grown by half the margin)
 // hands over only the pairs that can be within the margin; the sampling step bounds how far
-// any point may move between samples (see MotionCheckOptions), so no pair tunnels.
+// any point may move between samples (see MotionCheckOptions), so no pair tunnels. A pair is
+// not measured at the samples where it cannot be within the margin (conservative advancement:
+// a lower bound on its distance, less how far the joints between its two links can close it
+// since), so the result is that of measuring every pair at every sample.
 #pragma once
 
 #include "engine/format/model.hpp"

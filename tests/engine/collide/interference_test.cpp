@@ -314,6 +314,180 @@ TEST(Interference, SkippingPairsTooFarToReachTheMarginLosesNoPairAndNoMinimum) {
   EXPECT_DOUBLE_EQ(r.pairs[0].min_time, at);
 }
 
+// Meshes for the dense-sampling check below: a closed prism over a convex outline (x, y) from
+// z0 to z1, and a tube of n sides between two circumradii.
+std::shared_ptr<TriangleMesh> prism(const std::vector<Eigen::Vector2d>& outline, double z0, double z1) {
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->name = "prism";
+  const int n = static_cast<int>(outline.size());
+  for (double z : {z0, z1})
+    for (const Eigen::Vector2d& p : outline) mesh->vertices.push_back(Vec3(p.x(), p.y(), z));
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    mesh->triangles.push_back({i, j, n + j});
+    mesh->triangles.push_back({i, n + j, n + i});
+  }
+  for (int i = 1; i + 1 < n; ++i) {
+    mesh->triangles.push_back({0, i + 1, i});
+    mesh->triangles.push_back({n, n + i, n + i + 1});
+  }
+  return mesh;
+}
+
+std::vector<Eigen::Vector2d> rectangle(double x0, double x1, double y0, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+std::vector<Eigen::Vector2d> polygon(int n, double radius) {
+  std::vector<Eigen::Vector2d> out;
+  for (int i = 0; i < n; ++i) out.emplace_back(radius * std::cos(2 * std::numbers::pi * i / n), radius * std::sin(2 * std::numbers::pi * i / n));
+  return out;
+}
+
+std::shared_ptr<TriangleMesh> tube(int n, double r_in, double r_out, double z0, double z1) {
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->name = "tube";
+  // Vertices: inner bottom, outer bottom, inner top, outer top (n each).
+  for (double z : {z0, z1})
+    for (double r : {r_in, r_out})
+      for (const Eigen::Vector2d& p : polygon(n, r)) mesh->vertices.push_back(Vec3(p.x(), p.y(), z));
+  auto v = [n](int ring, int i) { return ring * n + (i % n); };
+  for (int i = 0; i < n; ++i) {
+    mesh->triangles.push_back({v(1, i), v(1, i + 1), v(3, i + 1)});  // outer wall
+    mesh->triangles.push_back({v(1, i), v(3, i + 1), v(3, i)});
+    mesh->triangles.push_back({v(0, i), v(2, i + 1), v(0, i + 1)});  // inner wall
+    mesh->triangles.push_back({v(0, i), v(2, i), v(2, i + 1)});
+    mesh->triangles.push_back({v(2, i), v(3, i), v(3, i + 1)});      // top
+    mesh->triangles.push_back({v(2, i), v(3, i + 1), v(2, i + 1)});
+    mesh->triangles.push_back({v(0, i), v(1, i + 1), v(1, i)});      // bottom
+    mesh->triangles.push_back({v(0, i), v(0, i + 1), v(1, i + 1)});
+  }
+  return mesh;
+}
+
+CollisionShape meshShape(std::shared_ptr<TriangleMesh> mesh) {
+  CollisionShape s;
+  s.kind = CollisionShape::Kind::Mesh;
+  s.mesh = std::move(mesh);
+  return s;
+}
+
+// An arm swinging about z carries at its end a cam rolling about the arm's own axis (an
+// eccentric block) past a fixed post: the cam strikes the post, the arm's end passes within
+// the margin without touching it. Beside them an octagonal shaft (circumradius 50 mm) spins in an octagonal bore (68 mm)
+// 12.8–16.6 mm from its walls (0.068 cos 22.5° − 0.05 with a corner facing a wall, − 0.05 cos
+// 22.5° with the faces parallel): a little over the 10 mm margin at every angle.
+const char* kCamAndShaft = R"(
+module: cam
+ground: ground
+links:
+  - name: ground
+    ports:
+      - {name: o, xyz: [0, 0, 0]}
+      - {name: post, xyz: [0.509, 0.278, 0]}
+      - {name: shaft, xyz: [-1, 0, 0]}
+  - name: arm
+    mass: 1
+    com: [0.3, 0, 0]
+    inertia: [0.001, 0.03, 0.03, 0, 0, 0]
+    ports: [{name: end, xyz: [0.5, 0, 0]}]
+  - {name: cam, mass: 1, inertia: [0.01, 0.01, 0.01, 0, 0, 0]}
+  - {name: post, mass: 1, inertia: [0.01, 0.01, 0.01, 0, 0, 0]}
+  - {name: shaft, mass: 1, inertia: [0.01, 0.01, 0.01, 0, 0, 0]}
+  - {name: bore, mass: 1, inertia: [0.01, 0.01, 0.01, 0, 0, 0]}
+joints:
+  - {name: swing, type: revolute, parent: ground.o, child: arm, axis: [0, 0, 1]}
+  - {name: roll, type: revolute, parent: arm.end, child: cam, axis: [1, 0, 0]}
+  - {name: fix, type: fixed, parent: ground.post, child: post}
+  - {name: spin, type: revolute, parent: ground.shaft, child: shaft, axis: [0, 0, 1]}
+  - {name: hold, type: fixed, parent: ground.shaft, child: bore}
+)";
+
+TEST(Interference, AlongAMotionEveryPairWithinTheMarginHasTheMinimumAndContactOfExactDistancesAtEverySample) {
+  // The reference: the exact FCL distance (and contact) of every checked pair at every one of
+  // the motion's samples (atPose: no bound, no skipping). alongMotion skips a pair while a lower
+  // bound on its distance, less how far its joints can close it since, stays over the threshold;
+  // it must report the same pairs, first times, minima and deepest contact.
+  const Compiled c = compileText("rs_cam_shaft", kCamAndShaft);
+  const Model& m = c.model;
+  std::vector<std::vector<CollisionShape>> shapes(m.nlinks);
+  shapes[linkOf(m, "arm")].push_back(meshShape(prism(rectangle(0.02, 0.55, -0.02, 0.02), -0.02, 0.02)));
+  shapes[linkOf(m, "cam")].push_back(meshShape(prism(rectangle(0.0, 0.1, -0.03, 0.03), 0.0, 0.16)));  // off the roll axis
+  shapes[linkOf(m, "post")].push_back(meshShape(prism(rectangle(-0.02, 0.02, -0.02, 0.02), -0.3, 0.3)));
+  shapes[linkOf(m, "shaft")].push_back(meshShape(prism(polygon(8, 0.05), -0.15, 0.15)));
+  shapes[linkOf(m, "bore")].push_back(meshShape(tube(8, 0.068, 0.09, -0.1, 0.1)));
+  const InterferenceChecker checker(m, c.graph, shapes, {});
+  VecX start(3), end(3);
+  start << 0.0, 0.0, 0.0;
+  end << 0.8, 1.5, 1.5;
+  const Motion motion = Motion::fromSegments({"swing", "roll", "spin"}, start, {{end, 1.0}});
+  MotionCheckOptions o;
+  o.margin = 0.01;
+  const MotionInterference r = checker.alongMotion(motion, o);
+  const double threshold = std::max(o.margin, 0.5 * r.step_distance);
+
+  struct Dense {
+    double first = -1.0, minimum = 1e300, at = 0.0, depth = 0.0;
+  };
+  const std::vector<std::array<int, 2>>& pairs = checker.checked();
+  std::vector<Dense> dense(pairs.size());
+  double shaft_closest = 1e300;
+  const int shaft = linkOf(m, "shaft"), bore = linkOf(m, "bore");
+  Data data(m);
+  VecX q(3), qd(3), qdd(3);
+  for (int k = 0; k < r.samples; ++k) {
+    const double t = motion.start_time() + motion.duration() * k / (r.samples - 1);
+    motion.sample(t, q, qd, qdd);
+    forwardKinematics(m, data, q);
+    const std::vector<PairClearance> at = checker.atPose(data);
+    for (size_t i = 0; i < at.size(); ++i) {
+      if (at[i].a == std::min(shaft, bore) && at[i].b == std::max(shaft, bore)) shaft_closest = std::min(shaft_closest, at[i].distance);
+      if (at[i].distance > threshold) continue;
+      Dense& d = dense[i];
+      if (d.first < 0.0) d.first = t;
+      if (at[i].distance < d.minimum) d.minimum = at[i].distance, d.at = t;
+      if (at[i].colliding) d.depth = std::max(d.depth, at[i].depth);
+    }
+  }
+  // The scene does what it is for: the cam strikes the post, the arm passes within the margin,
+  // the shaft stays just outside it.
+  const int cam_link = linkOf(m, "cam"), post = linkOf(m, "post"), arm = linkOf(m, "arm");
+  auto denseOf = [&](int a, int b) {
+    for (size_t i = 0; i < pairs.size(); ++i)
+      if (pairs[i] == std::array<int, 2>{std::min(a, b), std::max(a, b)}) return dense[i];
+    ADD_FAILURE() << "pair not checked";
+    return Dense{};
+  };
+  EXPECT_GT(denseOf(cam_link, post).depth, 0.0);
+  EXPECT_GT(denseOf(arm, post).minimum, 0.0);
+  EXPECT_LT(denseOf(arm, post).minimum, threshold);
+  EXPECT_GT(shaft_closest, threshold);
+  EXPECT_NEAR(shaft_closest, 0.0128, 0.0005);
+
+  size_t reported = 0;
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    if (dense[i].first < 0.0) continue;
+    ++reported;
+    const PairAlongMotion* found = nullptr;
+    for (const PairAlongMotion& p : r.pairs)
+      if (p.a == pairs[i][0] && p.b == pairs[i][1]) found = &p;
+    ASSERT_NE(found, nullptr) << m.link_name[pairs[i][0]] << " – " << m.link_name[pairs[i][1]] << " missed";
+    EXPECT_DOUBLE_EQ(found->first_time, dense[i].first);
+    EXPECT_NEAR(found->min_distance, dense[i].minimum, 1e-12);
+    EXPECT_DOUBLE_EQ(found->min_time, dense[i].at);
+    EXPECT_NEAR(found->max_depth, dense[i].depth, 1e-12);
+  }
+  EXPECT_EQ(r.pairs.size(), reported);
+  // The shaft alone in its bore, 2.8 mm over the threshold: its own turn closes it by no more
+  // than its radius times the angle turned, so most samples are skipped.
+  std::vector<std::vector<CollisionShape>> bore_only(m.nlinks);
+  bore_only[shaft] = shapes[shaft];
+  bore_only[bore] = shapes[bore];
+  const MotionInterference s = InterferenceChecker(m, c.graph, bore_only, {}).alongMotion(motion, o);
+  EXPECT_TRUE(s.pairs.empty());
+  EXPECT_LT(5 * s.narrow_phase_queries, s.samples) << s.narrow_phase_queries << " queries";
+}
+
 TEST(Interference, BadInputIsRefusedOrWarnedAbout) {
   const Compiled c = compileText("rs_cubes_bad", kCubes);
   const Model& m = c.model;
