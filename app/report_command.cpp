@@ -82,6 +82,8 @@ std::string fileKey(std::string s) {
   return s;
 }
 
+bool paperCaseStudy(const Scene& scene) { return scene.top.name == "hr120" || scene.top.declared_name == "hr120"; }
+
 std::string cpuModel() {
   std::ifstream in("/proc/cpuinfo");
   std::string line;
@@ -147,7 +149,7 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     }
     progress.step("torque plots");
     try {
-      parts.plots = renderTorquePlots(parts.runs, dir);
+      parts.plots = renderTorquePlots(parts.runs, dir, paperCaseStudy(scene));
     } catch (const render::ContextError& e) {
       parts.pictures_error = std::string("No plots: ") + e.what();
     }

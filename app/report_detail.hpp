@@ -74,6 +74,9 @@ std::string fileKey(std::string s);
 std::string cpuModel();
 /// Writes a PNG atomically (temporary file, then rename); the temporary is removed when either fails.
 void writePngAtomically(const render::Image& image, const std::filesystem::path& path);
+/// True for the paper's case study, the HR120 (the scene's top module is `hr120`): only its
+/// captions cite the paper's figures and tables; any other robot's say what they show alone.
+bool paperCaseStudy(const Scene& scene);
 
 // [SECTION] the per-topic sections (report_sections.cpp) --------------------------------------
 
@@ -87,7 +90,8 @@ struct Picture {
 std::vector<Picture> renderPictures(const Scene& scene, const std::filesystem::path& dir,
                                     std::vector<Diagnostic>& warnings, Progress& progress);
 /// One torque plot per main joint, a curve per level set.
-std::vector<Picture> renderTorquePlots(const std::vector<LevelRun>& runs, const std::filesystem::path& dir);
+std::vector<Picture> renderTorquePlots(const std::vector<LevelRun>& runs, const std::filesystem::path& dir,
+                                       bool cite_paper);
 
 /// The level sets of the report: high, intermediate, low, then each top-level module focused.
 std::vector<LevelSet> levelSets(const FlatGraph& graph);

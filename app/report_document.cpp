@@ -83,7 +83,8 @@ std::string reportMarkdown(const ReportOptions& o, const Scene& scene, const Mot
   md << "## Sizing\n\n" << sizing << "\n";
   md << "## Vibration\n\n" << vibration << "\n";
   md << "## Computation time per level\n\n";
-  md << "Inverse dynamics of a 1,000-sample motion, single thread, measured now (the paper's Tables I and II).\n\n";
+  md << "Inverse dynamics of a 1,000-sample motion, single thread, measured now"
+     << (paperCaseStudy(scene) ? " (the paper's Tables I and II)" : "") << ".\n\n";
   md << "| levels | µs per sample | ms per 1,000-sample motion |\n|---|---|---|\n";
   for (const LevelRun& r : runs)
     if (r.run) md << "| " << r.set.name << " | " << number(r.us_per_sample, 3) << " | " << number(r.ms_per_motion, 3) << " |\n";

@@ -140,7 +140,7 @@ std::vector<Picture> renderPictures(const Scene& scene, const fs::path& dir, std
 }
 
 /// One torque plot per main joint, a curve per level set.
-std::vector<Picture> renderTorquePlots(const std::vector<LevelRun>& runs, const fs::path& dir) {
+std::vector<Picture> renderTorquePlots(const std::vector<LevelRun>& runs, const fs::path& dir, bool cite_paper) {
   std::vector<Picture> plots;
   const LevelRun* first = nullptr;
   for (const LevelRun& r : runs)
@@ -178,7 +178,8 @@ std::vector<Picture> renderTorquePlots(const std::vector<LevelRun>& runs, const 
     plot.panels.push_back(panel);
     const std::string file = "torque_" + fileKey(joint) + ".png";
     writePngAtomically(renderer.renderPlot(plot, po), dir / file);
-    plots.push_back({file, "Joint " + joint + ": " + quantity + " at each level (and focused), the paper's Figs. 16–20."});
+    plots.push_back({file, "Joint " + joint + ": " + quantity + " at each level (and focused)" +
+                               (cite_paper ? std::string(", the paper's Figs. 16–20.") : std::string("."))});
   }
   return plots;
 }
@@ -363,8 +364,9 @@ CouplingComparison compareCoupling(const Scene& scene, const FlatGraph& graph, c
     po.height = 640;
     writePngAtomically(renderer.renderPlot(plot, po), dir / "coupling.png");
     out.plot = Picture{"coupling.png",
-                       "Commanded against realised main-joint angles when each motor is commanded as if it drove its "
-                       "joint alone: the gear coupling (the paper's gear interference) moves the others too."};
+                       std::string("Commanded against realised main-joint angles when each motor is commanded as if it "
+                                   "drove its joint alone: the gear coupling") +
+                           (paperCaseStudy(scene) ? " (the paper's gear interference)" : "") + " moves the others too."};
   } catch (const render::ContextError& e) {
     text << "\nPlot not drawn: " << e.what() << "\n";
   }

@@ -3,6 +3,7 @@
 
 #include "app/atomic_file.hpp"
 #include "app/frequency_map_picture.hpp"
+#include "app/report_detail.hpp"
 #include "app/scene_loading.hpp"
 #include "app/text_format.hpp"
 #include "engine/design/catalog.hpp"
@@ -259,8 +260,9 @@ std::string vibrationSection(const Scene& scene, const Motion& motion, const std
     render::writePng(renderer.renderPlot(plot, po), (dir / "vibration_tool_error.png").string());
     plot_md << "![The tool point's position error at each level set, along the motion (top) and after it ends "
                "(bottom, on its own scale): the rigid high level follows closely and comes to rest; the elastic "
-               "levels lag and ring about their deflected rest after the motion ends (the paper's finding: "
-               "vibration comes from the transmissions).](vibration_tool_error.png)\n\n";
+               "levels lag and ring about their deflected rest after the motion ends"
+            << (report::paperCaseStudy(scene) ? " (the paper's finding: vibration comes from the transmissions)" : "")
+            << ".](vibration_tool_error.png)\n\n";
     if (map && map->map) {
       const FrequencyMap& f = *map->map;
       const auto drawn = std::chrono::steady_clock::now();

@@ -307,6 +307,8 @@ TEST(CliReport, TheReportLabelsAPrismaticJointsForceAndUsesTheOneDesignMargin) {
   EXPECT_NE(md.str().find("| J1 | torque [N·m] |"), std::string::npos) << md.str();
   const std::string margin = "design margin " + std::to_string(static_cast<int>(rs::kDefaultDesignMargin * 1000 + 0.5)) + " mm";
   EXPECT_NE(md.str().find(margin), std::string::npos) << md.str();
+  // A robot that is not the paper's case study: its captions say what they show, citing no paper.
+  EXPECT_EQ(md.str().find("paper"), std::string::npos) << md.str();
   std::ifstream csv(dir / "dynamics_high.csv");
   std::string header;
   std::getline(csv, header);
