@@ -20,11 +20,16 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 namespace rs {
 namespace {
 
 Scene sceneFromText(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("rstation_losses_test_" + name + ".yaml");
+  // The process id in the name: CTest runs this file's tests in parallel processes, which must
+  // not write one file at the same time.
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("rstation_losses_test_" + name + "_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(path) << text;
   return loadScene(path.string());
 }
