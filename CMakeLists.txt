@@ -45,6 +45,19 @@ if(RSTATION_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Unity builds of the libraries (compile cost: a clean CI run builds everything twice on 2 cores,
+# Release and the sanitizer variant): their sources are compiled eight to a translation unit, so
+# that Eigen's templates are parsed, instantiated and optimised once per eight files instead of
+# once per file (the engine under clang -O0 and ASan: 151 s of CPU instead of 350 s). A name private
+# to one source must therefore not be private to another one too (share it in a header).
+# -DRSTATION_UNITY_BUILD=OFF compiles file by file, for quicker rebuilds of one file while editing.
+option(RSTATION_UNITY_BUILD "Compile the libraries' sources eight to a translation unit" ON)
+function(rstation_unity_build target)
+  if(RSTATION_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+endfunction()
+
 add_subdirectory(engine)
 add_subdirectory(render)
 add_subdirectory(app)

@@ -31,8 +31,6 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kDeg = M_PI / 180.0;
-
 /// A rendering failure that is not the input's fault (no GL context, a file not written).
 class RenderFailure : public std::runtime_error {
  public:
@@ -40,7 +38,7 @@ class RenderFailure : public std::runtime_error {
 };
 
 /// Runs a command body, turning every failure into "rstation: error: …" and its exit status.
-int guarded(std::ostream& err, const std::function<int()>& body) {
+int guardedRendering(std::ostream& err, const std::function<int()>& body) {
   try {
     return body();
   } catch (const SceneError& e) {
@@ -199,7 +197,7 @@ CsvTable readCsv(const std::string& path) {
 }
 
 int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& err) {
-  return guarded(err, [&] {
+  return guardedRendering(err, [&] {
     if (o.output.empty()) throw UsageError("render needs -o OUT.png");
     int width = 0, height = 0;
     parseSize(o.size, "--size", width, height);
@@ -295,7 +293,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
 }
 
 int runPlot(const PlotCommandOptions& o, std::ostream& out, std::ostream& err) {
-  return guarded(err, [&] {
+  return guardedRendering(err, [&] {
     if (o.output.empty()) throw UsageError("plot needs -o OUT.png");
     if (o.y.empty()) throw UsageError("plot needs --y COL[,COL...]");
     int width = 0, height = 0;

@@ -90,3 +90,4 @@ target_include_directories(rstation_cad SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR
 target_link_libraries(rstation_cad
   PUBLIC rstation_engine
   PRIVATE TKSTEP TKXSBase TKSTEPBase TKIGES TKMesh TKTopAlgo TKBRep TKG3d TKGeomBase TKMath TKernel)
+rstation_unity_build(rstation_engine)

@@ -58,3 +58,4 @@ target_include_directories(rstation_render
   PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${RSTATION_GLAD_DIR}/include /usr/include/imgui/backends)
 target_link_libraries(rstation_render PRIVATE assimp::assimp PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::STB glfw)
+rstation_unity_build(rstation_render)

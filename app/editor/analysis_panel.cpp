@@ -5,6 +5,7 @@
 //   [SECTION] Jobs           playback sampling, interference, workspace (worker threads)
 //   [SECTION] Panel          menu items, polling, the panel's tabs
 #include "app/editor/analysis_panel.hpp"
+#include "app/editor/imgui_helpers.hpp"
 #include "app/editor/sizing_panel.hpp"
 
 #include "app/atomic_file.hpp"
@@ -39,12 +40,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-
 /// The message of a failed load or analysis.
 std::string messageOf(const std::exception& e) {
   if (const auto* s = dynamic_cast<const SceneError*>(&e); s && !s->diagnostics().empty())
@@ -56,7 +51,6 @@ bool ready(const auto& future) {
   return future.valid() && future.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
 }
 
-ImTextureID textureId(unsigned name) { return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(name)); }
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 // The editor's Analyse › Run dynamics and its torque plot (see dynamics_panel.hpp).
 #include "app/editor/dynamics_panel.hpp"
+#include "app/editor/imgui_helpers.hpp"
 
 #include "app/editor/analysis_panel.hpp"
 #include "app/editor/inspector_fields.hpp"
@@ -21,7 +22,6 @@ namespace rs::app::editor {
 namespace {
 
 /// ImGui's texture handle for a GL texture name.
-ImTextureID textureId(unsigned name) { return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(name)); }
 
 /// Runs inverse dynamics along the scene's first motion at its own levels and then with every
 /// module at each dynamic level (high, intermediate, low). Runs on a worker thread: it touches

@@ -1,5 +1,6 @@
 // The editor's inspector (see inspector_panel.hpp).
 #include "app/editor/inspector_panel.hpp"
+#include "app/editor/imgui_helpers.hpp"
 
 #include "app/cad_meshes.hpp"
 #include "app/editor/scene_view.hpp"
@@ -17,7 +18,6 @@ namespace rs::app::editor {
 
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 
 /// "" when finite, else the reason.
 std::string finiteProblem(double v) { return std::isfinite(v) ? std::string() : std::string("must be finite"); }

@@ -1,5 +1,6 @@
 // The editor's view of its document (see scene_view.hpp).
 #include "app/editor/scene_view.hpp"
+#include "app/editor/imgui_helpers.hpp"
 
 #include "app/editor/analysis_panel.hpp"
 #include "app/editor/inspector_fields.hpp"
@@ -16,7 +17,6 @@
 namespace rs::app::editor {
 
 namespace {
-constexpr float kPi = 3.14159265358979f;
 }  // namespace
 
 SceneView::SceneView(SceneViewHost host) : host_(std::move(host)) {}

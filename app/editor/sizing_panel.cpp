@@ -1,5 +1,6 @@
 // The editor's actuator sizing (see sizing_panel.hpp).
 #include "app/editor/sizing_panel.hpp"
+#include "app/editor/imgui_helpers.hpp"
 
 #include "app/scene_loading.hpp"
 
@@ -12,12 +13,6 @@
 namespace rs::app::editor {
 
 namespace {
-
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 /// "base/S" → ("base", "S"); "S" → ("", "S").
 std::pair<std::string, std::string> splitName(const std::string& full) {

@@ -1,5 +1,6 @@
 // The editor's viewport (see viewport.hpp).
 #include "app/editor/viewport.hpp"
+#include "app/editor/imgui_helpers.hpp"
 
 #include "app/editor/scene_view.hpp"
 #include "app/editor/tree_panel.hpp"
@@ -16,10 +17,8 @@ namespace rs::app::editor {
 
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 
 /// ImGui's texture handle for a GL texture name.
-ImTextureID textureId(unsigned name) { return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(name)); }
 
 }  // namespace
 

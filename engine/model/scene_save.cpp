@@ -1,6 +1,7 @@
 // Saving a scene (scene_io.hpp): the plan of every file a save writes — where each module and
 // edited motion goes, its state, and its content merged into the file's own text so that
 // comments survive (patchYaml) — checked by loading the plan back, then the atomic write.
+#include "engine/model/scene_edit.hpp"
 #include "engine/model/scene_io.hpp"
 
 #include "engine/model/scene_save_detail.hpp"
@@ -113,21 +114,6 @@ void writeFiles(const std::vector<std::pair<std::string, std::string>>& files) {
       throw std::runtime_error("cannot write scene file '" + files[i].first + "': " + ec.message());
     }
   }
-}
-
-Module* moduleAt(Scene& scene, const std::string& path) {
-  Module* m = &scene.top;
-  std::string rest = path;
-  while (m && !rest.empty()) {
-    const auto slash = rest.find('/');
-    const std::string name = rest.substr(0, slash);
-    rest = slash == std::string::npos ? "" : rest.substr(slash + 1);
-    Module* next = nullptr;
-    for (Module& s : m->modules)
-      if (s.name == name) next = &s;
-    m = next;
-  }
-  return m;
 }
 
 // Inline modules are read from the file of the module that holds them.
