@@ -71,6 +71,20 @@ void applyLevelSets(editor::Document& doc, const std::vector<std::string>& sets)
   }
 }
 
+/// Frame k of `--orbit`: a slow left-button drag across the viewport, every 200 frames a sweep
+/// of up to 400 px (at most 80 % of the viewport's width, so that it never leaves it) with the
+/// button released on the first, so that the camera moves every frame.
+editor::FrameInput orbitDrag(const editor::Editor& ed, int k) {
+  editor::FrameInput input;
+  if (const editor::WidgetInfo* v = ed.widget("Viewport")) {
+    const float step = std::min(2.0f, 0.8f * (v->x1 - v->x0) / 200.0f);  // px a frame
+    input.mouse_x = 0.5f * (v->x0 + v->x1) + (float(k % 200) - 100.0f) * step;
+    input.mouse_y = 0.5f * (v->y0 + v->y1);
+    input.mouse_down[0] = k % 200 != 0;
+  }
+  return input;
+}
+
 int runHeadless(const EditOptions& o, int w, int h, std::ostream& out, std::ostream& err) {
   std::vector<editor::ScriptCommand> script;
   if (!o.script.empty()) script = editor::loadScript(o.script);
@@ -110,15 +124,7 @@ int runHeadless(const EditOptions& o, int w, int h, std::ostream& out, std::ostr
   }
   std::vector<double> times;
   for (int k = 0; k < o.frames; ++k) {
-    editor::FrameInput input;
-    if (o.orbit) {
-      // A slow left-button drag across the viewport: the camera moves every frame.
-      if (const editor::WidgetInfo* v = ed.widget("Viewport")) {
-        input.mouse_x = 0.5f * (v->x0 + v->x1) + float(k % 200) * 2.0f - 200.0f;
-        input.mouse_y = 0.5f * (v->y0 + v->y1);
-        input.mouse_down[0] = k % 200 != 0;
-      }
-    }
+    const editor::FrameInput input = o.orbit ? orbitDrag(ed, k) : editor::FrameInput{};
     const auto start = Clock::now();
     ed.frame(w, h, 1.0 / 60.0, &input);
     target.bind();
@@ -144,7 +150,10 @@ int runWindow(const EditOptions& o, int w, int h, std::ostream& out, std::ostrea
   }
   std::vector<editor::ScriptCommand> script;
   if (!o.script.empty()) script = editor::loadScript(o.script);
-  render::WindowContext window(w, h, "RStation" + (o.scene.empty() ? std::string() : " — " + o.scene), 4, true);
+  // No multisampling in the window's framebuffer: it holds the panels, which ImGui smooths
+  // itself, and the viewport's picture, drawn with its own samples (--samples); 4× MSAA there
+  // cost a third of an orbiting frame under llvmpipe.
+  render::WindowContext window(w, h, "RStation" + (o.scene.empty() ? std::string() : " — " + o.scene), 0, true);
   render::Renderer renderer;
   editor::Document doc;
   if (!o.scene.empty() && !doc.open(o.scene)) printLoadErrors(doc, err);
@@ -205,7 +214,9 @@ int runWindow(const EditOptions& o, int w, int h, std::ostream& out, std::ostrea
     const double dt = std::chrono::duration<double>(now - last).count();
     last = now;
     window.framebufferSize(fbw, fbh);
-    ed.frame(fbw, fbh, dt, nullptr);
+    // --orbit drags the viewport as the headless loop does, in place of the window's own input.
+    const editor::FrameInput input = orbitDrag(ed, k);
+    ed.frame(fbw, fbh, dt, o.orbit ? &input : nullptr);
     render::bindWindowFramebuffer(fbw, fbh);
     ed.draw();
     if (o.frames > 0 && k == o.frames - 1 && !o.screenshot.empty()) {
@@ -216,7 +227,8 @@ int runWindow(const EditOptions& o, int w, int h, std::ostream& out, std::ostrea
     if (k > 0) times.push_back(dt);
     if (ed.quitConfirmed()) break;
   }
-  if (o.report_fps) reportFps(out, times, fbw, fbh, "window, " + window.description());
+  if (o.report_fps)
+    reportFps(out, times, fbw, fbh, std::string(o.orbit ? "orbiting, " : "idle, ") + "window, " + window.description());
   return status;
 }
 

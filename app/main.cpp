@@ -235,7 +235,7 @@ int main(int argc, char** argv) {
   edit->add_option("--frames", edit_opts.frames, "frames to run (then quit); benchmark with --report-fps");
   edit->add_option("--set", edit_opts.sets, "MODULE=LEVEL: set a module's level after opening (an undoable edit)");
   edit->add_flag("--report-fps", edit_opts.report_fps, "print frame-time statistics of the frames run");
-  edit->add_flag("--orbit", edit_opts.orbit, "benchmark frames orbit the camera (headless): the viewport redrawn each frame");
+  edit->add_flag("--orbit", edit_opts.orbit, "benchmark frames orbit the camera (headless or in the window): the viewport redrawn each frame");
   edit->add_option("--samples", edit_opts.samples, "viewport multisampling samples (default 4; 0: none)");
 
   try {

@@ -40,6 +40,7 @@ add_library(rstation_render STATIC
   image.cpp
   math.cpp
   mesh_loader.cpp
+  mesh_topology.cpp
   overlay.cpp
   ground_shadow.cpp
   pick.cpp

@@ -1,6 +1,8 @@
 // Mesh files through assimp (see mesh_loader.hpp). The only translation unit with assimp.
 #include "render/mesh_loader.hpp"
 
+#include "render/mesh_topology.hpp"
+
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
@@ -131,6 +133,7 @@ Mesh loadMeshFile(const std::string& path, NormalMode normals) {
   Mesh out;
   collect(*scene, *scene->mRootNode, Mat4f::identity(), normals, ext == ".stl", out);
   if (out.indices.empty()) throw MeshLoadError("mesh file '" + path + "' holds no triangles");
+  out.solid = isClosedOutward(out);
   return out;
 }
 

@@ -68,6 +68,7 @@ Mesh boxMesh(Vec3f size) {
   quad(m, {-x, -y, -z}, {x, -y, -z}, {x, -y, z}, {-x, -y, z}, {0, -1, 0});
   quad(m, {-x, -y, z}, {x, -y, z}, {x, y, z}, {-x, y, z}, {0, 0, 1});
   quad(m, {-x, y, -z}, {x, y, -z}, {x, -y, -z}, {-x, -y, -z}, {0, 0, -1});
+  m.solid = true;  // closed and wound outward by construction
   return m;
 }
 
@@ -76,6 +77,7 @@ Mesh cylinderMesh(float radius, float height, int segments) {
   lathe(m, {{0, 0, 0, -1}, {radius, 0, 0, -1}}, segments);
   lathe(m, {{radius, 0, 1, 0}, {radius, height, 1, 0}}, segments);
   lathe(m, {{radius, height, 0, 1}, {0, height, 0, 1}}, segments);
+  m.solid = true;  // closed and wound outward by construction
   return m;
 }
 
@@ -88,10 +90,13 @@ Mesh capsuleMesh(float radius, float height, int segments, int rings) {
   }
   for (int i = 0; i <= rings; ++i) {
     const float t = kPi / 2 * static_cast<float>(i) / static_cast<float>(rings);
-    profile.push_back({radius * std::cos(t), height + radius * std::sin(t), std::cos(t), std::sin(t)});
+    // The top pole at exactly radius 0 (cos(π/2) is −4.4e-8 in floats), so that it closes.
+    const float r = i == rings ? 0.0f : radius * std::cos(t);
+    profile.push_back({r, height + radius * std::sin(t), std::cos(t), std::sin(t)});
   }
   Mesh m;
   lathe(m, profile, segments);
+  m.solid = true;  // closed and wound outward by construction
   return m;
 }
 
@@ -99,10 +104,13 @@ Mesh sphereMesh(float radius, int segments, int rings) {
   std::vector<ProfilePoint> profile;
   for (int i = 0; i <= rings; ++i) {
     const float t = kPi * static_cast<float>(i) / static_cast<float>(rings);
-    profile.push_back({radius * std::sin(t), -radius * std::cos(t), std::sin(t), -std::cos(t)});
+    // The top pole at exactly radius 0 (sin(π) is −8.7e-8 in floats), so that it closes.
+    const float r = i == rings ? 0.0f : radius * std::sin(t);
+    profile.push_back({r, -radius * std::cos(t), std::sin(t), -std::cos(t)});
   }
   Mesh m;
   lathe(m, profile, segments);
+  m.solid = true;  // closed and wound outward by construction
   return m;
 }
 
@@ -116,6 +124,7 @@ Mesh arrowMesh(float shaft_radius, float head_radius, float head_length, int seg
   lathe(m, {{shaft_radius, shaft_end, 0, -1}, {head_radius, shaft_end, 0, -1}}, segments);
   lathe(m, {{head_radius, shaft_end, head_length * k, head_radius * k}, {0, 1, head_length * k, head_radius * k}},
         segments);
+  m.solid = true;  // closed and wound outward by construction
   return m;
 }
 
@@ -186,27 +195,66 @@ Mesh gearMesh(int teeth, float module, float face_width, bool internal) {
   auto xy = [](float angle, float radius, float zz) {
     return Vec3f{radius * std::cos(angle), radius * std::sin(angle), zz};
   };
-  // Faces: a strip between the outline and the plain circle sampled at the same angles; the
-  // outline is angularly monotonic and star-shaped about the axis, so the strip is simple.
-  // The circle lies inside the outline (bore) or outside it (rim): that sets the winding.
+  // The plain circle (bore or rim) sampled at its own angles, half a step past the outline's
+  // first point; the faces and the plain wall share these points, so the gear is closed.
+  const int circle_segments = std::max(24, teeth);
+  const float theta0 = outline.front().angle;
+  auto circle_angle = [&](int j) {  // unwrapped: j = −1 … circle_segments − 1
+    return theta0 + 2 * kPi * (static_cast<float>(j) + 0.5f) / static_cast<float>(circle_segments);
+  };
+  // Faces: the ring between the outline and the circle, zipped by angle (both are angularly
+  // monotonic and star-shaped about the axis): each triangle advances along the outline or
+  // along the circle, so every point of either is a vertex of the triangles beside it (no
+  // T-junction, no open pixel) and a face has n + circle_segments triangles.
   for (float side : {1.0f, -1.0f}) {
-    const auto base = static_cast<std::uint32_t>(m.positions.size());
+    const auto outer = static_cast<std::uint32_t>(m.positions.size());
     for (const Polar& p : outline) {
       m.positions.push_back(xy(p.angle, p.radius, side * h));
-      m.positions.push_back(xy(p.angle, rim, side * h));
-      m.normals.push_back({0, 0, side});
       m.normals.push_back({0, 0, side});
     }
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t p0 = base + static_cast<std::uint32_t>(2 * i), b0 = p0 + 1;
-      const std::uint32_t p1 = base + static_cast<std::uint32_t>(2 * ((i + 1) % n)), b1 = p1 + 1;
-      // Below the base circle the flank is radial: two outline points at one angle span no
-      // area with the circle, so that quad is left out.
-      if (outline[i].angle == outline[(i + 1) % n].angle) continue;
-      if ((side > 0) != internal)
-        m.indices.insert(m.indices.end(), {p0, p1, b1, p0, b1, b0});
+    const auto circle = static_cast<std::uint32_t>(m.positions.size());
+    for (int j = 0; j < circle_segments; ++j) {
+      m.positions.push_back(xy(circle_angle(j), rim, side * h));
+      m.normals.push_back({0, 0, side});
+    }
+    // Counter-clockwise seen from where the face looks: outline, next, circle for the top of
+    // an external gear (the circle inside), the other way round for its bottom or a ring.
+    const bool ccw = (side > 0) != internal;
+    auto triangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+      if (ccw)
+        m.indices.insert(m.indices.end(), {a, b, c});
       else
-        m.indices.insert(m.indices.end(), {p0, b1, p1, p0, b0, b1});
+        m.indices.insert(m.indices.end(), {a, c, b});
+    };
+    auto circle_point = [&](int j) { return circle + static_cast<std::uint32_t>((j + circle_segments) % circle_segments); };
+    // Signed area ×2 of (p, q, r) in the xy plane, positive counter-clockwise; the zipper's
+    // triangles (before the winding above) turn counter-clockwise for an external gear, clockwise
+    // for a ring (its circle is outside).
+    const float turn = internal ? -1.0f : 1.0f;
+    auto outline_xy = [&](std::size_t i) { return xy(outline[i % n].angle, outline[i % n].radius, 0); };
+    auto circle_xy = [&](int j) { return xy(circle_angle((j + circle_segments) % circle_segments), rim, 0); };
+    auto area2 = [](Vec3f p, Vec3f q, Vec3f r) { return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x); };
+    std::size_t i = 0;
+    int j = -1;  // the circle point just before the outline's first
+    while (i < n || j < circle_segments - 1) {
+      const float next_outline = i < n ? (i + 1 < n ? outline[i + 1].angle : theta0 + 2 * kPi) : 1e30f;
+      const float next_circle = j < circle_segments - 1 ? circle_angle(j + 1) : 1e30f;
+      // Advance along whichever comes first by angle, unless its triangle would turn the wrong
+      // way (a flank steeper than the circle point it would reach: the material is on the other
+      // side of it), when the other step is taken: every triangle then lies in the face.
+      const bool outline_ok = i < n && turn * area2(outline_xy(i), outline_xy(i + 1), circle_xy(j)) > 0;
+      const bool circle_ok = j < circle_segments - 1 && turn * area2(outline_xy(i), circle_xy(j + 1), circle_xy(j)) > 0;
+      bool along_outline = next_outline <= next_circle;
+      if (along_outline && !outline_ok && circle_ok) along_outline = false;
+      if (!along_outline && !circle_ok && outline_ok) along_outline = true;
+      const std::uint32_t o = outer + static_cast<std::uint32_t>(i % n);
+      if (along_outline) {
+        triangle(o, outer + static_cast<std::uint32_t>((i + 1) % n), circle_point(j));
+        ++i;
+      } else {
+        triangle(o, circle_point(j + 1), circle_point(j));
+        ++j;
+      }
     }
   }
   // Toothed wall: one flat quad per outline edge, facing away from the gear's material
@@ -222,12 +270,11 @@ Mesh gearMesh(int teeth, float module, float face_width, bool internal) {
     else
       quad(m, {pa.x, pa.y, -h}, {pb.x, pb.y, -h}, {pb.x, pb.y, h}, {pa.x, pa.y, h}, normalize(Vec3f{d.y, -d.x, 0}));
   }
-  // Plain wall: the bore facing the axis, or the rim facing out.
-  const int circle_segments = std::max(24, teeth);
+  // Plain wall: the bore facing the axis, or the rim facing out, through the faces' circle points.
   const float facing = internal ? 1.0f : -1.0f;
   const auto base = static_cast<std::uint32_t>(m.positions.size());
-  for (int j = 0; j <= circle_segments; ++j) {
-    const float phi = 2 * kPi * static_cast<float>(j % circle_segments) / static_cast<float>(circle_segments);
+  for (int j = 0; j < circle_segments; ++j) {
+    const float phi = circle_angle(j);
     const Vec3f normal{facing * std::cos(phi), facing * std::sin(phi), 0};
     m.positions.push_back(xy(phi, rim, -h));
     m.positions.push_back(xy(phi, rim, h));
@@ -235,12 +282,14 @@ Mesh gearMesh(int teeth, float module, float face_width, bool internal) {
     m.normals.push_back(normal);
   }
   for (int j = 0; j < circle_segments; ++j) {
-    const std::uint32_t b0 = base + 2 * j, t0 = b0 + 1, b1 = b0 + 2, t1 = b0 + 3;
+    const std::uint32_t b0 = base + 2 * j, t0 = b0 + 1;
+    const std::uint32_t b1 = base + 2 * ((j + 1) % circle_segments), t1 = b1 + 1;
     if (internal)
       m.indices.insert(m.indices.end(), {b0, b1, t1, b0, t1, t0});
     else
       m.indices.insert(m.indices.end(), {b0, t1, b1, b0, t0, t1});
   }
+  m.solid = true;  // closed and wound outward by construction
   return m;
 }
 
@@ -252,6 +301,11 @@ void appendMesh(Mesh& mesh, const Mesh& part, const Mat4f& transform) {
   for (const Vec3f& p : part.positions) mesh.positions.push_back(transformPoint(transform, p));
   for (const Vec3f& n : part.normals) mesh.normals.push_back(normalize(transformDirection(normal_map, n)));
   for (std::uint32_t i : part.indices) mesh.indices.push_back(base + i);
+  // Solids appended stay solids unless the transform mirrors them (it reverses their winding).
+  const float det = transform(0, 0) * (transform(1, 1) * transform(2, 2) - transform(1, 2) * transform(2, 1)) -
+                    transform(0, 1) * (transform(1, 0) * transform(2, 2) - transform(1, 2) * transform(2, 0)) +
+                    transform(0, 2) * (transform(1, 0) * transform(2, 1) - transform(1, 1) * transform(2, 0));
+  mesh.solid = (base == 0 || mesh.solid) && part.solid && det > 0;
 }
 
 }  // namespace rs::render

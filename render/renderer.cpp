@@ -1,7 +1,7 @@
 // The OpenGL 3.3 core renderer (see renderer.hpp).
 //
 // A frame: background gradient (a full-screen triangle, no depth), opaque lit bodies
-// (Blinn–Phong, two camera-fixed lights), triads (lit arrows), the edge pass (outlines from
+// (Blinn–Phong, two camera-fixed lights; a solid's back faces culled, Mesh::solid), triads (lit arrows), the edge pass (outlines from
 // the depth so far: post_process.hpp), unlit bodies, the ground grid (lines), the ground
 // shadow (ground_shadow.hpp), translucent bodies (X-ray: back to front, blended, no depth
 // writes, over the outlines of what they hold), then — after the multisampled colour is
@@ -127,6 +127,13 @@ struct GpuMesh {
   GLsizei count = 0;
   Bounds bounds;                     ///< in mesh coordinates (scene bounds, depth order of translucent bodies)
 };
+
+/// True when the linear part of `m` reverses orientation (det < 0): a mirrored body's winding is reversed.
+bool mirrors(const Mat4f& m) {
+  const float det = m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) - m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) +
+                    m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
+  return det < 0.0f;
+}
 
 /// A framebuffer with a colour and a depth renderbuffer.
 struct Target {
@@ -423,8 +430,17 @@ struct Renderer::Impl {
         unlit.push_back(i);
         continue;
       }
+      // A solid's back faces lie behind its front faces: culled, they cost no pixels (a fifth
+      // of an orbiting frame at the HR120's low level). Open meshes are drawn two-sided.
+      if (body.mesh && body.mesh->solid) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(mirrors(body.transform) ? GL_FRONT : GL_BACK);
+      } else {
+        glDisable(GL_CULL_FACE);
+      }
       drawMesh(body.mesh, body.transform, view, proj, body.highlight ? kHighlightColor : body.color, false);
     }
+    glDisable(GL_CULL_FACE);
     // Triads: the shared unit arrow along +z turned onto x, y and z and scaled to length.
     const float to_x[9] = {0, 0, 1, 0, 1, 0, -1, 0, 0};   // Ry(+90°): z → x
     const float to_y[9] = {1, 0, 0, 0, 0, 1, 0, -1, 0};   // Rx(−90°): z → y

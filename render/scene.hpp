@@ -19,6 +19,9 @@ struct Mesh {
   std::vector<Vec3f> positions;        ///< vertex positions (nv)
   std::vector<Vec3f> normals;          ///< unit vertex normals (nv)
   std::vector<std::uint32_t> indices;  ///< three per triangle, counter-clockwise seen from outside
+  /// The surface of a solid, closed and wound outward: its back faces are never seen, and the
+  /// renderer culls them (the generators' shapes; mesh files that isClosedOutward accepts).
+  bool solid = false;
 
   /// Number of triangles.
   std::size_t triangles() const { return indices.size() / 3; }

@@ -131,6 +131,7 @@ set_tests_properties(Window.UnderXvfb PROPERTIES
 # never OSMesa in the same process (PLATFORM.md).
 add_executable(editor_window_test ${CMAKE_CURRENT_SOURCE_DIR}/window/editor_window_test.cpp)
 target_link_libraries(editor_window_test PRIVATE rstation_editor GTest::gtest_main)
+add_dependencies(editor_window_test rstation)  # its orbit test runs `rstation edit` in a window
 rstation_test_compile_options(editor_window_test)
 if(XVFB_RUN)
   add_test(NAME EditorWindow.UnderXvfb

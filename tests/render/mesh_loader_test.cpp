@@ -3,6 +3,8 @@
 // proves the faces are wound outwards; normals are unit and agree with the winding; errors
 // name the file; the cache reads a file once.
 #include "render/mesh_loader.hpp"
+#include "render/mesh_topology.hpp"
+#include "render/procedural.hpp"
 
 #include "tests/test_util.hpp"
 
@@ -12,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -175,6 +178,66 @@ TEST(MeshCache, ReadsEachFileOnce) {
   EXPECT_EQ(cache.size(), 1u);
   EXPECT_THROW(cache.get(data("broken.stl")), MeshLoadError);
   EXPECT_EQ(cache.size(), 1u);
+}
+
+// Back faces are culled only on solids: a closed surface wound outward. Flipping the winding,
+// removing a face or turning one face round makes a box open or inconsistent.
+TEST(MeshTopology, ABoxIsAClosedOutwardSolidAndAnyDefectMakesItNone) {
+  const Mesh box = boxMesh({1, 2, 3});
+  EXPECT_TRUE(isClosedOutward(box));
+  EXPECT_NEAR(topologyOf(box).volume, 6.0, 1e-6);
+  Mesh inside_out = box;
+  for (size_t t = 0; t < inside_out.triangles(); ++t) std::swap(inside_out.indices[3 * t + 1], inside_out.indices[3 * t + 2]);
+  EXPECT_FALSE(isClosedOutward(inside_out));
+  Mesh open = box;
+  open.indices.resize(open.indices.size() - 3);
+  EXPECT_FALSE(isClosedOutward(open));
+  Mesh one_flipped = box;
+  std::swap(one_flipped.indices[1], one_flipped.indices[2]);
+  EXPECT_FALSE(isClosedOutward(one_flipped));
+}
+
+// The generators' shapes are solids, closed exactly: every edge between two places is used
+// once each way (a gear's faces share their points with its teeth and its bore, so no pixel
+// of a face opens where its triangles meet).
+TEST(MeshTopology, TheGeneratorsShapesAreSolidsAndAMirroredCopyIsNot) {
+  for (const Mesh& m : {boxMesh({1, 1, 1}), cylinderMesh(0.5f, 1.0f), sphereMesh(0.5f), capsuleMesh(0.2f, 1.0f), arrowMesh(),
+                        gearMesh(12, 0.002f, 0.01f), gearMesh(24, 0.002f, 0.01f), gearMesh(60, 0.001f, 0.01f, true),
+                        gearMesh(180, 0.002f, 0.01f, true)}) {
+    EXPECT_TRUE(m.solid);
+    const MeshTopology t = topologyOf(m);
+    EXPECT_EQ(t.repeated + t.unmatched, 0u) << t.edges << " edges, " << t.repeated << " repeated, " << t.unmatched << " unmatched";
+    EXPECT_GT(t.volume, 0.0);
+  }
+  Mesh body;
+  appendMesh(body, boxMesh({1, 1, 1}), Mat4f::identity());
+  appendMesh(body, cylinderMesh(0.2f, 1.0f), Mat4f::translation({0, 0, 1}));
+  EXPECT_TRUE(body.solid);
+  appendMesh(body, boxMesh({1, 1, 1}), Mat4f::scaling({-1, 1, 1}));
+  EXPECT_FALSE(body.solid);
+  Mesh open;
+  open.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  open.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  open.indices = {0, 1, 2};
+  Mesh with_sheet;
+  appendMesh(with_sheet, boxMesh({1, 1, 1}), Mat4f::identity());
+  appendMesh(with_sheet, open, Mat4f::identity());
+  EXPECT_FALSE(with_sheet.solid);
+}
+
+// The HR120's castings, as shipped, are solids: the renderer culls their back faces.
+TEST(MeshTopology, TheHr120CastingsAreClosedOutwardSolids) {
+  const std::filesystem::path dir = std::string(RSTATION_SOURCE_DIR) + "/assets/meshes/hr120";
+  int meshes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".stl") continue;
+    ++meshes;
+    const Mesh m = loadMeshFile(entry.path().string());
+    const MeshTopology t = topologyOf(m);
+    EXPECT_TRUE(m.solid) << entry.path() << ": " << t.edges << " edges, " << t.repeated << " repeated, " << t.unmatched
+                         << " unmatched, volume " << t.volume;
+  }
+  EXPECT_GE(meshes, 9);
 }
 
 }  // namespace

@@ -10,9 +10,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
+#include <string>
 
 namespace {
 
@@ -65,6 +69,47 @@ TEST(EditorWindow, OpensTheWorkbenchInAWindowAndDrawsFrames) {
   const std::string out = std::string(RSTATION_BINARY_DIR) + "/editor_window_screenshot.png";
   rs::render::writePng(shot, out);
   std::cout << "wrote " << out << "\n";
+}
+
+// `rstation edit --orbit` in a window drags the viewport every frame as the headless benchmark
+// does, so its frame rate times the viewport's redraw: the camera has turned by the last frame.
+TEST(EditorWindow, OrbitInAWindowTurnsTheCamera) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (CTest runs this test through xvfb-run; install xvfb and xauth)";
+  const std::string dir = std::string(RSTATION_BINARY_DIR) + "/editor_window_orbit";
+  std::filesystem::create_directories(dir);
+  auto run = [&](const std::string& name, const std::string& flags) {
+    const std::string shot = dir + "/" + name + ".png", log = dir + "/" + name + ".txt";
+    const std::string cmd = std::string(RSTATION_BINARY_DIR) + "/app/rstation edit " + RSTATION_SOURCE_DIR +
+                            "/scenes/hr120.yaml --size 1024x640 --frames 16 --report-fps --screenshot " + shot + " " +
+                            flags + " > " + log + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    std::ifstream in(log);
+    std::stringstream text;
+    text << in.rdbuf();
+    return std::make_pair(status, text.str());
+  };
+  const auto [still_status, still_log] = run("still", "");
+  if (still_status != 0 && (still_log.find("cannot start GLFW") != std::string::npos ||
+                            still_log.find("cannot open a window") != std::string::npos))
+    GTEST_SKIP() << "no window: " << still_log;
+  ASSERT_EQ(still_status, 0) << still_log;
+  const auto [orbit_status, orbit_log] = run("orbit", "--orbit");
+  ASSERT_EQ(orbit_status, 0) << orbit_log;
+  EXPECT_NE(orbit_log.find("orbiting, window"), std::string::npos) << orbit_log;
+  EXPECT_NE(still_log.find("idle, window"), std::string::npos) << still_log;
+  const rs::render::Image still = rs::render::readPng(dir + "/still.png");
+  const rs::render::Image orbit = rs::render::readPng(dir + "/orbit.png");
+  ASSERT_EQ(still.width, orbit.width);
+  ASSERT_EQ(still.height, orbit.height);
+  // The panels are the same; the robot in the viewport has moved: many pixels differ.
+  std::size_t differing = 0;
+  for (int y = 0; y < still.height; y += 2)
+    for (int x = 0; x < still.width; x += 2) {
+      const std::uint8_t* a = still.at(x, y);
+      const std::uint8_t* b = orbit.at(x, y);
+      if (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 30) ++differing;
+    }
+  EXPECT_GT(differing, 500u);
 }
 
 }  // namespace
