@@ -55,6 +55,11 @@ option(RSTATION_UNITY_BUILD "Compile the libraries' sources eight to a translati
 function(rstation_unity_build target)
   if(RSTATION_UNITY_BUILD)
     set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    # gcc warns when a class uses a type of an anonymous namespace in a file it takes for a
+    # header: in a unity build every source is included, so the warning says nothing there.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-subobject-linkage)
+    endif()
   endif()
 endfunction()
 

@@ -18,6 +18,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -37,7 +39,9 @@ std::string outDir() { return rs::test::outputDir("editor_analysis_test"); }
 /// A planar arm of three 1 m bars about z (capsules of radius 5 cm), limits ±175°, with a
 /// motion that folds it to 170°/170°, where L3 crosses L1.
 std::string threeBarScene() {
-  const fs::path dir = fs::path(outDir()) / "arm3";
+  // A folder of this process's own: CTest runs this file's tests as parallel processes, and one
+  // rewriting fold.yaml while another's Play reads it failed the soak test once.
+  const fs::path dir = fs::path(outDir()) / ("arm3_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "fold.yaml") << "joints: [j1, j2, j3]\nstart_deg: [0, 0, 0]\n"
                                       "segments:\n  - {to_deg: [20, 170, 170], duration: 2.0}\n";
