@@ -214,9 +214,11 @@ int runWindow(const EditOptions& o, int w, int h, std::ostream& out, std::ostrea
     const double dt = std::chrono::duration<double>(now - last).count();
     last = now;
     window.framebufferSize(fbw, fbh);
-    // --orbit drags the viewport as the headless loop does, in place of the window's own input.
+    // --orbit drags the viewport as the headless loop does, in place of the window's own input
+    // (a benchmark: with --frames 0 the window stays the designer's, whose input it reads).
+    const bool orbiting = o.orbit && o.frames > 0;
     const editor::FrameInput input = orbitDrag(ed, k);
-    ed.frame(fbw, fbh, dt, o.orbit ? &input : nullptr);
+    ed.frame(fbw, fbh, dt, orbiting ? &input : nullptr);
     render::bindWindowFramebuffer(fbw, fbh);
     ed.draw();
     if (o.frames > 0 && k == o.frames - 1 && !o.screenshot.empty()) {
@@ -228,7 +230,7 @@ int runWindow(const EditOptions& o, int w, int h, std::ostream& out, std::ostrea
     if (ed.quitConfirmed()) break;
   }
   if (o.report_fps)
-    reportFps(out, times, fbw, fbh, std::string(o.orbit ? "orbiting, " : "idle, ") + "window, " + window.description());
+    reportFps(out, times, fbw, fbh, std::string(o.orbit && o.frames > 0 ? "orbiting, " : "idle, ") + "window, " + window.description());
   return status;
 }
 

@@ -11,12 +11,6 @@ namespace {
 
 constexpr float kDegToRad = std::numbers::pi_v<float> / 180.0f;
 
-/// The 8 corners of a box.
-void corners(const Bounds& b, Vec3f out[8]) {
-  for (int i = 0; i < 8; ++i)
-    out[i] = {(i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z};
-}
-
 /// Direction from the target towards the eye, and the up vector, of a preset.
 void presetDirection(CameraPreset preset, Vec3f& to_eye, Vec3f& up) {
   up = {0, 0, 1};
@@ -44,7 +38,7 @@ Mat4f Camera::projection(float aspect, const Bounds& bounds) const {
     float dmin = 1e30f, dmax = 0;
     if (!bounds.empty()) {
       Vec3f c[8];
-      corners(bounds, c);
+      bounds.corners(c);
       for (const Vec3f& p : c) {
         const float depth = -transformPoint(v, p).z;
         dmin = std::min(dmin, depth);
@@ -126,7 +120,7 @@ Camera fitCamera(CameraPreset preset, const std::vector<Vec3f>& points, float as
 Camera fitCamera(CameraPreset preset, const Bounds& bounds, float aspect, float margin, float fovy_deg) {
   const Bounds b = bounds.empty() ? Bounds{{-1, -1, -1}, {1, 1, 1}} : bounds;
   std::vector<Vec3f> c(8);
-  corners(b, c.data());
+  b.corners(c.data());
   return fitCamera(preset, c, aspect, margin, fovy_deg);
 }
 

@@ -72,6 +72,12 @@ Vec3f transformDirection(const Mat4f& m, Vec3f d) {
           m(2, 0) * d.x + m(2, 1) * d.y + m(2, 2) * d.z};
 }
 
+float determinant3(const Mat4f& m) {
+  // det = m00 (m11 m22 − m12 m21) − m01 (m10 m22 − m12 m20) + m02 (m10 m21 − m11 m20)
+  return m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) - m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) +
+         m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
+}
+
 Mat4f inverse(const Mat4f& m) {
   // Laplace expansion by complementary 2×2 minors: s_i from rows 0–1, c_i from rows 2–3;
   // det = s0c5 − s1c4 + s2c3 + s3c2 − s4c1 + s5c0, and M⁻¹ = adj(M) / det.

@@ -69,6 +69,8 @@ Vec3f transformPoint(const Mat4f& m, Vec3f x);
 Vec3f transformDirection(const Mat4f& m, Vec3f d);
 /// The general inverse (cofactors); the identity when M is singular.
 Mat4f inverse(const Mat4f& m);
+/// Determinant of the upper-left 3×3 (the linear part): negative when `m` mirrors.
+float determinant3(const Mat4f& m);
 /// The transpose.
 Mat4f transpose(const Mat4f& m);
 

@@ -48,10 +48,15 @@ void collect(const aiScene& scene, const aiNode& node, const Mat4f& parent, Norm
       const aiVector3D n = mesh.mNormals ? mesh.mNormals[v] : aiVector3D(0, 0, 1);
       part.normals.push_back(normalize(transformDirection(normal_map, {n.x, n.y, n.z})));
     }
+    // A mirroring node transform (det < 0) turns the faces inside out: their order is reversed
+    // so that they stay counter-clockwise seen from outside.
+    const bool mirrored = determinant3(transform) < 0.0f;
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines left after triangulation
-      for (unsigned i = 0; i < 3; ++i) part.indices.push_back(face.mIndices[i]);
+      part.indices.push_back(face.mIndices[0]);
+      part.indices.push_back(face.mIndices[mirrored ? 2 : 1]);
+      part.indices.push_back(face.mIndices[mirrored ? 1 : 2]);
     }
     // A file without normals gets them here rather than from assimp, whose smoothing cannot
     // split a vertex the file already shares between faces (a glTF pyramid would come out

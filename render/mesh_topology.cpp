@@ -66,9 +66,12 @@ MeshTopology topologyOf(const Mesh& mesh) {
   out.edges = edges.size();
   out.volume = six_volume / 6.0;
   for (std::size_t k = 0; k < edges.size(); ++k) {
-    if (k + 1 < edges.size() && edges[k + 1] == edges[k]) ++out.repeated;
+    const bool repeated = k + 1 < edges.size() && edges[k + 1] == edges[k];
     const std::uint64_t reverse = (edges[k] << 32) | (edges[k] >> 32);
-    if (!std::binary_search(edges.begin(), edges.end(), reverse)) ++out.unmatched;
+    const bool unmatched = !std::binary_search(edges.begin(), edges.end(), reverse);
+    out.repeated += repeated;
+    out.unmatched += unmatched;
+    out.flipped += repeated && unmatched;
   }
   return out;
 }
@@ -76,7 +79,7 @@ MeshTopology topologyOf(const Mesh& mesh) {
 bool isClosedOutward(const Mesh& mesh) {
   if (mesh.triangles() < 4) return false;  // the smallest closed surface is a tetrahedron
   const MeshTopology t = topologyOf(mesh);
-  return t.volume > 0.0 && 200 * (t.repeated + t.unmatched) <= t.edges;
+  return t.volume > 0.0 && t.flipped == 0 && 200 * (t.repeated + t.unmatched) <= t.edges;
 }
 
 }  // namespace rs::render

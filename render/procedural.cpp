@@ -302,9 +302,7 @@ void appendMesh(Mesh& mesh, const Mesh& part, const Mat4f& transform) {
   for (const Vec3f& n : part.normals) mesh.normals.push_back(normalize(transformDirection(normal_map, n)));
   for (std::uint32_t i : part.indices) mesh.indices.push_back(base + i);
   // Solids appended stay solids unless the transform mirrors them (it reverses their winding).
-  const float det = transform(0, 0) * (transform(1, 1) * transform(2, 2) - transform(1, 2) * transform(2, 1)) -
-                    transform(0, 1) * (transform(1, 0) * transform(2, 2) - transform(1, 2) * transform(2, 0)) +
-                    transform(0, 2) * (transform(1, 0) * transform(2, 1) - transform(1, 1) * transform(2, 0));
+  const float det = determinant3(transform);
   mesh.solid = (base == 0 || mesh.solid) && part.solid && det > 0;
 }
 

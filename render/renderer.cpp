@@ -129,11 +129,7 @@ struct GpuMesh {
 };
 
 /// True when the linear part of `m` reverses orientation (det < 0): a mirrored body's winding is reversed.
-bool mirrors(const Mat4f& m) {
-  const float det = m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) - m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) +
-                    m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
-  return det < 0.0f;
-}
+bool mirrors(const Mat4f& m) { return determinant3(m) < 0.0f; }
 
 /// A framebuffer with a colour and a depth renderbuffer.
 struct Target {
@@ -483,10 +479,10 @@ struct Renderer::Impl {
       glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
       glDepthMask(GL_FALSE);
       glEnable(GL_CULL_FACE);
-      glCullFace(GL_BACK);
       glUniform1i(u_xray, 1);
       for (const auto& [depth, i] : translucent) {
         const Body& body = scene.bodies[i];
+        glCullFace(mirrors(body.transform) ? GL_FRONT : GL_BACK);
         Color c = body.highlight ? kHighlightColor : body.color;
         c.a = body.color.a;
         drawMesh(body.mesh, body.transform, view, proj, c, false);

@@ -7,13 +7,12 @@ namespace rs::render {
 
 namespace {
 
-/// The 8 corners of a box.
-void corners(const Bounds& b, Vec3f out[8]) {
-  for (int i = 0; i < 8; ++i)
-    out[i] = {(i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z};
-}
 
 }  // namespace
+
+void Bounds::corners(Vec3f out[8]) const {
+  for (int i = 0; i < 8; ++i) out[i] = {(i & 1) ? max.x : min.x, (i & 2) ? max.y : min.y, (i & 4) ? max.z : min.z};
+}
 
 void Bounds::add(Vec3f p) {
   min = {std::min(min.x, p.x), std::min(min.y, p.y), std::min(min.z, p.z)};
@@ -39,7 +38,7 @@ Bounds sceneBounds(const Scene& scene) {
     const Bounds local = meshBounds(*body.mesh);
     if (local.empty()) continue;
     Vec3f c[8];
-    corners(local, c);
+    local.corners(c);
     for (const Vec3f& p : c) out.add(transformPoint(body.transform, p));
   }
   for (const Triad& t : scene.triads) {

@@ -38,6 +38,8 @@ struct Bounds {
   void add(Vec3f p);
   /// Grows the bounds to hold another box.
   void add(const Bounds& b);
+  /// The 8 corners: bit 0 of the index picks max.x, bit 1 max.y, bit 2 max.z.
+  void corners(Vec3f out[8]) const;
   /// Centre of the box.
   Vec3f center() const { return (min + max) * 0.5f; }
   /// Length of the diagonal.

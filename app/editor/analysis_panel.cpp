@@ -47,9 +47,6 @@ std::string messageOf(const std::exception& e) {
   return e.what();
 }
 
-bool ready(const auto& future) {
-  return future.valid() && future.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
-}
 
 
 }  // namespace

@@ -21,7 +21,6 @@ namespace rs::app::editor {
 
 namespace {
 
-/// ImGui's texture handle for a GL texture name.
 
 /// Runs inverse dynamics along the scene's first motion at its own levels and then with every
 /// module at each dynamic level (high, intermediate, low). Runs on a worker thread: it touches

@@ -21,9 +21,6 @@ std::pair<std::string, std::string> splitName(const std::string& full) {
   return {full.substr(0, slash), full.substr(slash + 1)};
 }
 
-bool ready(const std::future<SizingJobResult>& f) {
-  return f.valid() && f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
-}
 
 }  // namespace
 

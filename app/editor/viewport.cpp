@@ -18,7 +18,6 @@ namespace rs::app::editor {
 namespace {
 
 
-/// ImGui's texture handle for a GL texture name.
 
 }  // namespace
 

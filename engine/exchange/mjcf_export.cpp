@@ -25,12 +25,12 @@ std::string quatText(const Mat3& R) {
   return f(q.w()) + " " + f(q.x()) + " " + f(q.y()) + " " + f(q.z());
 }
 
-bool isIdentity(const Mat3& R) { return (R - Mat3::Identity()).cwiseAbs().maxCoeff() == 0.0; }
+bool isIdentityRotation(const Mat3& R) { return (R - Mat3::Identity()).cwiseAbs().maxCoeff() == 0.0; }
 
 /// Writes pos and quat attributes of a pose (omitted when zero / identity).
 void pushPose(tinyxml2::XMLPrinter& x, const SE3& T) {
   if (T.p.cwiseAbs().maxCoeff() > 0.0) x.PushAttribute("pos", formatVector(T.p).c_str());
-  if (!isIdentity(T.R)) x.PushAttribute("quat", quatText(T.R).c_str());
+  if (!isIdentityRotation(T.R)) x.PushAttribute("quat", quatText(T.R).c_str());
 }
 
 /// MuJoCo's compiler checks of a moving body's inertia: mass and principal moments above its
@@ -370,7 +370,7 @@ std::string exportMjcf(const Model& model, const FlatGraph& graph, const ExportO
       }
       x.OpenElement("inertial");
       x.PushAttribute("pos", formatVector(inertia.com).c_str());
-      if (!isIdentity(p.axes)) x.PushAttribute("quat", quatText(p.axes).c_str());
+      if (!isIdentityRotation(p.axes)) x.PushAttribute("quat", quatText(p.axes).c_str());
       x.PushAttribute("mass", formatNumber(mass).c_str());
       x.PushAttribute("diaginertia", formatVector(p.moments).c_str());
       x.CloseElement();

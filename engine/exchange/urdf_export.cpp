@@ -8,7 +8,7 @@
 namespace rs {
 namespace {
 
-bool isIdentity(const SE3& T) {
+bool isIdentityPose(const SE3& T) {
   return T.p.cwiseAbs().maxCoeff() == 0.0 && (T.R - Mat3::Identity()).cwiseAbs().maxCoeff() == 0.0;
 }
 
@@ -197,7 +197,7 @@ std::string exportUrdf(const Model& model, const FlatGraph& graph, const ExportO
   // ---- named frames away from a link's URDF origin: fixed child links
   for (const ExportFrame& f : tree.frames) {
     const SE3 T = urdfFrameOf(model, f.link).inverse() * f.pose;
-    if (isIdentity(T)) continue;  // the link itself is the frame
+    if (isIdentityPose(T)) continue;  // the link itself is the frame
     x.OpenElement("link");
     x.PushAttribute("name", f.name.c_str());
     x.CloseElement();

@@ -12,6 +12,9 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -149,8 +152,14 @@ TEST(Editor, WristAtTheLowLevelShowsItsGearTrainColouredByLevel) {
   EXPECT_NE(std::find(model.link_name.begin(), model.link_name.end(), "wrist/C4"), model.link_name.end())
       << "the wrist's gear bodies are bodies of their own";
   EXPECT_EQ(s.editor->selectedLink(), "") << "picking a level does not select the module's row";
-  const rs::render::Image frame = s.target.read();
+  rs::render::Image frame = s.target.read();
   rs::render::writePng(frame, outDir() + "/wrist_low.png");
+  // The menu bar's right end shows the scene's path, which is where the checkout is: painted over
+  // in the menu bar's own colour before the comparison, so that the golden holds in any checkout.
+  const std::uint8_t* bar = frame.at(290, 2);
+  const std::array<std::uint8_t, 4> bar_colour{bar[0], bar[1], bar[2], bar[3]};
+  for (int y = 0; y < 20; ++y)
+    for (int x = 290; x < frame.width; ++x) std::copy(bar_colour.begin(), bar_colour.end(), frame.at(x, y));
   if (fs::exists("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")) {  // goldens are made with it
     const rs::test::SnapshotResult r = rs::test::checkGolden("editor_hr120_wrist_low", frame);
     EXPECT_TRUE(r.passed) << r.message;

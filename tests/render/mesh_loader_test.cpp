@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -195,6 +197,13 @@ TEST(MeshTopology, ABoxIsAClosedOutwardSolidAndAnyDefectMakesItNone) {
   Mesh one_flipped = box;
   std::swap(one_flipped.indices[1], one_flipped.indices[2]);
   EXPECT_FALSE(isClosedOutward(one_flipped));
+  // One face turned round in 4,000 would pass the crack tolerance; culled it would be a hole.
+  Mesh sphere = sphereMesh(1.0f, 64, 32);
+  ASSERT_GT(sphere.triangles(), 3000u);
+  EXPECT_TRUE(isClosedOutward(sphere));
+  std::swap(sphere.indices[3 * 1000 + 1], sphere.indices[3 * 1000 + 2]);
+  EXPECT_EQ(topologyOf(sphere).flipped, 3u);
+  EXPECT_FALSE(isClosedOutward(sphere));
 }
 
 // The generators' shapes are solids, closed exactly: every edge between two places is used
@@ -223,6 +232,26 @@ TEST(MeshTopology, TheGeneratorsShapesAreSolidsAndAMirroredCopyIsNot) {
   appendMesh(with_sheet, boxMesh({1, 1, 1}), Mat4f::identity());
   appendMesh(with_sheet, open, Mat4f::identity());
   EXPECT_FALSE(with_sheet.solid);
+}
+
+// A node that mirrors its mesh (scale −1 in x) would turn the faces inside out; the loader
+// reverses their order, so the mirrored pyramid is the same solid, wound outward.
+TEST(MeshTopology, AMirroredNodeStaysWoundOutward) {
+  const Mesh plain = loadMeshFile(data("pyramid.gltf"));
+  ASSERT_TRUE(plain.solid);
+  std::ifstream in(data("pyramid.gltf"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string node = "\"name\": \"pyramid\"";
+  ASSERT_NE(text.find(node), std::string::npos);
+  text.replace(text.find(node), node.size(), node + ", \"scale\": [-1, 1, 1]");
+  rs::test::TempDir dir("mesh_topology_mirrored");
+  const Mesh mirrored = loadMeshFile(dir.write("mirrored.gltf", text));
+  const Bounds a = meshBounds(plain), b = meshBounds(mirrored);
+  EXPECT_NEAR(b.min.x, -a.max.x, 1e-6);
+  EXPECT_NEAR(b.max.x, -a.min.x, 1e-6);
+  EXPECT_NEAR(volume(mirrored), volume(plain), 1e-9);
+  EXPECT_GT(volume(mirrored), 0.0);
+  EXPECT_TRUE(mirrored.solid);
 }
 
 // The HR120's castings, as shipped, are solids: the renderer culls their back faces.
