@@ -428,15 +428,19 @@ struct Renderer::Impl {
       }
       // A solid's back faces lie behind its front faces: culled, they cost no pixels (a fifth
       // of an orbiting frame at the HR120's low level). Open meshes are drawn two-sided.
+      // A mirrored body's faces turn clockwise seen from outside: its front faces are the
+      // clockwise ones, for the culling and for the shader's two-sided lighting alike.
+      glFrontFace(mirrors(body.transform) ? GL_CW : GL_CCW);
       if (body.mesh && body.mesh->solid) {
         glEnable(GL_CULL_FACE);
-        glCullFace(mirrors(body.transform) ? GL_FRONT : GL_BACK);
+        glCullFace(GL_BACK);
       } else {
         glDisable(GL_CULL_FACE);
       }
       drawMesh(body.mesh, body.transform, view, proj, body.highlight ? kHighlightColor : body.color, false);
     }
     glDisable(GL_CULL_FACE);
+    glFrontFace(GL_CCW);
     // Triads: the shared unit arrow along +z turned onto x, y and z and scaled to length.
     const float to_x[9] = {0, 0, 1, 0, 1, 0, -1, 0, 0};   // Ry(+90°): z → x
     const float to_y[9] = {1, 0, 0, 0, 0, 1, 0, -1, 0};   // Rx(−90°): z → y
@@ -479,15 +483,17 @@ struct Renderer::Impl {
       glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
       glDepthMask(GL_FALSE);
       glEnable(GL_CULL_FACE);
+      glCullFace(GL_BACK);
       glUniform1i(u_xray, 1);
       for (const auto& [depth, i] : translucent) {
         const Body& body = scene.bodies[i];
-        glCullFace(mirrors(body.transform) ? GL_FRONT : GL_BACK);
+        glFrontFace(mirrors(body.transform) ? GL_CW : GL_CCW);
         Color c = body.highlight ? kHighlightColor : body.color;
         c.a = body.color.a;
         drawMesh(body.mesh, body.transform, view, proj, c, false);
       }
       glUniform1i(u_xray, 0);
+      glFrontFace(GL_CCW);
       glDisable(GL_CULL_FACE);
       glDepthMask(GL_TRUE);
       glDisable(GL_BLEND);

@@ -305,4 +305,35 @@ TEST(Renderer, RejectsAnEmptyImageSize) {
   EXPECT_THROW(rs::test::GlFixture::get().renderer->render(Scene{}, topOrtho(), o), std::invalid_argument);
 }
 
+// A solid's back faces are culled, on a mirrored body the front ones' opposites: a box mirrored in
+// x (the same box) looks exactly as the box itself. Culling the wrong side would show its far
+// walls from inside, lit by normals that face away: darker faces.
+TEST(Renderer, AMirroredSolidLooksAsItselfWithItsBackFacesCulled) {
+  RSTATION_REQUIRE_GL();
+  Scene scene;
+  scene.grid = false;
+  Body body;
+  body.mesh = std::make_shared<const Mesh>(boxMesh({1, 0.6f, 0.4f}));
+  ASSERT_TRUE(body.mesh->solid);
+  body.color = {0.6f, 0.6f, 0.6f, 1};
+  scene.bodies.push_back(body);
+  Camera cam;
+  cam.eye = {2.5f, -3, 2};
+  cam.target = {0, 0, 0};
+  cam.up = {0, 0, 1};
+  RenderOptions o = flatOptions(0);
+  const Image plain = rs::test::GlFixture::get().renderer->render(scene, cam, o);
+  scene.bodies[0].transform = Mat4f::scaling({-1, 1, 1});
+  const Image mirrored = rs::test::GlFixture::get().renderer->render(scene, cam, o);
+  int box = 0, differing = 0;
+  for (int y = 0; y < plain.height; ++y)
+    for (int x = 0; x < plain.width; ++x) {
+      const std::uint8_t *a = plain.at(x, y), *b = mirrored.at(x, y);
+      box += a[0] > 60;  // the background is (10, 20, 30)
+      differing += std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 24;
+    }
+  ASSERT_GT(box, 5000);
+  EXPECT_LT(differing, box / 100) << "pixels of the box that the mirroring changed";
+}
+
 }  // namespace
