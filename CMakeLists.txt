@@ -14,7 +14,6 @@ option(RSTATION_BUILD_TESTS "Build the unit tests" ON)
 option(RSTATION_BUILD_BENCH "Build the benchmarks" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 # OpenCASCADE (CAD import: engine/exchange/cad_import.cpp, and the tests' CAD fixtures). Debian's
 # OpenCASCADEConfig.cmake checks its version exactly (asking for 7.6 fails on 7.6.3) and refuses

@@ -11,9 +11,12 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
+#include <future>
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <optional>
 
 namespace rs::app {
 
@@ -233,23 +236,47 @@ int runInfo(const SceneOptions& o, std::ostream& out, std::ostream& err) {
     json per_level = json::object();
     std::vector<std::vector<std::string>> rows{
         {"level", "links", "joints", "movable", "ports", "transmission", "loops", "gears", "dof"}};
-    for (Level level : {Level::Kinematic, Level::High, Level::Intermediate, Level::Low}) {
-      try {
-        const FlatGraph g = flatten(s.scene, uniformLevel(s.graph, level));
-        const Model ml = compile(g);
-        const Counts c = countModel(g, ml);
-        json j = countsJson(c);
-        j["loops"] = ml.ncut;
-        j["gear_loops"] = ml.ngear;
-        j["dof"] = ml.dof;
-        per_level[toString(level)] = j;
-        rows.push_back({toString(level), std::to_string(c.links), std::to_string(c.joints), std::to_string(c.movable),
-                        std::to_string(c.ports), std::to_string(c.transmission), std::to_string(ml.ncut),
-                        std::to_string(ml.ngear), std::to_string(ml.dof)});
-      } catch (const SceneError& e) {
-        per_level[toString(level)] = {{"error", e.diagnostics().front().str()}};
-        rows.push_back({toString(level), "error: " + e.diagnostics().front().message});
+    // Each level flattened and compiled on its own thread (a large model takes a tenth of a
+    // second a level), the rows then filled in order.
+    struct LevelCounts {
+      std::optional<Counts> counts;
+      int loops = 0, gear_loops = 0, dof = 0;
+      std::optional<Diagnostic> error;
+    };
+    const std::array<Level, 4> levels{Level::Kinematic, Level::High, Level::Intermediate, Level::Low};
+    std::array<std::future<LevelCounts>, 4> pending;
+    for (size_t i = 0; i < levels.size(); ++i)
+      pending[i] = std::async(std::launch::async, [&s, level = levels[i]] {
+        LevelCounts out;
+        try {
+          const FlatGraph g = flatten(s.scene, uniformLevel(s.graph, level));
+          const Model ml = compile(g);
+          out.counts = countModel(g, ml);
+          out.loops = ml.ncut;
+          out.gear_loops = ml.ngear;
+          out.dof = ml.dof;
+        } catch (const SceneError& e) {
+          out.error = e.diagnostics().front();
+        }
+        return out;
+      });
+    for (size_t i = 0; i < levels.size(); ++i) {
+      const Level level = levels[i];
+      const LevelCounts r = pending[i].get();
+      if (r.error) {
+        per_level[toString(level)] = {{"error", r.error->str()}};
+        rows.push_back({toString(level), "error: " + r.error->message});
+        continue;
       }
+      const Counts& c = *r.counts;
+      json j = countsJson(c);
+      j["loops"] = r.loops;
+      j["gear_loops"] = r.gear_loops;
+      j["dof"] = r.dof;
+      per_level[toString(level)] = j;
+      rows.push_back({toString(level), std::to_string(c.links), std::to_string(c.joints), std::to_string(c.movable),
+                      std::to_string(c.ports), std::to_string(c.transmission), std::to_string(r.loops),
+                      std::to_string(r.gear_loops), std::to_string(r.dof)});
     }
 
     json loops = json::array();

@@ -15,6 +15,8 @@ add_library(rstation_engine STATIC
   model/scene_edit_group.cpp
   model/mesh_inertia.cpp
   model/yaml_util.cpp
+  model/yaml_doc.cpp
+  model/yaml_writer.cpp
   format/formatter.cpp
   format/gears.cpp
   solve/kinematics.cpp
@@ -61,7 +63,9 @@ find_package(tinyxml2 REQUIRED)  # URDF and MJCF exchange (engine/exchange)
 # FCL (collision, distance, broad phase): its CMake target, not its pkg-config file, which
 # would add -std=c++11 (PLATFORM.md); only collide/interference.cpp includes it.
 find_package(fcl 0.7 REQUIRED)
-# libfyaml: start and end marks of every YAML node, for comment-preserving saves (model/yaml_patch.cpp).
+# libfyaml: every YAML file read (model/yaml_doc.cpp: scenes, motion profiles, catalogue, duty
+# cycles) and the start and end marks of every node for comment-preserving saves (model/yaml_patch.cpp).
+# Scenes are written by model/yaml_writer.cpp.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBFYAML REQUIRED IMPORTED_TARGET libfyaml)
 # SUNDIALS 6.4 (libsundials-dev): CVODE's BDF for stiff plants; only solve/stiff_integrator.cpp
@@ -69,7 +73,7 @@ pkg_check_modules(LIBFYAML REQUIRED IMPORTED_TARGET libfyaml)
 # the _shared ones) and calls find_dependency(OpenMP); the MPI, PETSc and hypre targets it also
 # declares are never linked here.
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
-target_link_libraries(rstation_engine PUBLIC Eigen3::Eigen PRIVATE yaml-cpp tinyxml2::tinyxml2 fcl PkgConfig::LIBFYAML
+target_link_libraries(rstation_engine PUBLIC Eigen3::Eigen PRIVATE tinyxml2::tinyxml2 fcl PkgConfig::LIBFYAML
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 
 # rstation_mesh_conversion: mesh files rewritten for an export's target (COLLADA to STL for

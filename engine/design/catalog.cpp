@@ -89,22 +89,22 @@ using namespace catalog_figures;  // the figure reader (catalog_figures.cpp)
 std::vector<TorqueSpeedPoint> readEnvelope(Reader& r, MapView& v, EntryReader& e, const char* key, double t0,
                                            const ServoMotor& m, std::vector<FigureNote>& notes, bool& good) {
   std::vector<TorqueSpeedPoint> out;
-  const YAML::Node* n = v.find(key);
+  const yamlutil::Node* n = v.find(key);
   if (!n) {
     e.error(v.node(), std::string("missing figure '") + key +
                           "' (a list [[rpm, Nm], ...], {points: [...], derived: HOW} or {rule: chord})");
     good = false;
     return out;
   }
-  YAML::Node list = *n;
+  yamlutil::Node list = *n;
   std::string note;
-  if (n->IsMap()) {
+  if (n->isMap()) {
     MapView mv(r, *n, {"points", "derived", "rule"}, std::string("envelope '") + key + "'", e.element());
     if (!mv.ok()) {
       good = false;
       return out;
     }
-    if (const YAML::Node* rule = mv.find("rule")) {
+    if (const yamlutil::Node* rule = mv.find("rule")) {
       const auto name = r.string(*rule, "rule", e.element());
       if (!name) {
         good = false;
@@ -132,8 +132,8 @@ std::vector<TorqueSpeedPoint> readEnvelope(Reader& r, MapView& v, EntryReader& e
                        "curve through the published corner points"});
       return out;
     }
-    const YAML::Node* pts = mv.find("points");
-    const YAML::Node* how = mv.find("derived");
+    const yamlutil::Node* pts = mv.find("points");
+    const yamlutil::Node* how = mv.find("derived");
     if (!pts || !how) {
       e.error(*n, std::string("envelope '") + key + "' written as a map must be {points: [...], derived: HOW} "
                                                     "or {rule: chord}");
@@ -148,7 +148,7 @@ std::vector<TorqueSpeedPoint> readEnvelope(Reader& r, MapView& v, EntryReader& e
     note = *text;
     list = *pts;
   }
-  if (!list.IsSequence() || list.size() < 2) {
+  if (!list.isSequence() || list.size() < 2) {
     e.error(list, std::string("envelope '") + key + "' must be a list of at least two [rpm, Nm] points");
     good = false;
     return out;
@@ -189,7 +189,7 @@ const std::vector<std::string> kMotorKeys = {
     "max_speed_rpm", "rotor_inertia_kgcm2", "torque_constant_Nm_per_A", "winding_resistance_ohm", "mass_kg",
     "cost", "continuous_envelope_rpm_Nm", "peak_envelope_rpm_Nm"};
 
-std::optional<ServoMotor> readMotor(Reader& r, const YAML::Node& node, size_t index) {
+std::optional<ServoMotor> readMotor(Reader& r, const yamlutil::Node& node, size_t index) {
   const std::string element = entryElement(node, "motor", index);
   const size_t errors = r.errorCount();
   ServoMotor m;
@@ -263,23 +263,24 @@ Figure stiffnessFigure(const char* per_arcmin, const char* per_rad) {
 // stiffness: {K1_..., K2_..., K3_..., T1_Nm, T2_Nm} (piecewise, strain-wave and RV datasheets) or
 // {K_...} (one slope: K1 = K2 = K3, T1 = T2 = 0).
 void readStiffness(Reader& r, MapView& v, const std::string& element, Reducer& red) {
-  const YAML::Node* n = v.find("stiffness");
+  const yamlutil::Node* n = v.find("stiffness");
   if (!n) {
     r.error(v.node(), element, "missing figure 'stiffness' ({K1_Nm_per_arcmin, K2_..., K3_..., T1_Nm, T2_Nm} or "
                                "{K_Nm_per_arcmin: X})");
     return;
   }
   // The whole figure not given: not_published / not_read, or {not_published: WHY} / {not_read: WHY}.
-  if (n->IsScalar() && (n->Scalar() == "not_published" || n->Scalar() == "not_read")) {
+  if (n->isScalar() && (n->scalar() == "not_published" || n->scalar() == "not_read")) {
     red.notes.push_back({"stiffness", false,
-                         n->Scalar() == "not_read" ? "published, but not in the copy read" : "not published"});
+                         n->scalar() == "not_read" ? "published, but not in the copy read" : "not published"});
     return;
   }
-  const bool one_key = n->IsMap() && n->size() == 1 && n->begin()->first.IsScalar();
-  const std::string only = one_key ? n->begin()->first.Scalar() : "";
+  const yamlutil::Entry first = n->isMap() && n->size() == 1 ? *n->entries().begin() : yamlutil::Entry{};
+  const std::string only = first.first.scalar();  // the one key, or ""
+
   if (only == "not_published" || only == "not_read") {
     const bool np = only == "not_published";
-    const auto why = r.string(n->begin()->second, np ? "not_published" : "not_read", element);
+    const auto why = r.string(first.second, np ? "not_published" : "not_read", element);
     if (why)
       red.notes.push_back(
           {"stiffness", false, (np ? "not published: " : "published, but not in the copy read: ") + *why});
@@ -293,7 +294,7 @@ void readStiffness(Reader& r, MapView& v, const std::string& element, Reducer& r
   if (single) {
     for (const char* other : {"K1_Nm_per_arcmin", "K1_Nm_per_rad", "K2_Nm_per_arcmin", "K2_Nm_per_rad",
                               "K3_Nm_per_arcmin", "K3_Nm_per_rad", "T1_Nm", "T2_Nm"})
-      if (const YAML::Node* o = s.find(other))
+      if (const yamlutil::Node* o = s.find(other))
         r.error(*o, element, std::string("stiffness: '") + other + "' with a single slope K: give one form");
     const Read one = e.number(stiffnessFigure("K_Nm_per_arcmin", "K_Nm_per_rad"));
     k.k1 = k.k2 = k.k3 = si(one);
@@ -309,7 +310,7 @@ void readStiffness(Reader& r, MapView& v, const std::string& element, Reducer& r
     r.error(t2.node, element, "stiffness: T2 = " + fmt(k.t2) + " N·m must exceed T1 = " + fmt(k.t1) + " N·m");
 }
 
-std::optional<Reducer> readReducer(Reader& r, const YAML::Node& node, size_t index) {
+std::optional<Reducer> readReducer(Reader& r, const yamlutil::Node& node, size_t index) {
   const std::string element = entryElement(node, "reducer", index);
   const size_t errors = r.errorCount();
   Reducer red;
@@ -412,7 +413,7 @@ const std::vector<std::string> kBearingKeys = {
     "permissible_moment_Nm", "permissible_moment_kNm", "pitch_diameter_mm", "bore_mm", "outer_diameter_mm",
     "width_mm", "mass_kg"};
 
-std::optional<Bearing> readBearing(Reader& r, const YAML::Node& node, size_t index) {
+std::optional<Bearing> readBearing(Reader& r, const yamlutil::Node& node, size_t index) {
   const std::string element = entryElement(node, "bearing", index);
   const size_t errors = r.errorCount();
   Bearing b;
@@ -452,7 +453,7 @@ std::optional<Bearing> readBearing(Reader& r, const YAML::Node& node, size_t ind
 }
 
 // [SECTION] Files.
-std::optional<YAML::Node> parseFile(const std::string& path, std::vector<Diagnostic>& errors) {
+std::optional<yamlutil::Document> parseFile(const std::string& path, std::vector<Diagnostic>& errors) {
   SourceMark m;
   m.file = path;
   std::ifstream in(path, std::ios::binary);
@@ -472,17 +473,15 @@ std::optional<YAML::Node> parseFile(const std::string& path, std::vector<Diagnos
     return std::nullopt;
   }
   try {
-    YAML::Node root = YAML::Load(all);
-    if (root.IsNull()) {
+    yamlutil::Document doc = yamlutil::Document::parse(all);
+    if (doc.root().isNull()) {
       errors.push_back({m, "", "file is empty; a catalogue file is a map with motors:, reducers: and/or bearings:"});
       return std::nullopt;
     }
-    return root;
-  } catch (const YAML::ParserException& e) {
-    m.line = e.mark.line + 1;
-    m.column = e.mark.column + 1;
-    errors.push_back({m, "", "malformed YAML: " + e.msg});
-  } catch (const YAML::Exception& e) {
+    return doc;
+  } catch (const yamlutil::ParseError& e) {
+    m.line = e.line;
+    m.column = e.column;
     errors.push_back({m, "", std::string("malformed YAML: ") + e.what()});
   }
   return std::nullopt;
@@ -490,9 +489,9 @@ std::optional<YAML::Node> parseFile(const std::string& path, std::vector<Diagnos
 
 template <class Entry, class ReadFn>
 void readList(Reader& r, MapView& v, const char* key, const char* kind, std::vector<Entry>& out, ReadFn read) {
-  const YAML::Node* list = v.find(key);
+  const yamlutil::Node* list = v.find(key);
   if (!list) return;
-  if (!list->IsSequence()) {
+  if (!list->isSequence()) {
     r.error(*list, "", std::string("'") + key + "' must be a list of " + kind + " entries");
     return;
   }
@@ -521,8 +520,9 @@ Catalog loadCatalog(const std::string& directory) {
     errors.push_back({dir_mark, "", "catalogue folder '" + directory + "' holds no *.yaml file"});
   for (const std::string& path : files) {
     cat.files.push_back(path);
-    const std::optional<YAML::Node> root = parseFile(path, errors);
-    if (!root) continue;
+    const std::optional<yamlutil::Document> doc = parseFile(path, errors);
+    if (!doc) continue;
+    const std::optional<yamlutil::Node> root = doc->root();
     Reader r(path, errors);
     MapView v(r, *root, {"motors", "reducers", "bearings"}, "catalogue file", "");
     if (!v.ok()) continue;

@@ -35,22 +35,22 @@ Read EntryReader::figure(const Figure& f, std::optional<double> lo_override) {
     return out;
   }
   const Unit& u = *present[0];
-  const YAML::Node& n = *v_.find(u.key);
+  const yamlutil::Node& n = *v_.find(u.key);
   out.key = u.key;
   out.node = n;
   std::optional<double> raw;
-  if (n.IsScalar() && (n.Scalar() == "not_published" || n.Scalar() == "not_read")) {
+  if (n.isScalar() && (n.scalar() == "not_published" || n.scalar() == "not_read")) {
     out.how = Read::How::NotPublished;
-    out.note = n.Scalar() == "not_read" ? "published, but not in the copy read" : "not published";
-  } else if (n.IsMap()) {
+    out.note = n.scalar() == "not_read" ? "published, but not in the copy read" : "not published";
+  } else if (n.isMap()) {
     MapView m(r_, n, {"value", "derived", "rule", "not_published", "not_read"}, "figure '" + out.key + "'",
               element_);
     if (!m.ok()) return invalid(out);
-    const YAML::Node* value = m.find("value");
-    const YAML::Node* derived = m.find("derived");
-    const YAML::Node* rule = m.find("rule");
-    const YAML::Node* np = m.find("not_published");
-    const YAML::Node* nr = m.find("not_read");
+    const yamlutil::Node* value = m.find("value");
+    const yamlutil::Node* derived = m.find("derived");
+    const yamlutil::Node* rule = m.find("rule");
+    const yamlutil::Node* np = m.find("not_published");
+    const yamlutil::Node* nr = m.find("not_read");
     if (np || nr) {
       if (value || derived || rule || (np && nr)) {
         r_.error(n, element_, "figure '" + out.key + "': not_published / not_read stands alone");
@@ -151,7 +151,7 @@ Figure speedRpm(const char* key, bool optional) { return {{{key, kRpm}}, optiona
 
 // The source: {document, page, url}.
 void readSource(Reader& r, MapView& v, const std::string& element, CatalogSource& out) {
-  const YAML::Node* n = v.find("source");
+  const yamlutil::Node* n = v.find("source");
   if (!n) {
     r.error(v.node(), element, "missing 'source': every entry cites the datasheet its figures come from "
                                "({document: MANUFACTURER TITLE EDITION, page: PAGE OR TABLE})");
@@ -160,7 +160,7 @@ void readSource(Reader& r, MapView& v, const std::string& element, CatalogSource
   MapView s(r, *n, {"document", "page", "url"}, "source", element);
   if (!s.ok()) return;
   auto text = [&](const char* key, std::string& dst, bool required) {
-    const YAML::Node* t = s.find(key);
+    const yamlutil::Node* t = s.find(key);
     if (!t) {
       if (required) r.error(*n, element, std::string("source has no '") + key + "'");
       return;
@@ -180,7 +180,7 @@ void readSource(Reader& r, MapView& v, const std::string& element, CatalogSource
 
 // A non-empty string field ("id", "family").
 std::string readText(Reader& r, MapView& v, const char* key, const std::string& element) {
-  const YAML::Node* n = v.find(key);
+  const yamlutil::Node* n = v.find(key);
   if (!n) {
     r.error(v.node(), element, std::string("missing '") + key + "'");
     return {};
@@ -195,10 +195,10 @@ std::string readText(Reader& r, MapView& v, const char* key, const std::string& 
 }
 
 // The entry's id, read before the rest so messages can name it.
-std::string entryElement(const YAML::Node& entry, const char* kind, size_t index) {
-  if (entry.IsMap()) {
-    const YAML::Node id = entry["id"];
-    if (id && id.IsScalar() && !id.Scalar().empty()) return std::string(kind) + " '" + id.Scalar() + "'";
+std::string entryElement(const yamlutil::Node& entry, const char* kind, size_t index) {
+  if (entry.isMap()) {
+    const yamlutil::Node id = entry["id"];
+    if (id && id.isScalar() && !id.scalar().empty()) return std::string(kind) + " '" + id.scalar() + "'";
   }
   return std::string(kind) + " #" + std::to_string(index + 1);
 }

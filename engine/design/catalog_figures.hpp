@@ -48,7 +48,7 @@ struct Read {
   double si = 0.0;          // the value in SI (Number)
   std::string key;          // the key used
   std::string rule;         // rule name (Rule)
-  YAML::Node node;          // where it was written
+  yamlutil::Node node;          // where it was written
   std::string note;         // the derived: / not_published: text
 };
 
@@ -72,7 +72,7 @@ class EntryReader {
   /// Records a rule's result as a derived figure.
   void ruled(const Read& x, const std::string& how);
   /// Records an error at `at`, naming the entry.
-  void error(const YAML::Node& at, const std::string& message) { r_.error(at, element_, message); }
+  void error(const yamlutil::Node& at, const std::string& message) { r_.error(at, element_, message); }
 
  private:
   /// Marks `out` invalid and returns it.
@@ -101,6 +101,6 @@ void readSource(Reader& r, MapView& v, const std::string& element, CatalogSource
 /// A non-empty string field ("id", "family").
 std::string readText(Reader& r, MapView& v, const char* key, const std::string& element);
 /// The entry's id, read before the rest so messages can name it.
-std::string entryElement(const YAML::Node& entry, const char* kind, size_t index);
+std::string entryElement(const yamlutil::Node& entry, const char* kind, size_t index);
 
 }  // namespace rs::catalog_figures

@@ -174,51 +174,50 @@ DutyCycle loadDutyCycle(const std::string& path) {
   if (!in) throw SceneError({{file_mark, "", "cannot open duty cycle file '" + path + "'"}});
   std::stringstream text;
   text << in.rdbuf();
-  YAML::Node root;
+  std::optional<yamlutil::Document> doc;
   try {
-    root = YAML::Load(text.str());
-  } catch (const YAML::ParserException& e) {
-    file_mark.line = e.mark.line + 1;
-    file_mark.column = e.mark.column + 1;
-    throw SceneError({{file_mark, "", "malformed YAML: " + e.msg}});
-  } catch (const YAML::Exception& e) {
+    doc = yamlutil::Document::parse(text.str());
+  } catch (const yamlutil::ParseError& e) {
+    file_mark.line = e.line;
+    file_mark.column = e.column;
     throw SceneError({{file_mark, "", std::string("malformed YAML: ") + e.what()}});
   }
+  const yamlutil::Node root = doc->root();
   Reader r(path, errors);
   const std::string element = "duty cycle";
   MapView v(r, root, {"cycle", "required_life_h"}, "duty cycle file", element);
   if (v.ok()) {
-    if (const YAML::Node* n = v.find("required_life_h"))
+    if (const yamlutil::Node* n = v.find("required_life_h"))
       if (auto x = r.number(*n, "required_life_h", element)) {
         if (!(*x > 0.0)) r.error(*n, element, "required_life_h must be positive");
         else duty.required_life = *x;
       }
-    const YAML::Node* list = v.find("cycle");
+    const yamlutil::Node* list = v.find("cycle");
     if (!list) {
       r.error(root, element, "a duty cycle needs `cycle:`, a list of {motion, repetitions, dwell}");
-    } else if (!list->IsSequence() || list->size() == 0) {
+    } else if (!list->isSequence() || list->size() == 0) {
       r.error(*list, element, "cycle must be a non-empty list of {motion, repetitions, dwell}");
     } else {
       for (size_t i = 0; i < list->size(); ++i) {
-        const YAML::Node& node = (*list)[i];
+        const yamlutil::Node& node = (*list)[i];
         MapView e(r, node, {"motion", "repetitions", "dwell"}, "cycle entry", element);
         if (!e.ok()) continue;
         DutyEntry d;
         d.mark = r.mark(node);
         const std::string el = "cycle entry " + std::to_string(i + 1);
-        if (const YAML::Node* n = e.find("motion")) {
+        if (const yamlutil::Node* n = e.find("motion")) {
           if (auto s = r.string(*n, "motion", el)) d.motion = *s;
         } else {
           r.error(node, el, "a cycle entry names its `motion` (one the scene names)");
         }
-        if (const YAML::Node* n = e.find("repetitions"))
+        if (const yamlutil::Node* n = e.find("repetitions"))
           if (auto x = r.number(*n, "repetitions", el)) {
             if (!(*x >= 1.0) || *x != std::floor(*x) || *x > 1e9)
               r.error(*n, el, "repetitions must be a whole number ≥ 1, got " + yamlutil::formatNumber(*x));
             else
               d.repetitions = static_cast<int>(*x);
           }
-        if (const YAML::Node* n = e.find("dwell"))
+        if (const yamlutil::Node* n = e.find("dwell"))
           if (auto x = r.number(*n, "dwell", el)) {
             if (!(*x >= 0.0) || *x > 1e9) r.error(*n, el, "dwell must be a time ≥ 0 s, got " + yamlutil::formatNumber(*x));
             else d.dwell = *x;

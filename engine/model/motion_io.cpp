@@ -106,30 +106,31 @@ Motion parseMotionCsv(const std::string& text, const std::string& path) {
 }
 
 /// The profile's YAML document. Throws SceneError at a syntax error.
-YAML::Node parseProfileYaml(const std::string& text, const std::string& path) {
+yamlutil::Document parseProfileYaml(const std::string& text, const std::string& path) {
   try {
-    return YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw SceneError({Diagnostic{{path, e.mark.line + 1, e.mark.column + 1}, "", "malformed YAML: " + e.msg}});
+    return yamlutil::Document::parse(text);
+  } catch (const yamlutil::ParseError& e) {
+    throw SceneError({Diagnostic{{path, e.line, e.column}, "", std::string("malformed YAML: ") + e.what()}});
   }
 }
 
 Motion parseMotionProfile(const std::string& text, const std::string& path) {
   std::vector<Diagnostic> errors;
-  const YAML::Node root = parseProfileYaml(text, path);
+  const yamlutil::Document doc = parseProfileYaml(text, path);
+  const yamlutil::Node root = doc.root();
   yamlutil::Reader reader(path, errors);
   yamlutil::MapView top(reader, root, {"joints", "start", "start_deg", "segments", "payload"}, "motion profile", "");
   if (!top.ok()) throw SceneError(errors);
   std::vector<std::string> joints;
-  if (const auto* j = top.find("joints"); j && j->IsSequence()) {
-    for (const auto& n : *j)
-      if (auto s = reader.string(n, "a joint name", "joints")) joints.push_back(*s);
+  if (const auto* j = top.find("joints"); j && j->isSequence()) {
+    for (size_t i = 0; i < j->size(); ++i)
+      if (auto s = reader.string((*j)[i], "a joint name", "joints")) joints.push_back(*s);
   } else {
     reader.error(top.node(), "joints", "the profile needs 'joints: [NAME, ...]'");
   }
   if (!errors.empty()) throw SceneError(errors);
   const size_t n = joints.size();
-  auto vectorOf = [&](const YAML::Node* node, bool deg, const std::string& element) -> std::optional<Eigen::VectorXd> {
+  auto vectorOf = [&](const yamlutil::Node* node, bool deg, const std::string& element) -> std::optional<Eigen::VectorXd> {
     auto v = reader.numbers(*node, n, "positions (one per joint)", element);
     if (!v) return std::nullopt;
     Eigen::VectorXd out(n);
@@ -147,7 +148,7 @@ Motion parseMotionProfile(const std::string& text, const std::string& path) {
     std::string name;  // "" : none
     SourceMark mark;
   };
-  auto payloadOf = [&](const YAML::Node& node, const std::string& element) -> std::optional<Carried> {
+  auto payloadOf = [&](const yamlutil::Node& node, const std::string& element) -> std::optional<Carried> {
     auto name = reader.string(node, "payload (a payload's name, or none)", element);
     if (!name) return std::nullopt;
     return Carried{*name == "none" ? std::string() : *name, reader.mark(node)};
@@ -158,12 +159,13 @@ Motion parseMotionProfile(const std::string& text, const std::string& path) {
   std::vector<Carried> carried;
   std::vector<MotionSegment> segments;
   const auto* segs = top.find("segments");
-  if (!segs || !segs->IsSequence() || segs->size() == 0) {
+  if (!segs || !segs->isSequence() || segs->size() == 0) {
     reader.error(top.node(), "segments", "the profile needs a non-empty list 'segments'");
     throw SceneError(errors);
   }
   int index = 0;
-  for (const auto& node : *segs) {
+  for (size_t i = 0; i < segs->size(); ++i) {
+    const yamlutil::Node node = (*segs)[i];
     const std::string element = "segment " + std::to_string(++index);
     yamlutil::MapView seg(reader, node, {"to", "to_deg", "duration", "payload"}, element, element);
     if (!seg.ok()) continue;
@@ -285,18 +287,18 @@ std::vector<MotionJointName> motionJointNames(const std::string& text, bool is_c
     }
     return out;
   }
-  const YAML::Node root = parseProfileYaml(text, path);
-  const YAML::Node joints = root.IsMap() ? root["joints"] : YAML::Node();
-  if (!joints || !joints.IsSequence())
+  const yamlutil::Document doc = parseProfileYaml(text, path);
+  const yamlutil::Node root = doc.root();
+  const yamlutil::Node joints = root.isMap() ? root["joints"] : yamlutil::Node();
+  if (!joints || !joints.isSequence())
     throw SceneError({Diagnostic{{path, 1, 1}, "joints", "the profile needs 'joints: [NAME, ...]'"}});
-  for (const YAML::Node& n : joints) {
-    const YAML::Mark m = n.Mark();
-    const SourceMark mark{path, m.line + 1, m.column + 1};
-    if (!n.IsScalar()) throw SceneError({Diagnostic{mark, "joints", "a joint name must be a string"}});
-    const std::string name = n.Scalar();
-    // A quoted name's mark is at its opening quote (yaml-cpp tags a quoted scalar "!").
-    const bool quoted = n.Tag() == "!";
-    out.push_back({name, mark, static_cast<std::size_t>(m.pos) + (quoted ? 1 : 0), name.size()});
+  for (size_t i = 0; i < joints.size(); ++i) {
+    const yamlutil::Node n = joints[i];
+    const SourceMark mark{path, n.line(), n.column()};
+    if (!n.isScalar()) throw SceneError({Diagnostic{mark, "joints", "a joint name must be a string"}});
+    const std::string name = n.scalar();
+    // A quoted name's mark is at its opening quote.
+    out.push_back({name, mark, n.offset() + (n.quoted() ? 1 : 0), name.size()});
   }
   return out;
 }

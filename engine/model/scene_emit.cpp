@@ -1,18 +1,19 @@
 // Scene files, the emitter (scene_save_detail.hpp): a Scene's modules written as YAML, one text
 // per file-included module, with include and motion entries re-based to where each file goes.
-// Numbers read back bit for bit (formatNumber); rotations are written as the rpy (or rpy_deg,
+// Numbers read back bit for bit (Writer::number); rotations are written as the rpy (or rpy_deg,
 // when exact) that reproduces them; angles of angular joints in degrees when exact. The save
 // planner (scene_save.cpp) merges these texts into the files and writes them.
 #include "engine/model/scene_save_detail.hpp"
 
 #include "engine/model/yaml_util.hpp"
+#include "engine/model/yaml_writer.hpp"
 
 #include <array>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
-#include <sstream>
-#include <stdexcept>
+#include <optional>
+#include <tuple>
 
 namespace rs {
 
@@ -106,24 +107,39 @@ Vec3 rpyForSave(const Mat3& R, std::optional<Vec3>* deg) {
   return best;
 }
 
-YAML::Emitter& num(YAML::Emitter& out, double x) { return out << formatNumber(x); }
+using yamlutil::Writer;
+constexpr Writer::Style kFlow = Writer::Style::Flow;
 
-void vec(YAML::Emitter& out, const Vec3& v) {
-  out << YAML::Flow << YAML::BeginSeq;
-  for (int i = 0; i < 3; ++i) num(out, v[i]);
-  out << YAML::EndSeq;
+void vec(Writer& out, const Vec3& v) {
+  out.beginSeq(kFlow);
+  for (int i = 0; i < 3; ++i) out.number(v[i]);
+  out.endSeq();
 }
 
 // xyz, and rpy_deg (when exact) or rpy unless the rotation is the identity.
-void pose(YAML::Emitter& out, const SE3& T) {
-  out << YAML::Key << "xyz" << YAML::Value;
+void pose(Writer& out, const SE3& T) {
+  out.key("xyz");
   vec(out, T.p);
   if (T.R != Mat3::Identity()) {
     std::optional<Vec3> deg;
     const Vec3 rpy = rpyForSave(T.R, &deg);
-    out << YAML::Key << (deg ? "rpy_deg" : "rpy") << YAML::Value;
+    out.key(deg ? "rpy_deg" : "rpy");
     vec(out, deg ? *deg : rpy);
   }
+}
+
+// The six inertia entries Ixx Iyy Izz Ixy Ixz Iyz as a flow list.
+void inertiaEntries(Writer& out, const Mat3& I) {
+  out.key("inertia").beginSeq(kFlow);
+  for (double x : {I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)}) out.number(x);
+  out.endSeq();
+}
+
+// The key of a list; a blank line before it at the top of a file keeps the files readable and
+// diff-friendly.
+void listKey(Writer& out, const char* key) {
+  if (out.depth() == 1) out.blankLine();
+  out.key(key).beginSeq();
 }
 
 struct PendingFile {
@@ -156,295 +172,229 @@ class Saver {
     // The including file comes before the files it includes: a failure names the outermost.
     const size_t slot = files.size();
     files.push_back({target, "", path.empty() ? m.name : path, path, written_as});
-    YAML::Emitter out;
-    out.SetIndent(2);
-    out << YAML::BeginMap;
+    // One allocation for most files: a URDF chain takes 117 bytes a link and joint (2.3 MB for 10,000).
+    Writer out(4096 + 150 * (m.links.size() + m.joints.size()));
+    out.beginMap();
     const std::string name = top ? m.name : (m.declared_name.empty() ? m.name : m.declared_name);
-    out << YAML::Key << "module" << YAML::Value << name;
+    out.key("module").value(name);
     if (top) {
-      if (!scene_.ground.empty()) out << YAML::Key << "ground" << YAML::Value << scene_.ground;
-      if (m.level) out << YAML::Key << "level" << YAML::Value << toString(*m.level);
+      if (!scene_.ground.empty()) out.key("ground").value(scene_.ground);
+      if (m.level) out.key("level").value(toString(*m.level));
     }
     body(out, m, target.parent_path(), path);
     if (top && !scene_.motions.empty()) {
-      out << YAML::Key << "motions" << YAML::Value << YAML::BeginSeq;
+      listKey(out, "motions");
       for (const auto& nm : scene_.motions) {
         // Keep pointing at the same file (or the one it is saved to) from the new location.
         const auto to = motion_targets_ ? motion_targets_->find(nm.name) : std::map<std::string, std::string>::const_iterator{};
         const fs::path file_target = motion_targets_ && to != motion_targets_->end() ? fs::path(to->second) : fs::path(nm.resolved);
         const std::string file = relativeFile(nm.file, file_target, target.parent_path());
-        out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << nm.name << YAML::Key << "file"
-            << YAML::Value << file;
-        if (!nm.payload.empty()) out << YAML::Key << "payload" << YAML::Value << nm.payload;
-        out << YAML::EndMap;
+        out.beginMap(kFlow).key("name").value(nm.name).key("file").value(file);
+        if (!nm.payload.empty()) out.key("payload").value(nm.payload);
+        out.endMap();
       }
-      out << YAML::EndSeq;
+      out.endSeq();
     }
     if (top && !scene_.payloads.empty()) {
-      out << YAML::Key << "payloads" << YAML::Value << YAML::BeginSeq;
+      listKey(out, "payloads");
       for (const Payload& p : scene_.payloads) {
-        out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << p.name;
-        if (!p.port.empty()) out << YAML::Key << "port" << YAML::Value << p.port;
-        out << YAML::Key << "mass" << YAML::Value;
-        num(out, p.inertia.mass);
-        out << YAML::Key << "com" << YAML::Value;
+        out.beginMap(kFlow).key("name").value(p.name);
+        if (!p.port.empty()) out.key("port").value(p.port);
+        out.key("mass").number(p.inertia.mass);
+        out.key("com");
         vec(out, p.inertia.com);
-        const Mat3& I = p.inertia.I_com;
-        out << YAML::Key << "inertia" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-        for (double x : {I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)}) num(out, x);
-        out << YAML::EndSeq << YAML::EndMap;
+        inertiaEntries(out, p.inertia.I_com);
+        out.endMap();
       }
-      out << YAML::EndSeq;
+      out.endSeq();
     }
-    out << YAML::EndMap;
-    if (!out.good())
-      throw std::runtime_error("cannot write scene file '" + target.string() + "': " + out.GetLastError());
-    files[slot].content = spaced(out.c_str());
+    out.endMap();
+    files[slot].content = out.take();
   }
 
   std::vector<PendingFile> files;
 
  private:
-  // A blank line before each top-level list keeps the files readable and diff-friendly.
-  static std::string spaced(const std::string& text) {
-    std::string out;
-    std::istringstream in(text);
-    std::string line;
-    while (std::getline(in, line)) {
-      for (const char* key : {"links:", "joints:", "gateways:", "meshes:", "springs:", "allowed_contacts:", "drives:", "modules:", "motions:", "payloads:"})
-        if (line.rfind(key, 0) == 0) out += '\n';
-      out += line + '\n';
-    }
-    return out;
-  }
-
-  void body(YAML::Emitter& out, const Module& m, const fs::path& dir, const std::string& path) {
+  void body(Writer& out, const Module& m, const fs::path& dir, const std::string& path) {
     if (!m.links.empty()) {
-      out << YAML::Key << "links" << YAML::Value << YAML::BeginSeq;
+      listKey(out, "links");
       for (const Link& l : m.links) link(out, l, dir);
-      out << YAML::EndSeq;
+      out.endSeq();
     }
     if (!m.joints.empty()) {
-      out << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;
+      listKey(out, "joints");
       for (const Joint& j : m.joints) joint(out, j);
-      out << YAML::EndSeq;
+      out.endSeq();
     }
     if (!m.gateways.empty()) {
-      out << YAML::Key << "gateways" << YAML::Value << YAML::BeginSeq;
+      listKey(out, "gateways");
       for (const Gateway& g : m.gateways)
-        out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << g.name << YAML::Key << "port"
-            << YAML::Value << g.port << YAML::EndMap;
-      out << YAML::EndSeq;
+        out.beginMap(kFlow).key("name").value(g.name).key("port").value(g.port).endMap();
+      out.endSeq();
     }
     if (!m.meshes.empty()) {
-      out << YAML::Key << "meshes" << YAML::Value << YAML::BeginSeq;
+      listKey(out, "meshes");
       for (const Mesh& mesh : m.meshes) {
-        out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << mesh.name << YAML::Key << "type"
-            << YAML::Value << toString(mesh.type) << YAML::Key << "a" << YAML::Value << mesh.a << YAML::Key << "b"
-            << YAML::Value << mesh.b;
-        if (mesh.crossed) out << YAML::Key << "crossed" << YAML::Value << "true";
-        if (mesh.center_distance > 0.0) {
-          out << YAML::Key << "center_distance" << YAML::Value;
-          num(out, mesh.center_distance);
-        }
-        if (mesh.efficiency) {
-          out << YAML::Key << "efficiency" << YAML::Value;
-          num(out, *mesh.efficiency);
-        }
-        if (mesh.reverse_efficiency) {
-          out << YAML::Key << "reverse_efficiency" << YAML::Value;
-          num(out, *mesh.reverse_efficiency);
-        }
-        out << YAML::EndMap;
+        out.beginMap(kFlow).key("name").value(mesh.name).key("type").value(toString(mesh.type));
+        out.key("a").value(mesh.a).key("b").value(mesh.b);
+        if (mesh.crossed) out.key("crossed").value("true");
+        if (mesh.center_distance > 0.0) out.key("center_distance").number(mesh.center_distance);
+        if (mesh.efficiency) out.key("efficiency").number(*mesh.efficiency);
+        if (mesh.reverse_efficiency) out.key("reverse_efficiency").number(*mesh.reverse_efficiency);
+        out.endMap();
       }
-      out << YAML::EndSeq;
+      out.endSeq();
     }
     if (!m.springs.empty()) {
-      out << YAML::Key << "springs" << YAML::Value << YAML::BeginSeq;
+      listKey(out, "springs");
       for (const Spring& sp : m.springs) {
         const char* type = sp.type == SpringType::Linear ? "linear" : sp.type == SpringType::Gas ? "gas" : "torsional";
-        out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << sp.name << YAML::Key << "type"
-            << YAML::Value << type;
+        out.beginMap(kFlow).key("name").value(sp.name).key("type").value(type);
         if (sp.type == SpringType::Torsional) {
-          out << YAML::Key << "joint" << YAML::Value << sp.joint << YAML::Key << "rest" << YAML::Value;
-          num(out, sp.rest);
+          out.key("joint").value(sp.joint).key("rest").number(sp.rest);
         } else {
-          out << YAML::Key << "a" << YAML::Value << sp.a << YAML::Key << "b" << YAML::Value << sp.b;
-          if (sp.type == SpringType::Linear) {
-            out << YAML::Key << "rest_length" << YAML::Value;
-            num(out, sp.rest);
-          }
+          out.key("a").value(sp.a).key("b").value(sp.b);
+          if (sp.type == SpringType::Linear) out.key("rest_length").number(sp.rest);
         }
-        for (const auto& [key, value] : {std::pair{"stiffness", sp.stiffness}, std::pair{"damping", sp.damping},
-                                         std::pair{"preload", sp.preload}}) {
-          out << YAML::Key << key << YAML::Value;
-          num(out, value);
-        }
+        out.key("stiffness").number(sp.stiffness).key("damping").number(sp.damping).key("preload").number(sp.preload);
         if (sp.type == SpringType::Gas) {
-          out << YAML::Key << "table" << YAML::Value << YAML::BeginMap << YAML::Key << "length" << YAML::Value << YAML::BeginSeq;
-          for (double x : sp.table_length) num(out, x);
-          out << YAML::EndSeq << YAML::Key << "force" << YAML::Value << YAML::BeginSeq;
-          for (double x : sp.table_force) num(out, x);
-          out << YAML::EndSeq << YAML::EndMap;
+          out.key("table").beginMap().key("length").beginSeq();
+          for (double x : sp.table_length) out.number(x);
+          out.endSeq().key("force").beginSeq();
+          for (double x : sp.table_force) out.number(x);
+          out.endSeq().endMap();
         }
-        if (!sp.host.empty()) out << YAML::Key << "host" << YAML::Value << sp.host;
-        out << YAML::EndMap;
+        if (!sp.host.empty()) out.key("host").value(sp.host);
+        out.endMap();
       }
-      out << YAML::EndSeq;
+      out.endSeq();
     }
     if (!m.allowed_contacts.empty()) {
-      out << YAML::Key << "allowed_contacts" << YAML::Value << YAML::BeginSeq;
+      listKey(out, "allowed_contacts");
       for (const AllowedContact& c : m.allowed_contacts) {
-        out << YAML::Flow << YAML::BeginMap << YAML::Key << "a" << YAML::Value << c.a << YAML::Key << "b" << YAML::Value << c.b;
-        if (!c.reason.empty()) out << YAML::Key << "reason" << YAML::Value << c.reason;
-        out << YAML::EndMap;
+        out.beginMap(kFlow).key("a").value(c.a).key("b").value(c.b);
+        if (!c.reason.empty()) out.key("reason").value(c.reason);
+        out.endMap();
       }
-      out << YAML::EndSeq;
+      out.endSeq();
     }
     if (!m.drives.empty()) {
-      out << YAML::Key << "drives" << YAML::Value << YAML::BeginSeq;
+      listKey(out, "drives");
       for (const Drive& d : m.drives) {
-        out << YAML::Flow << YAML::BeginMap << YAML::Key << "joint" << YAML::Value << d.joint;
-        if (!d.motor.empty()) out << YAML::Key << "motor" << YAML::Value << d.motor;
-        if (!d.reducer.empty()) out << YAML::Key << "reducer" << YAML::Value << d.reducer;
-        if (!d.bearing.empty()) out << YAML::Key << "bearing" << YAML::Value << d.bearing;
-        if (d.ratio > 0.0) {
-          out << YAML::Key << "ratio" << YAML::Value;
-          num(out, d.ratio);
-        }
-        out << YAML::EndMap;
+        out.beginMap(kFlow).key("joint").value(d.joint);
+        if (!d.motor.empty()) out.key("motor").value(d.motor);
+        if (!d.reducer.empty()) out.key("reducer").value(d.reducer);
+        if (!d.bearing.empty()) out.key("bearing").value(d.bearing);
+        if (d.ratio > 0.0) out.key("ratio").number(d.ratio);
+        out.endMap();
       }
-      out << YAML::EndSeq;
+      out.endSeq();
     }
     if (!m.modules.empty()) {
-      out << YAML::Key << "modules" << YAML::Value << YAML::BeginSeq;
+      listKey(out, "modules");
       for (const Module& sub : m.modules) {
         const std::string sub_path = path.empty() ? sub.name : path + "/" + sub.name;
         if (!sub.file.empty()) {
           const auto to = module_targets_ ? module_targets_->find(sub_path) : std::map<std::string, std::string>::const_iterator{};
           const fs::path sub_target = module_targets_ && to != module_targets_->end() ? fs::path(to->second) : dir / sub.file;
           const std::string file = relativeFile(sub.file, sub_target, dir);
-          out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << sub.name << YAML::Key << "file"
-              << YAML::Value << file;
-          if (sub.level) out << YAML::Key << "level" << YAML::Value << toString(*sub.level);
-          if (!sub.host.empty()) out << YAML::Key << "host" << YAML::Value << sub.host;
-          out << YAML::EndMap;
+          out.beginMap(kFlow).key("name").value(sub.name).key("file").value(file);
+          if (sub.level) out.key("level").value(toString(*sub.level));
+          if (!sub.host.empty()) out.key("host").value(sub.host);
+          out.endMap();
           if (recurse_) collect(sub, sub_target, false, sub_path, file);
         } else {
-          out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << sub.name;
-          if (sub.level) out << YAML::Key << "level" << YAML::Value << toString(*sub.level);
-          if (!sub.host.empty()) out << YAML::Key << "host" << YAML::Value << sub.host;
+          out.beginMap().key("name").value(sub.name);
+          if (sub.level) out.key("level").value(toString(*sub.level));
+          if (!sub.host.empty()) out.key("host").value(sub.host);
           body(out, sub, dir, sub_path);
-          out << YAML::EndMap;
+          out.endMap();
         }
       }
-      out << YAML::EndSeq;
+      out.endSeq();
     }
   }
 
-  void link(YAML::Emitter& out, const Link& l, const fs::path& dir) {
-    out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << l.name;
-    if (l.role != Role::Main) out << YAML::Key << "role" << YAML::Value << toString(l.role);
-    if (!l.host.empty()) out << YAML::Key << "host" << YAML::Value << l.host;
+  void link(Writer& out, const Link& l, const fs::path& dir) {
+    out.beginMap().key("name").value(l.name);
+    if (l.role != Role::Main) out.key("role").value(toString(l.role));
+    if (!l.host.empty()) out.key("host").value(l.host);
     if (l.has_inertia) {
-      out << YAML::Key << "mass" << YAML::Value;
-      num(out, l.inertia.mass);
-      out << YAML::Key << "com" << YAML::Value;
+      out.key("mass").number(l.inertia.mass);
+      out.key("com");
       vec(out, l.inertia.com);
-      const Mat3& I = l.inertia.I_com;
-      out << YAML::Key << "inertia" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-      for (double x : {I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)}) num(out, x);
-      out << YAML::EndSeq;
+      inertiaEntries(out, l.inertia.I_com);
     }
-    if (l.inertia_check_warn) out << YAML::Key << "inertia_check" << YAML::Value << "warn";
+    if (l.inertia_check_warn) out.key("inertia_check").value("warn");
     shapes(out, "mesh", l.visuals, dir);
     shapes(out, "collision", l.collisions, dir);
     if (l.gear) {
       const GearSpec& g = *l.gear;
-      out << YAML::Key << "gear" << YAML::Value << YAML::Flow << YAML::BeginMap;
-      if (g.rack) out << YAML::Key << "rack" << YAML::Value << "true";
-      if (g.teeth > 0) out << YAML::Key << "teeth" << YAML::Value << g.teeth;
-      if (g.module > 0.0) {
-        out << YAML::Key << "module" << YAML::Value;
-        num(out, g.module);
-      }
-      if (g.pitch_radius > 0.0) {
-        out << YAML::Key << "pitch_radius" << YAML::Value;
-        num(out, g.pitch_radius);
-      }
+      out.key("gear").beginMap(kFlow);
+      if (g.rack) out.key("rack").value("true");
+      if (g.teeth > 0) out.key("teeth").integer(g.teeth);
+      if (g.module > 0.0) out.key("module").number(g.module);
+      if (g.pitch_radius > 0.0) out.key("pitch_radius").number(g.pitch_radius);
       if (g.axis) {
-        out << YAML::Key << "axis" << YAML::Value;
+        out.key("axis");
         vec(out, *g.axis);
       }
       if (g.center) {
-        out << YAML::Key << "center" << YAML::Value;
+        out.key("center");
         vec(out, *g.center);
       }
-      if (g.face_width > 0.0) {
-        out << YAML::Key << "face_width" << YAML::Value;
-        num(out, g.face_width);
-      }
-      out << YAML::EndMap;
+      if (g.face_width > 0.0) out.key("face_width").number(g.face_width);
+      out.endMap();
     }
     if (l.motor) {
-      out << YAML::Key << "motor" << YAML::Value << YAML::Flow << YAML::BeginMap;
-      if (l.motor->rotor_inertia > 0.0) {
-        out << YAML::Key << "rotor_inertia" << YAML::Value;
-        num(out, l.motor->rotor_inertia);
-      }
+      out.key("motor").beginMap(kFlow);
+      if (l.motor->rotor_inertia > 0.0) out.key("rotor_inertia").number(l.motor->rotor_inertia);
       if (l.motor->friction) friction(out, *l.motor->friction);
-      out << YAML::EndMap;
+      out.endMap();
     }
     if (!l.ports.empty()) {
-      out << YAML::Key << "ports" << YAML::Value << YAML::BeginSeq;
+      out.key("ports").beginSeq();
       for (const Port& p : l.ports) {
-        out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << p.name;
+        out.beginMap(kFlow).key("name").value(p.name);
         pose(out, p.pose);
-        out << YAML::EndMap;
+        out.endMap();
       }
-      out << YAML::EndSeq;
+      out.endSeq();
     }
-    out << YAML::EndMap;
+    out.endMap();
   }
 
   // `key:` one shape as a flow map, several as a list of them; nothing when there is none.
-  static void shapes(YAML::Emitter& out, const char* key, const std::vector<MeshRef>& list, const fs::path& dir) {
+  static void shapes(Writer& out, const char* key, const std::vector<MeshRef>& list, const fs::path& dir) {
     if (list.empty()) return;
-    out << YAML::Key << key << YAML::Value;
-    if (list.size() > 1) out << YAML::BeginSeq;
+    out.key(key);
+    if (list.size() > 1) out.beginSeq();
     for (const MeshRef& mesh : list) {
-      out << YAML::Flow << YAML::BeginMap;
+      out.beginMap(kFlow);
       switch (mesh.kind) {
         case ShapeKind::File:
-          out << YAML::Key << "file" << YAML::Value << meshPath(mesh, dir);
+          out.key("file").value(meshPath(mesh, dir));
           if (mesh.scale != Vec3::Ones()) {
-            out << YAML::Key << "scale" << YAML::Value;
+            out.key("scale");
             vec(out, mesh.scale);
           }
-          if (mesh.deflection > 0.0) {
-            out << YAML::Key << "deflection" << YAML::Value;
-            num(out, mesh.deflection);
-          }
+          if (mesh.deflection > 0.0) out.key("deflection").number(mesh.deflection);
           break;
         case ShapeKind::Box:
-          out << YAML::Key << "box" << YAML::Value;
+          out.key("box");
           vec(out, mesh.size);
           break;
         case ShapeKind::Cylinder:
-          out << YAML::Key << "cylinder" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-          num(out, mesh.size.x());
-          num(out, mesh.size.y());
-          out << YAML::EndSeq;
+          out.key("cylinder").beginSeq(kFlow).number(mesh.size.x()).number(mesh.size.y()).endSeq();
           break;
         case ShapeKind::Sphere:
-          out << YAML::Key << "sphere" << YAML::Value;
-          num(out, mesh.size.x());
+          out.key("sphere").number(mesh.size.x());
           break;
       }
       pose(out, mesh.offset);
-      out << YAML::EndMap;
+      out.endMap();
     }
-    if (list.size() > 1) out << YAML::EndSeq;
+    if (list.size() > 1) out.endSeq();
   }
 
   // The mesh path as written when it still finds the same file from `dir`, else a path
@@ -457,65 +407,52 @@ class Saver {
     return target.lexically_proximate(base).generic_string();
   }
 
-  void joint(YAML::Emitter& out, const Joint& j) {
-    out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << j.name;
-    out << YAML::Key << "type" << YAML::Value << toString(j.type);
-    out << YAML::Key << "parent" << YAML::Value << j.parent;
-    out << YAML::Key << "child" << YAML::Value << j.child;
+  void joint(Writer& out, const Joint& j) {
+    out.beginMap().key("name").value(j.name);
+    out.key("type").value(toString(j.type));
+    out.key("parent").value(j.parent);
+    out.key("child").value(j.child);
     if (j.type == JointType::Revolute || j.type == JointType::Prismatic || j.type == JointType::Screw) {
-      out << YAML::Key << "axis" << YAML::Value;
+      out.key("axis");
       vec(out, j.axis);
     }
-    if (j.type == JointType::Screw) {
-      out << YAML::Key << "pitch" << YAML::Value;
-      num(out, j.pitch);
-    }
-    if (j.role != Role::Main) out << YAML::Key << "role" << YAML::Value << toString(j.role);
-    if (!j.host.empty()) out << YAML::Key << "host" << YAML::Value << j.host;
-    if (j.actuation) out << YAML::Key << "actuation" << YAML::Value << toString(*j.actuation);
+    if (j.type == JointType::Screw) out.key("pitch").number(j.pitch);
+    if (j.role != Role::Main) out.key("role").value(toString(j.role));
+    if (!j.host.empty()) out.key("host").value(j.host);
+    if (j.actuation) out.key("actuation").value(toString(*j.actuation));
     // Angular joints write degrees when the value is exactly a short number of degrees.
     const bool angular = j.type != JointType::Prismatic;
     auto degrees = [&](double rad) { return angular ? exactDegrees(rad) : std::nullopt; };
     if (j.initial != 0.0) {
       const std::optional<double> d = degrees(j.initial);
-      out << YAML::Key << (d ? "initial_deg" : "initial") << YAML::Value;
-      num(out, d.value_or(j.initial));
+      out.key(d ? "initial_deg" : "initial").number(d.value_or(j.initial));
     }
     const JointLimits& lim = j.limits;
     const bool any = std::isfinite(lim.lower) || std::isfinite(lim.upper) || std::isfinite(lim.velocity) ||
                      std::isfinite(lim.effort);
     if (any) {
-      out << YAML::Key << "limits" << YAML::Value << YAML::Flow << YAML::BeginMap;
-      for (const auto& [key, value] : {std::pair<std::string, double>{"lower", lim.lower}, {"upper", lim.upper}}) {
+      out.key("limits").beginMap(kFlow);
+      for (const auto& [key, deg_key, value] :
+           {std::tuple{"lower", "lower_deg", lim.lower}, std::tuple{"upper", "upper_deg", lim.upper}}) {
         if (!std::isfinite(value)) continue;
         const std::optional<double> d = degrees(value);
-        out << YAML::Key << (d ? key + "_deg" : key) << YAML::Value;
-        num(out, d.value_or(value));
+        out.key(d ? deg_key : key).number(d.value_or(value));
       }
-      for (const auto& [key, value] :
-           {std::pair<std::string, double>{"velocity", lim.velocity}, {"effort", lim.effort}}) {
-        if (!std::isfinite(value)) continue;
-        out << YAML::Key << key << YAML::Value;
-        num(out, value);
-      }
-      out << YAML::EndMap;
+      if (std::isfinite(lim.velocity)) out.key("velocity").number(lim.velocity);
+      if (std::isfinite(lim.effort)) out.key("effort").number(lim.effort);
+      out.endMap();
     }
     if (j.friction) friction(out, *j.friction);
-    out << YAML::EndMap;
+    out.endMap();
   }
 
   // friction: {viscous, coulomb[, smoothing]} as a flow map.
-  static void friction(YAML::Emitter& out, const Friction& f) {
-    out << YAML::Key << "friction" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    out << YAML::Key << "viscous" << YAML::Value;
-    num(out, f.viscous);
-    out << YAML::Key << "coulomb" << YAML::Value;
-    num(out, f.coulomb);
-    if (f.smoothing != kDefaultFrictionSmoothing) {
-      out << YAML::Key << "smoothing" << YAML::Value;
-      num(out, f.smoothing);
-    }
-    out << YAML::EndMap;
+  static void friction(Writer& out, const Friction& f) {
+    out.key("friction").beginMap(kFlow);
+    out.key("viscous").number(f.viscous);
+    out.key("coulomb").number(f.coulomb);
+    if (f.smoothing != kDefaultFrictionSmoothing) out.key("smoothing").number(f.smoothing);
+    out.endMap();
   }
 
   const Scene& scene_;

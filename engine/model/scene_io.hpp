@@ -1,7 +1,7 @@
 // Scene files (scenes/FORMAT.md): loading a scene and the module files it includes into a
 // Scene (scene_load.cpp, scene_load_links.cpp, scene_load_dynamics.cpp), and saving a Scene
 // back, one file per included module, emitted (scene_emit.cpp) and planned before it is
-// written (scene_save.cpp). yaml-cpp stays out of here.
+// written (scene_save.cpp). The YAML libraries stay out of here.
 #pragma once
 
 #include "engine/model/graph.hpp"

@@ -54,10 +54,10 @@ bool hasDrives(const Module& m) {
 namespace detail {
 
 // The "name" of a map entry, read before its keys are checked, for messages.
-std::string peekName(const YAML::Node& node) {
-  if (node.IsMap()) {
-    for (auto it = node.begin(); it != node.end(); ++it)
-      if (it->first.IsScalar() && it->first.Scalar() == "name" && it->second.IsScalar()) return it->second.Scalar();
+std::string peekName(const yamlutil::Node& node) {
+  if (node.isMap()) {
+    for (const yamlutil::Entry it : node.entries())
+      if (it.first.isScalar() && it.first.scalar() == "name" && it.second.isScalar()) return it.second.scalar();
   }
   return {};
 }
@@ -80,7 +80,7 @@ Scene Loader::load(const std::string& path) {
     m.file = path;
     throw SceneError({{m, "", "cannot open scene file '" + path + "': no such file"}});
   }
-  const std::optional<YAML::Node> root = parse(path);
+  const std::optional<yamlutil::Node> root = parse(path);
   if (root) {
     stack_.push_back({canonicalOf(path), path});
     Reader r(path, errors_);
@@ -104,7 +104,7 @@ Module Loader::loadModule(const std::string& path, const std::string& name) {
     throw SceneError({{m, "", "cannot open module file '" + path + "': no such file"}});
   }
   Module module;
-  const std::optional<YAML::Node> root = parse(path);
+  const std::optional<yamlutil::Node> root = parse(path);
   if (root) {
     module.name = name.empty() ? peekModuleName(*root) : name;
     if (module.name.empty()) module.name = fs::path(path).stem().string();
@@ -128,13 +128,16 @@ Module Loader::loadModule(const std::string& path, const std::string& name) {
 }
 
 // Reads and parses one file, once: a file included many times is read the first time (its
-// errors recorded once); a syntax error is recorded at yaml-cpp's mark.
-std::optional<YAML::Node> Loader::parse(const std::string& shown) {
-  if (auto it = parsed_.find(shown); it != parsed_.end()) return it->second;
-  return parsed_[shown] = parseOnce(shown);
+// errors recorded once); a syntax error is recorded at the parser's mark. The documents stay
+// with the loader, so the nodes read from them stay valid while it reads.
+std::optional<yamlutil::Node> Loader::parse(const std::string& shown) {
+  auto it = parsed_.find(shown);
+  if (it == parsed_.end()) it = parsed_.emplace(shown, parseOnce(shown)).first;
+  if (!it->second) return std::nullopt;
+  return it->second->root();
 }
 
-std::optional<YAML::Node> Loader::parseOnce(const std::string& shown) {
+std::optional<yamlutil::Document> Loader::parseOnce(const std::string& shown) {
   SourceMark m;
   m.file = shown;
   std::stringstream text;
@@ -159,49 +162,47 @@ std::optional<YAML::Node> Loader::parseOnce(const std::string& shown) {
     return std::nullopt;
   }
   try {
-    YAML::Node root = YAML::Load(all);
-    if (root.IsNull()) {
+    yamlutil::Document doc = yamlutil::Document::parse(all);
+    if (doc.root().isNull()) {
       errors_.push_back(
           {m, "", "file '" + shown + "' is empty; a module file is a map starting with 'module: NAME'"});
       return std::nullopt;
     }
-    return root;
-  } catch (const YAML::ParserException& e) {
-    m.line = e.mark.line + 1;
-    m.column = e.mark.column + 1;
-    errors_.push_back({m, "", "malformed YAML: " + e.msg});
-  } catch (const YAML::Exception& e) {
+    return doc;
+  } catch (const yamlutil::ParseError& e) {
+    m.line = e.line;
+    m.column = e.column;
     errors_.push_back({m, "", std::string("malformed YAML: ") + e.what()});
   }
   return std::nullopt;
 }
 
 // A module file's root map: name, ground (scenes), level and body.
-void Loader::readModuleFile(Reader& r, const YAML::Node& root, Module& m, const std::string& path, Scene* scene) {
+void Loader::readModuleFile(Reader& r, const yamlutil::Node& root, Module& m, const std::string& path, Scene* scene) {
   const bool top = scene != nullptr;
   std::string declared;
-  if (root.IsMap()) {
-    for (auto it = root.begin(); it != root.end(); ++it)
-      if (it->first.IsScalar() && it->first.Scalar() == "module" && it->second.IsScalar())
-        declared = it->second.Scalar();
+  if (root.isMap()) {
+    for (const yamlutil::Entry it : root.entries())
+      if (it.first.isScalar() && it.first.scalar() == "module" && it.second.isScalar())
+        declared = it.second.scalar();
   }
   const std::string shown_name = top ? (declared.empty() ? fs::path(r.file()).stem().string() : declared) : path;
   const std::string element = "module " + shown_name;
   MapView v(r, root, kModuleKeys, "module '" + shown_name + "'", element);
   if (!v.ok()) return;
-  if (const YAML::Node* n = v.find("module")) {
+  if (const yamlutil::Node* n = v.find("module")) {
     if (auto s = r.string(*n, "module name", element)) m.declared_name = *s;
   }
   if (top) {
     m.name = m.declared_name.empty() ? shown_name : m.declared_name;
     m.mark = r.mark(root);
     scene->ground_mark = r.mark(root);
-    if (const YAML::Node* n = v.find("ground")) {
+    if (const yamlutil::Node* n = v.find("ground")) {
       scene->ground_mark = r.mark(*n);
       if (auto s = r.string(*n, "ground", element)) scene->ground = *s;
     }
-    if (const YAML::Node* n = v.find("payloads")) readPayloads(r, *n, *scene, element);
-    if (const YAML::Node* n = v.find("motions")) readMotions(r, *n, *scene, element);
+    if (const yamlutil::Node* n = v.find("payloads")) readPayloads(r, *n, *scene, element);
+    if (const yamlutil::Node* n = v.find("motions")) readMotions(r, *n, *scene, element);
     // A motion entry's payload is one of the scene's (or none).
     for (const Scene::NamedMotion& nm : scene->motions) {
       if (nm.payload.empty()) continue;
@@ -213,24 +214,24 @@ void Loader::readModuleFile(Reader& r, const YAML::Node& root, Module& m, const 
                                hint(nm.payload, names) + " (payloads: " + (names.empty() ? "none" : joinNames(names)) + ")"});
     }
   } else {
-    if (const YAML::Node* n = v.find("ground"))
+    if (const yamlutil::Node* n = v.find("ground"))
       warnings_.push_back(
           {r.mark(*n), element,
            "ground of included module '" + path + "' is ignored: only the scene's top module has a ground"});
-    if (const YAML::Node* n = v.find("motions"))
+    if (const yamlutil::Node* n = v.find("motions"))
       warnings_.push_back({r.mark(*n), element,
                            "motions of included module '" + path + "' are ignored: only the scene names motions"});
-    if (const YAML::Node* n = v.find("payloads"))
+    if (const yamlutil::Node* n = v.find("payloads"))
       warnings_.push_back({r.mark(*n), element,
                            "payloads of included module '" + path + "' are ignored: only the scene lists payloads"});
   }
-  if (const YAML::Node* n = v.find("level")) m.level = readLevel(r, *n, element, "module '" + shown_name + "'");
+  if (const yamlutil::Node* n = v.find("level")) m.level = readLevel(r, *n, element, "module '" + shown_name + "'");
   readBody(r, v, m, path, fs::path(r.file()).parent_path());
 }
 
 // motions: [{name, file}, ...]; files relative to the scene file, checked to exist.
-void Loader::readMotions(Reader& r, const YAML::Node& list, Scene& scene, const std::string& element) {
-  if (!list.IsSequence()) {
+void Loader::readMotions(Reader& r, const yamlutil::Node& list, Scene& scene, const std::string& element) {
+  if (!list.isSequence()) {
     r.error(list, element, "motions must be a list of {name, file}");
     return;
   }
@@ -246,7 +247,7 @@ void Loader::readMotions(Reader& r, const YAML::Node& list, Scene& scene, const 
       r.error(*mv.find("file"), "motion " + nm.name, "motion file '" + nm.file + "' not found (looked for '" + nm.resolved + "')");
     for (const auto& other : scene.motions)
       if (other.name == nm.name) r.error(list[i], "motion " + nm.name, "duplicate motion name '" + nm.name + "'");
-    if (const YAML::Node* pn = mv.find("payload")) {
+    if (const yamlutil::Node* pn = mv.find("payload")) {
       if (auto s = r.string(*pn, "payload of motion '" + nm.name + "'", "motion " + nm.name)) {
         nm.payload = *s == "none" ? "" : *s;
         nm.payload_mark = r.mark(*pn);
@@ -261,26 +262,26 @@ void Loader::readBody(Reader& r, const MapView& v, Module& m, const std::string&
   const std::string prefix = path.empty() ? "" : path + "/";
   const std::string element = path.empty() ? "module " + m.name : "module " + path;
   auto each = [&](const char* key, auto&& fn) {
-    const YAML::Node* n = v.find(key);
-    if (!n || n->IsNull()) return;
-    if (!n->IsSequence()) {
+    const yamlutil::Node* n = v.find(key);
+    if (!n || n->isNull()) return;
+    if (!n->isSequence()) {
       r.error(*n, element, std::string(key) + " must be a list");
       return;
     }
     for (size_t i = 0; i < n->size(); ++i) fn((*n)[i]);
   };
-  each("links", [&](const YAML::Node& n) { readLink(r, n, m, prefix, dir); });
-  each("joints", [&](const YAML::Node& n) { readJoint(r, n, m, prefix); });
-  each("gateways", [&](const YAML::Node& n) { readGateway(r, n, m, prefix); });
-  each("meshes", [&](const YAML::Node& n) { readGearMesh(r, n, m, prefix); });
-  each("springs", [&](const YAML::Node& n) { readSpring(r, n, m, prefix); });
-  each("allowed_contacts", [&](const YAML::Node& n) { readContact(r, n, m, element); });
-  each("drives", [&](const YAML::Node& n) { readDrive(r, n, m, prefix); });
-  each("modules", [&](const YAML::Node& n) { readInclude(r, n, m, prefix, dir); });
+  each("links", [&](const yamlutil::Node& n) { readLink(r, n, m, prefix, dir); });
+  each("joints", [&](const yamlutil::Node& n) { readJoint(r, n, m, prefix); });
+  each("gateways", [&](const yamlutil::Node& n) { readGateway(r, n, m, prefix); });
+  each("meshes", [&](const yamlutil::Node& n) { readGearMesh(r, n, m, prefix); });
+  each("springs", [&](const yamlutil::Node& n) { readSpring(r, n, m, prefix); });
+  each("allowed_contacts", [&](const yamlutil::Node& n) { readContact(r, n, m, element); });
+  each("drives", [&](const yamlutil::Node& n) { readDrive(r, n, m, prefix); });
+  each("modules", [&](const yamlutil::Node& n) { readInclude(r, n, m, prefix, dir); });
 }
 
 // A sub-module: {name, file, level} read from its own file, or inline {name, level, links, ...}.
-void Loader::readInclude(Reader& r, const YAML::Node& node, Module& parent, const std::string& prefix, const fs::path& dir) {
+void Loader::readInclude(Reader& r, const yamlutil::Node& node, Module& parent, const std::string& prefix, const fs::path& dir) {
   const std::string path = prefix + peekName(node);
   const std::string of = "module '" + path + "'";
   const std::string el = "module " + path;
@@ -301,17 +302,17 @@ void Loader::readInclude(Reader& r, const YAML::Node& node, Module& parent, cons
   Module sub;
   sub.mark = r.mark(node);
   std::optional<Level> entry_level;
-  if (const YAML::Node* n = v.find("name")) {
+  if (const yamlutil::Node* n = v.find("name")) {
     if (auto s = r.string(*n, "name of " + of, el)) sub.name = *s;
   }
-  if (const YAML::Node* n = v.find("level")) entry_level = readLevel(r, *n, el, of);
-  if (const YAML::Node* n = v.find("host")) {
+  if (const yamlutil::Node* n = v.find("level")) entry_level = readLevel(r, *n, el, of);
+  if (const yamlutil::Node* n = v.find("host")) {
     if (auto s = r.string(*n, "host of " + of, el)) {
       sub.host = *s;
       sub.host_mark = r.mark(*n);
     }
   }
-  const YAML::Node* file = v.find("file");
+  const yamlutil::Node* file = v.find("file");
   if (!file) {
     // Inline module: its body is in this entry.
     if (sub.name.empty()) r.error(node, el, "an inline module entry needs a name");
@@ -322,7 +323,7 @@ void Loader::readInclude(Reader& r, const YAML::Node& node, Module& parent, cons
     return;
   }
   for (const char* key : {"links", "joints", "gateways", "meshes", "springs", "allowed_contacts", "drives", "modules"})
-    if (const YAML::Node* n = v.find(key))
+    if (const yamlutil::Node* n = v.find(key))
       r.error(*n, el, "module entry " + of + " names a file; its " + key + " belong in that file, not here");
   const auto written = r.string(*file, "file of " + of, el);
   if (!written) return;
@@ -343,7 +344,7 @@ void Loader::readInclude(Reader& r, const YAML::Node& node, Module& parent, cons
     r.error(*file, el, "module file '" + shown + "' is included recursively: " + chain);
     return;
   }
-  const std::optional<YAML::Node> root = parse(shown);
+  const std::optional<yamlutil::Node> root = parse(shown);
   if (!root) return;
   stack_.push_back({canonical, shown});
   Reader sr(shown, errors_);
@@ -358,10 +359,10 @@ void Loader::readInclude(Reader& r, const YAML::Node& node, Module& parent, cons
   parent.modules.push_back(std::move(sub));
 }
 
-std::string Loader::peekModuleName(const YAML::Node& root) {
-  if (root.IsMap())
-    for (auto it = root.begin(); it != root.end(); ++it)
-      if (it->first.IsScalar() && it->first.Scalar() == "module" && it->second.IsScalar()) return it->second.Scalar();
+std::string Loader::peekModuleName(const yamlutil::Node& root) {
+  if (root.isMap())
+    for (const yamlutil::Entry it : root.entries())
+      if (it.first.isScalar() && it.first.scalar() == "module" && it.second.isScalar()) return it.second.scalar();
   return {};
 }
 
@@ -387,7 +388,7 @@ std::string Loader::canonicalOf(const std::string& path) {
 // [SECTION] values
 // ----------------------------------------------------------------------------------------
 
-std::optional<Level> Loader::readLevel(Reader& r, const YAML::Node& n, const std::string& element, const std::string& of) {
+std::optional<Level> Loader::readLevel(Reader& r, const yamlutil::Node& n, const std::string& element, const std::string& of) {
   const auto s = r.string(n, "level", element);
   if (!s) return std::nullopt;
   if (auto l = parseLevel(*s)) return l;
@@ -402,7 +403,7 @@ std::string Loader::hint(const std::string& word, const std::vector<std::string>
 }
 
 // true | false.
-std::optional<bool> Loader::readBool(Reader& r, const YAML::Node& n, const std::string& what, const std::string& element) {
+std::optional<bool> Loader::readBool(Reader& r, const yamlutil::Node& n, const std::string& what, const std::string& element) {
   const auto s = r.string(n, what, element);
   if (!s) return std::nullopt;
   if (*s == "true") return true;
@@ -412,7 +413,7 @@ std::optional<bool> Loader::readBool(Reader& r, const YAML::Node& n, const std::
 }
 
 // A number that must be positive.
-std::optional<double> Loader::positive(Reader& r, const YAML::Node& n, const std::string& what, const std::string& element) {
+std::optional<double> Loader::positive(Reader& r, const yamlutil::Node& n, const std::string& what, const std::string& element) {
   const auto x = r.number(n, what, element);
   if (!x) return std::nullopt;
   if (!(*x > 0.0)) {
@@ -424,7 +425,7 @@ std::optional<double> Loader::positive(Reader& r, const YAML::Node& n, const std
 
 std::optional<std::string> Loader::requiredString(Reader& r, const MapView& v, const char* key, const std::string& of,
                                                   const std::string& element) {
-  const YAML::Node* n = v.find(key);
+  const yamlutil::Node* n = v.find(key);
   if (!n) {
     r.error(v.node(), element, of + " has no " + key);
     return std::nullopt;

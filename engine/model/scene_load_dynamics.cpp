@@ -36,8 +36,8 @@ namespace detail {
 
 // payloads: [{name, port, mass, com, inertia}, ...]: rigid bodies a motion may carry, their
 // inertia in the port frame (omit `inertia` for a point mass).
-void Loader::readPayloads(Reader& r, const YAML::Node& list, Scene& scene, const std::string& element) {
-  if (!list.IsSequence()) {
+void Loader::readPayloads(Reader& r, const yamlutil::Node& list, Scene& scene, const std::string& element) {
+  if (!list.isSequence()) {
     r.error(list, element, "payloads must be a list of {name, port, mass, com, inertia}");
     return;
   }
@@ -52,17 +52,17 @@ void Loader::readPayloads(Reader& r, const YAML::Node& list, Scene& scene, const
     if (p.name == "none") r.error(*v.find("name"), el, "'none' means no payload; give the payload another name");
     for (const Payload& other : scene.payloads)
       if (other.name == p.name && !p.name.empty()) r.error(list[i], el, "duplicate payload name '" + p.name + "'");
-    if (const YAML::Node* n = v.find("port"))
+    if (const yamlutil::Node* n = v.find("port"))
       if (auto s = r.string(*n, "port of " + of, el)) p.port = *s;
     const size_t before = r.errorCount();
-    if (const YAML::Node* n = v.find("mass")) {
+    if (const yamlutil::Node* n = v.find("mass")) {
       if (auto m = positive(r, *n, "mass of " + of, el)) p.inertia.mass = *m;
     } else {
       r.error(list[i], el, of + " has no mass");
     }
-    if (const YAML::Node* n = v.find("com"))
+    if (const yamlutil::Node* n = v.find("com"))
       if (auto c = r.position(*n, "com of " + of, el)) p.inertia.com = *c;
-    const YAML::Node* inertia = v.find("inertia");
+    const yamlutil::Node* inertia = v.find("inertia");
     if (inertia) {
       // [ixx iyy izz ixy ixz iyz] about the centre of mass, port axes.
       if (auto I = r.numbers(*inertia, 6, "inertia of " + of + " [ixx iyy izz ixy ixz iyz]", el)) {
@@ -79,36 +79,36 @@ void Loader::readPayloads(Reader& r, const YAML::Node& list, Scene& scene, const
 }
 
 // friction: {viscous, coulomb, smoothing}: τ_f = c q̇ + F_c tanh(q̇ / ω_s).
-std::optional<Friction> Loader::readFriction(Reader& r, const YAML::Node& n, const std::string& of, const std::string& el) {
+std::optional<Friction> Loader::readFriction(Reader& r, const yamlutil::Node& n, const std::string& of, const std::string& el) {
   const std::string fof = "friction of " + of;
   MapView v(r, n, kFrictionKeys, fof, el);
   if (!v.ok()) return std::nullopt;
   Friction f;
   const size_t before = r.errorCount();
   for (const auto& [key, out] : {std::pair<const char*, double*>{"viscous", &f.viscous}, {"coulomb", &f.coulomb}}) {
-    if (const YAML::Node* x = v.find(key)) {
+    if (const yamlutil::Node* x = v.find(key)) {
       if (auto val = r.number(*x, std::string(key) + " of " + fof, el)) {
         if (*val < 0.0) r.error(*x, el, std::string(key) + " of " + fof + " must not be negative, got " + formatNumber(*val));
         else *out = *val;
       }
     }
   }
-  if (const YAML::Node* x = v.find("smoothing"))
+  if (const yamlutil::Node* x = v.find("smoothing"))
     if (auto w = positive(r, *x, "smoothing of " + fof, el)) f.smoothing = *w;
   if (r.errorCount() != before) return std::nullopt;
   return f;
 }
 
 // gear: {teeth, module} | {pitch_radius[, teeth]} | {rack: true[, module]}, with optional axis and center.
-std::optional<GearSpec> Loader::readGear(Reader& r, const YAML::Node& n, const std::string& of, const std::string& el) {
+std::optional<GearSpec> Loader::readGear(Reader& r, const yamlutil::Node& n, const std::string& of, const std::string& el) {
   const std::string gof = "gear of " + of;
   MapView v(r, n, kGearKeys, gof, el);
   if (!v.ok()) return std::nullopt;
   GearSpec g;
   const size_t before = r.errorCount();
-  if (const YAML::Node* x = v.find("rack"))
+  if (const yamlutil::Node* x = v.find("rack"))
     if (auto b = readBool(r, *x, "rack of " + gof, el)) g.rack = *b;
-  if (const YAML::Node* x = v.find("teeth")) {
+  if (const yamlutil::Node* x = v.find("teeth")) {
     if (auto z = r.number(*x, "teeth of " + gof, el)) {
       if (!(*z >= 1.0) || *z != std::floor(*z) || *z > 1e6)
         r.error(*x, el, "teeth of " + gof + " must be a positive whole number, got " + formatNumber(*z));
@@ -116,11 +116,11 @@ std::optional<GearSpec> Loader::readGear(Reader& r, const YAML::Node& n, const s
         g.teeth = static_cast<int>(*z);
     }
   }
-  if (const YAML::Node* x = v.find("module"))
+  if (const yamlutil::Node* x = v.find("module"))
     if (auto m = positive(r, *x, "module of " + gof, el)) g.module = *m;
-  if (const YAML::Node* x = v.find("pitch_radius"))
+  if (const yamlutil::Node* x = v.find("pitch_radius"))
     if (auto p = positive(r, *x, "pitch_radius of " + gof, el)) g.pitch_radius = *p;
-  if (const YAML::Node* x = v.find("axis")) {
+  if (const yamlutil::Node* x = v.find("axis")) {
     if (auto a = r.vec3(*x, "axis of " + gof, el)) {
       const double len = a->norm();
       if (!(len > 1e-12))
@@ -129,9 +129,9 @@ std::optional<GearSpec> Loader::readGear(Reader& r, const YAML::Node& n, const s
         g.axis = std::abs(len - 1.0) > 1e-15 ? Vec3(*a / len) : *a;  // unit axes kept bit for bit
     }
   }
-  if (const YAML::Node* x = v.find("center"))
+  if (const yamlutil::Node* x = v.find("center"))
     if (auto c = r.position(*x, "center of " + gof, el)) g.center = *c;
-  if (const YAML::Node* x = v.find("face_width"))
+  if (const yamlutil::Node* x = v.find("face_width"))
     if (auto b = positive(r, *x, "face_width of " + gof, el)) g.face_width = *b;
   if (r.errorCount() != before) return std::nullopt;
   if (g.rack) {
@@ -147,12 +147,12 @@ std::optional<GearSpec> Loader::readGear(Reader& r, const YAML::Node& n, const s
 }
 
 // motor: {rotor_inertia}.
-std::optional<MotorSpec> Loader::readMotor(Reader& r, const YAML::Node& n, const std::string& of, const std::string& el) {
+std::optional<MotorSpec> Loader::readMotor(Reader& r, const yamlutil::Node& n, const std::string& of, const std::string& el) {
   const std::string mof = "motor of " + of;
   MapView v(r, n, kMotorKeys, mof, el);
   if (!v.ok()) return std::nullopt;
   MotorSpec m;
-  if (const YAML::Node* x = v.find("rotor_inertia")) {
+  if (const yamlutil::Node* x = v.find("rotor_inertia")) {
     const auto i = r.number(*x, "rotor_inertia of " + mof, el);
     if (!i) return std::nullopt;
     if (!(*i >= 0.0)) {
@@ -161,12 +161,12 @@ std::optional<MotorSpec> Loader::readMotor(Reader& r, const YAML::Node& n, const
     }
     m.rotor_inertia = *i;
   }
-  if (const YAML::Node* x = v.find("friction")) m.friction = readFriction(r, *x, mof, el);
+  if (const yamlutil::Node* x = v.find("friction")) m.friction = readFriction(r, *x, mof, el);
   return m;
 }
 
 // A gear mesh: {name, type, a, b} (+ crossed, center_distance for belts and chains).
-void Loader::readGearMesh(Reader& r, const YAML::Node& node, Module& m, const std::string& prefix) {
+void Loader::readGearMesh(Reader& r, const yamlutil::Node& node, Module& m, const std::string& prefix) {
   const std::string full = prefix + peekName(node);
   const std::string of = "mesh '" + full + "'";
   const std::string el = "mesh " + full;
@@ -175,7 +175,7 @@ void Loader::readGearMesh(Reader& r, const YAML::Node& node, Module& m, const st
   Mesh mesh;
   mesh.mark = r.mark(node);
   if (auto s = requiredString(r, v, "name", of, el)) mesh.name = *s;
-  if (const YAML::Node* n = v.find("type")) {
+  if (const yamlutil::Node* n = v.find("type")) {
     if (auto e = readEnum<MeshType>(r, *n, "mesh type", of, el, kMeshTypeNames, parseMeshType)) mesh.type = *e;
   } else {
     r.error(node, el, of + " has no type (" + joinNames(kMeshTypeNames) + ")");
@@ -183,13 +183,13 @@ void Loader::readGearMesh(Reader& r, const YAML::Node& node, Module& m, const st
   if (auto s = requiredString(r, v, "a", of, el)) mesh.a = *s;
   if (auto s = requiredString(r, v, "b", of, el)) mesh.b = *s;
   const bool belt = mesh.type == MeshType::Belt || mesh.type == MeshType::Chain;
-  if (const YAML::Node* n = v.find("crossed")) {
+  if (const yamlutil::Node* n = v.find("crossed")) {
     if (!belt)
       r.error(*n, el, of + " has `crossed`, which only belts and chains have");
     else if (auto b = readBool(r, *n, "crossed of " + of, el))
       mesh.crossed = *b;
   }
-  if (const YAML::Node* n = v.find("center_distance")) {
+  if (const yamlutil::Node* n = v.find("center_distance")) {
     if (!belt)
       r.error(*n, el, of + " has `center_distance`, which only belts and chains have (gears mesh at their pitch radii)");
     else if (auto d = positive(r, *n, "center_distance of " + of, el))
@@ -198,7 +198,7 @@ void Loader::readGearMesh(Reader& r, const YAML::Node& node, Module& m, const st
   // efficiency η (a driving b) and reverse_efficiency η' (b driving a), each in (0, 1].
   for (const auto& [key, out] : {std::pair<const char*, std::optional<double>*>{"efficiency", &mesh.efficiency},
                                  {"reverse_efficiency", &mesh.reverse_efficiency}}) {
-    if (const YAML::Node* n = v.find(key)) {
+    if (const yamlutil::Node* n = v.find(key)) {
       if (auto x = r.number(*n, std::string(key) + " of " + of, el)) {
         if (!(*x > 0.0 && *x <= 1.0))
           r.error(*n, el, std::string(key) + " of " + of + " must lie in (0, 1], got " + formatNumber(*x));
@@ -212,7 +212,7 @@ void Loader::readGearMesh(Reader& r, const YAML::Node& node, Module& m, const st
 
 // springs: {name, type: linear|gas|torsional, a, b | joint, stiffness, damping, rest_length | rest[_deg],
 //           preload, table: {length: [...], force: [...]}, host}
-void Loader::readSpring(Reader& r, const YAML::Node& node, Module& m, const std::string& prefix) {
+void Loader::readSpring(Reader& r, const yamlutil::Node& node, Module& m, const std::string& prefix) {
   const std::string full = prefix + peekName(node);
   const std::string of = "spring '" + full + "'";
   const std::string el = "spring " + full;
@@ -221,7 +221,7 @@ void Loader::readSpring(Reader& r, const YAML::Node& node, Module& m, const std:
   Spring sp;
   sp.mark = r.mark(node);
   if (auto n = requiredString(r, v, "name", of, el)) sp.name = *n;
-  if (const YAML::Node* n = v.find("type")) {
+  if (const yamlutil::Node* n = v.find("type")) {
     const auto t = r.string(*n, "spring type of " + of, el);
     if (t && *t == "linear") sp.type = SpringType::Linear;
     else if (t && *t == "gas") sp.type = SpringType::Gas;
@@ -234,15 +234,15 @@ void Loader::readSpring(Reader& r, const YAML::Node& node, Module& m, const std:
   if (torsional) {
     if (auto j = requiredString(r, v, "joint", of, el)) sp.joint = *j;
     for (const char* key : {"a", "b", "rest_length", "table"})
-      if (const YAML::Node* n = v.find(key)) r.error(*n, el, of + " is torsional: `" + key + "` belongs to linear and gas springs");
+      if (const yamlutil::Node* n = v.find(key)) r.error(*n, el, of + " is torsional: `" + key + "` belongs to linear and gas springs");
   } else {
     if (auto a = requiredString(r, v, "a", of, el)) sp.a = *a;
     if (auto b = requiredString(r, v, "b", of, el)) sp.b = *b;
     for (const char* key : {"joint", "rest", "rest_deg"})
-      if (const YAML::Node* n = v.find(key)) r.error(*n, el, of + " acts between two ports: `" + key + "` belongs to torsional springs");
+      if (const yamlutil::Node* n = v.find(key)) r.error(*n, el, of + " acts between two ports: `" + key + "` belongs to torsional springs");
   }
   auto nonNegative = [&](const char* key, double& out) {
-    if (const YAML::Node* n = v.find(key)) {
+    if (const yamlutil::Node* n = v.find(key)) {
       if (auto x = r.number(*n, std::string(key) + " of " + of, el)) {
         if (*x < 0.0) r.error(*n, el, std::string(key) + " of " + of + " must not be negative, got " + formatNumber(*x));
         else out = *x;
@@ -251,26 +251,26 @@ void Loader::readSpring(Reader& r, const YAML::Node& node, Module& m, const std:
   };
   nonNegative("stiffness", sp.stiffness);
   nonNegative("damping", sp.damping);
-  if (const YAML::Node* n = v.find("preload")) {
+  if (const yamlutil::Node* n = v.find("preload")) {
     if (auto x = r.number(*n, "preload of " + of, el)) sp.preload = *x;
   }
-  if (const YAML::Node* n = v.find("rest_length")) {
+  if (const yamlutil::Node* n = v.find("rest_length")) {
     if (auto x = r.number(*n, "rest_length of " + of, el)) sp.rest = *x;
-  } else if (const YAML::Node* n = v.find("rest")) {
+  } else if (const yamlutil::Node* n = v.find("rest")) {
     if (auto x = r.angle(*n, "rest of " + of, el)) sp.rest = *x;
-  } else if (const YAML::Node* n = v.find("rest_deg")) {
+  } else if (const yamlutil::Node* n = v.find("rest_deg")) {
     if (auto x = r.angle(*n, "rest_deg of " + of, el, true)) sp.rest = *x;
   }
   if (sp.type == SpringType::Gas) {
-    const YAML::Node* t = v.find("table");
+    const yamlutil::Node* t = v.find("table");
     if (!t) {
       r.error(node, el, of + " is a gas spring: give `table: {length: [m...], force: [N...]}`");
     } else {
       MapView tv(r, *t, kSpringTableKeys, "table of " + of, el);
       if (tv.ok()) {
         auto list = [&](const char* key, std::vector<double>& out) {
-          const YAML::Node* n = tv.find(key);
-          if (!n || !n->IsSequence()) {
+          const yamlutil::Node* n = tv.find(key);
+          if (!n || !n->isSequence()) {
             r.error(*t, el, "table of " + of + " needs a list `" + key + "`");
             return;
           }
@@ -288,10 +288,10 @@ void Loader::readSpring(Reader& r, const YAML::Node& node, Module& m, const std:
           }
       }
     }
-  } else if (const YAML::Node* t = v.find("table")) {
+  } else if (const yamlutil::Node* t = v.find("table")) {
     if (!torsional) r.error(*t, el, of + " is linear: a `table` belongs to gas springs (type: gas)");
   }
-  if (const YAML::Node* n = v.find("host")) {
+  if (const yamlutil::Node* n = v.find("host")) {
     if (auto h = r.string(*n, "host of " + of, el)) sp.host = *h;
   }
   m.springs.push_back(std::move(sp));
@@ -299,9 +299,9 @@ void Loader::readSpring(Reader& r, const YAML::Node& node, Module& m, const std:
 
 // A drive: {joint, motor, reducer, bearing, ratio}; the ids are checked against the catalogue by
 // checkDrives (engine/design/sizing.hpp), the joint by sizingAxes.
-void Loader::readDrive(Reader& r, const YAML::Node& node, Module& m, const std::string& prefix) {
+void Loader::readDrive(Reader& r, const yamlutil::Node& node, Module& m, const std::string& prefix) {
   std::string joint;
-  if (node.IsMap() && node["joint"] && node["joint"].IsScalar()) joint = node["joint"].Scalar();
+  if (node.isMap() && node["joint"] && node["joint"].isScalar()) joint = node["joint"].scalar();
   const std::string of = "drive of joint '" + prefix + joint + "'";
   const std::string el = "drive " + prefix + joint;
   MapView v(r, node, kDriveKeys, of, el);
@@ -310,7 +310,7 @@ void Loader::readDrive(Reader& r, const YAML::Node& node, Module& m, const std::
   d.mark = r.mark(node);
   if (auto s = requiredString(r, v, "joint", of, el)) d.joint = *s;
   auto id = [&](const char* key, std::string& out, SourceMark& mark) {
-    if (const YAML::Node* n = v.find(key)) {
+    if (const yamlutil::Node* n = v.find(key)) {
       if (auto s = r.string(*n, std::string(key) + " of " + of, el)) out = *s;
       mark = r.mark(*n);
     }
@@ -318,7 +318,7 @@ void Loader::readDrive(Reader& r, const YAML::Node& node, Module& m, const std::
   id("motor", d.motor, d.motor_mark);
   id("reducer", d.reducer, d.reducer_mark);
   id("bearing", d.bearing, d.bearing_mark);
-  if (const YAML::Node* n = v.find("ratio"))
+  if (const yamlutil::Node* n = v.find("ratio"))
     if (auto x = positive(r, *n, "ratio of " + of, el)) d.ratio = *x;
   for (const Drive& other : m.drives)
     if (other.joint == d.joint && !d.joint.empty())

@@ -38,7 +38,7 @@ const std::vector<std::string> kInertiaCheckNames = {"error", "warn"};
 
 namespace detail {
 
-void Loader::readLink(Reader& r, const YAML::Node& node, Module& m, const std::string& prefix, const fs::path& dir) {
+void Loader::readLink(Reader& r, const yamlutil::Node& node, Module& m, const std::string& prefix, const fs::path& dir) {
   const std::string full = prefix + peekName(node);
   const std::string of = "link '" + full + "'";
   const std::string el = "link " + full;
@@ -47,11 +47,11 @@ void Loader::readLink(Reader& r, const YAML::Node& node, Module& m, const std::s
   Link l;
   l.mark = r.mark(node);
   if (auto s = requiredString(r, v, "name", of, el)) l.name = *s;
-  if (const YAML::Node* n = v.find("role"))
+  if (const yamlutil::Node* n = v.find("role"))
     if (auto e = readEnum<Role>(r, *n, "role", of, el, kRoleNames, parseRole)) l.role = *e;
-  if (const YAML::Node* n = v.find("host"))
+  if (const yamlutil::Node* n = v.find("host"))
     if (auto s = r.string(*n, "host of " + of, el)) l.host = *s;
-  if (const YAML::Node* n = v.find("inertia_check")) {
+  if (const yamlutil::Node* n = v.find("inertia_check")) {
     const auto s = r.string(*n, "inertia_check of " + of, el);
     if (s && *s == "warn")
       l.inertia_check_warn = true;
@@ -61,9 +61,9 @@ void Loader::readLink(Reader& r, const YAML::Node& node, Module& m, const std::s
   }
 
   // Inertia: mass (required when com or inertia are given), com, tensor about the com.
-  const YAML::Node* mass = v.find("mass");
-  const YAML::Node* com = v.find("com");
-  const YAML::Node* inertia = v.find("inertia");
+  const yamlutil::Node* mass = v.find("mass");
+  const yamlutil::Node* com = v.find("com");
+  const yamlutil::Node* inertia = v.find("inertia");
   if (!mass && (com || inertia)) {
     r.error(com ? *com : *inertia, el, of + " gives com or inertia but no mass (omit all three for a massless link)");
   }
@@ -103,16 +103,16 @@ void Loader::readLink(Reader& r, const YAML::Node& node, Module& m, const std::s
     }
   }
 
-  if (const YAML::Node* n = v.find("mesh")) l.visuals = readShapes(r, *n, "mesh", of, el, dir);
-  if (const YAML::Node* n = v.find("collision")) l.collisions = readShapes(r, *n, "collision", of, el, dir);
-  if (const YAML::Node* n = v.find("gear")) l.gear = readGear(r, *n, of, el);
-  if (const YAML::Node* n = v.find("motor")) l.motor = readMotor(r, *n, of, el);
-  if (const YAML::Node* n = v.find("ports")) {
-    if (!n->IsSequence()) {
+  if (const yamlutil::Node* n = v.find("mesh")) l.visuals = readShapes(r, *n, "mesh", of, el, dir);
+  if (const yamlutil::Node* n = v.find("collision")) l.collisions = readShapes(r, *n, "collision", of, el, dir);
+  if (const yamlutil::Node* n = v.find("gear")) l.gear = readGear(r, *n, of, el);
+  if (const yamlutil::Node* n = v.find("motor")) l.motor = readMotor(r, *n, of, el);
+  if (const yamlutil::Node* n = v.find("ports")) {
+    if (!n->isSequence()) {
       r.error(*n, el, "ports of " + of + " must be a list");
     } else {
       for (size_t i = 0; i < n->size(); ++i) {
-        const YAML::Node pn = (*n)[i];
+        const yamlutil::Node pn = (*n)[i];
         const std::string pof = "port '" + peekName(pn) + "' of " + of;
         MapView pv(r, pn, kPortKeys, pof, el);
         if (!pv.ok()) continue;
@@ -130,10 +130,10 @@ void Loader::readLink(Reader& r, const YAML::Node& node, Module& m, const std::s
 // xyz and rpy | rpy_deg of a port or mesh.
 SE3 Loader::readPose(Reader& r, const MapView& v, const std::string& element, const std::string& of) {
   SE3 T;
-  if (const YAML::Node* n = v.find("xyz"))
+  if (const yamlutil::Node* n = v.find("xyz"))
     if (auto p = r.position(*n, "xyz of " + of, element)) T.p = *p;
-  const YAML::Node* rad = v.find("rpy");
-  const YAML::Node* deg = v.find("rpy_deg");
+  const yamlutil::Node* rad = v.find("rpy");
+  const yamlutil::Node* deg = v.find("rpy_deg");
   if (rad && deg) {
     r.error(*deg, element, of + " gives both rpy and rpy_deg; give one");
   } else if (rad) {
@@ -145,10 +145,10 @@ SE3 Loader::readPose(Reader& r, const MapView& v, const std::string& element, co
 }
 
 // `mesh:` or `collision:` (`key`): one shape (a map, or a path as shorthand) or a list of them.
-std::vector<MeshRef> Loader::readShapes(Reader& r, const YAML::Node& n, const std::string& key, const std::string& of,
+std::vector<MeshRef> Loader::readShapes(Reader& r, const yamlutil::Node& n, const std::string& key, const std::string& of,
                                         const std::string& el, const fs::path& dir) {
   std::vector<MeshRef> out;
-  if (!n.IsSequence()) {
+  if (!n.isSequence()) {
     if (auto m = readMesh(r, n, key + " of " + of, of, el, dir)) out.push_back(std::move(*m));
     return out;
   }
@@ -160,19 +160,19 @@ std::vector<MeshRef> Loader::readShapes(Reader& r, const YAML::Node& n, const st
 }
 
 // One shape `mof` ("mesh 2 of link 'L1'"): {file, scale} or {box | cylinder | sphere}, at xyz/rpy.
-std::optional<MeshRef> Loader::readMesh(Reader& r, const YAML::Node& n, const std::string& mof, const std::string& of,
+std::optional<MeshRef> Loader::readMesh(Reader& r, const yamlutil::Node& n, const std::string& mof, const std::string& of,
                                         const std::string& el, const fs::path& dir) {
   MeshRef mesh;
-  YAML::Node file_node = n;
-  if (n.IsScalar()) {
-    mesh.file = n.Scalar();  // shorthand: mesh: path
+  yamlutil::Node file_node = n;
+  if (n.isScalar()) {
+    mesh.file = n.scalar();  // shorthand: mesh: path
   } else {
     MapView mv(r, n, kMeshKeys, mof, el);
     if (!mv.ok()) return std::nullopt;
-    const YAML::Node* f = mv.find("file");
-    const YAML::Node* box = mv.find("box");
-    const YAML::Node* cyl = mv.find("cylinder");
-    const YAML::Node* sph = mv.find("sphere");
+    const yamlutil::Node* f = mv.find("file");
+    const yamlutil::Node* box = mv.find("box");
+    const yamlutil::Node* cyl = mv.find("cylinder");
+    const yamlutil::Node* sph = mv.find("sphere");
     const int given = (f != nullptr) + (box != nullptr) + (cyl != nullptr) + (sph != nullptr);
     if (given != 1) {
       r.error(n, el, mof + (given == 0 ? " has no file (or box, cylinder, sphere)" : " gives more than one of file, box, cylinder, sphere; give one"));
@@ -180,9 +180,9 @@ std::optional<MeshRef> Loader::readMesh(Reader& r, const YAML::Node& n, const st
     }
     mesh.offset = readPose(r, mv, el, mof);
     if (!f) {
-      const YAML::Node* scale = mv.find("scale");
+      const yamlutil::Node* scale = mv.find("scale");
       if (scale) r.error(*scale, el, mof + ": scale applies to a mesh file (give a primitive its size)");
-      if (const YAML::Node* d = mv.find("deflection"))
+      if (const yamlutil::Node* d = mv.find("deflection"))
         r.error(*d, el, mof + ": deflection applies to a CAD file (.step, .stp, .iges, .igs), which is tessellated");
       // box: [x, y, z] full edges; cylinder: [radius, length] along z; sphere: radius [m], all > 0.
       bool ok = true;
@@ -212,15 +212,15 @@ std::optional<MeshRef> Loader::readMesh(Reader& r, const YAML::Node& n, const st
       mesh.file = *s;
     else
       return std::nullopt;
-    if (const YAML::Node* s = mv.find("scale")) {
-      if (s->IsScalar()) {
+    if (const yamlutil::Node* s = mv.find("scale")) {
+      if (s->isScalar()) {
         if (auto x = r.number(*s, "scale of " + mof, el)) mesh.scale = Vec3::Constant(*x);
       } else if (auto x = r.vec3(*s, "scale of " + mof, el)) {
         mesh.scale = *x;
       }
     }
     // A CAD file's tessellation: the largest distance of its triangles from the surface [m] (> 0).
-    if (const YAML::Node* d = mv.find("deflection")) {
+    if (const yamlutil::Node* d = mv.find("deflection")) {
       if (!isCadFile(mesh.file))
         r.error(*d, el, mof + ": deflection applies to a CAD file (.step, .stp, .iges, .igs), not to the triangles of '" + mesh.file + "'");
       else if (auto x = r.number(*d, "deflection of " + mof + " [m]", el); x && !(*x > 0.0))
@@ -244,7 +244,7 @@ std::optional<MeshRef> Loader::readMesh(Reader& r, const YAML::Node& n, const st
   return mesh;
 }
 
-void Loader::readJoint(Reader& r, const YAML::Node& node, Module& m, const std::string& prefix) {
+void Loader::readJoint(Reader& r, const yamlutil::Node& node, Module& m, const std::string& prefix) {
   const std::string full = prefix + peekName(node);
   const std::string of = "joint '" + full + "'";
   const std::string el = "joint " + full;
@@ -253,14 +253,14 @@ void Loader::readJoint(Reader& r, const YAML::Node& node, Module& m, const std::
   Joint j;
   j.mark = r.mark(node);
   if (auto s = requiredString(r, v, "name", of, el)) j.name = *s;
-  if (const YAML::Node* n = v.find("type")) {
+  if (const yamlutil::Node* n = v.find("type")) {
     if (auto e = readEnum<JointType>(r, *n, "joint type", of, el, kTypeNames, parseJointType)) j.type = *e;
   } else {
     r.error(node, el, of + " has no type (" + joinNames(kTypeNames) + ")");
   }
   if (auto s = requiredString(r, v, "parent", of, el)) j.parent = *s;
   if (auto s = requiredString(r, v, "child", of, el)) j.child = *s;
-  if (const YAML::Node* n = v.find("axis")) {
+  if (const yamlutil::Node* n = v.find("axis")) {
     if (auto a = r.vec3(*n, "axis of " + of, el)) {
       const double len = a->norm();
       if (!(len > 1e-12)) r.error(*n, el, "axis of " + of + " is zero; give a direction such as [0, 0, 1]");
@@ -269,25 +269,25 @@ void Loader::readJoint(Reader& r, const YAML::Node& node, Module& m, const std::
         j.axis = std::abs(len - 1.0) > 1e-15 ? Vec3(*a / len) : *a;
     }
   }
-  if (const YAML::Node* n = v.find("pitch")) {
+  if (const yamlutil::Node* n = v.find("pitch")) {
     if (j.type != JointType::Screw)
       r.error(*n, el, of + " has a pitch, which only screw joints have");
     else if (auto x = r.number(*n, "pitch of " + of, el))
       j.pitch = *x;
   }
-  if (const YAML::Node* n = v.find("role"))
+  if (const yamlutil::Node* n = v.find("role"))
     if (auto e = readEnum<Role>(r, *n, "role", of, el, kRoleNames, parseRole)) j.role = *e;
-  if (const YAML::Node* n = v.find("host"))
+  if (const yamlutil::Node* n = v.find("host"))
     if (auto s = r.string(*n, "host of " + of, el)) j.host = *s;
-  if (const YAML::Node* n = v.find("actuation"))
+  if (const yamlutil::Node* n = v.find("actuation"))
     if (auto e = readEnum<Actuation>(r, *n, "actuation", of, el, kActuationNames, parseActuation)) j.actuation = *e;
 
   // Angular joints take radians or degrees; a prismatic joint's positions are metres.
   const bool angular = j.type != JointType::Prismatic;
   auto position = [&](const MapView& mv, const std::string& key, const std::string& what, bool allow_inf,
                       double& out) {
-    const YAML::Node* rad = mv.find(key);
-    const YAML::Node* deg = mv.find(key + "_deg");
+    const yamlutil::Node* rad = mv.find(key);
+    const yamlutil::Node* deg = mv.find(key + "_deg");
     if (rad && deg) {
       r.error(*deg, el, what + " of " + of + " gives both " + key + " and " + key + "_deg; give one");
     } else if (deg && !angular) {
@@ -299,17 +299,17 @@ void Loader::readJoint(Reader& r, const YAML::Node& node, Module& m, const std::
     }
   };
   position(v, "initial", "initial", false, j.initial);
-  if (const YAML::Node* n = v.find("friction")) {
+  if (const yamlutil::Node* n = v.find("friction")) {
     if (j.type == JointType::Fixed) r.error(*n, el, of + " is fixed: it has no motion to resist (friction)");
     else j.friction = readFriction(r, *n, of, el);
   }
-  if (const YAML::Node* n = v.find("limits")) {
+  if (const yamlutil::Node* n = v.find("limits")) {
     MapView lv(r, *n, kLimitKeys, "limits of " + of, el);
     if (lv.ok()) {
       position(lv, "lower", "lower limit", true, j.limits.lower);
       position(lv, "upper", "upper limit", true, j.limits.upper);
       for (const char* key : {"velocity", "effort"}) {
-        if (const YAML::Node* x = lv.find(key)) {
+        if (const yamlutil::Node* x = lv.find(key)) {
           if (auto val = r.number(*x, std::string(key) + " limit of " + of, el, true)) {
             if (*val < 0) r.error(*x, el, std::string(key) + " limit of " + of + " must not be negative");
             (std::string(key) == "velocity" ? j.limits.velocity : j.limits.effort) = *val;
@@ -325,7 +325,7 @@ void Loader::readJoint(Reader& r, const YAML::Node& node, Module& m, const std::
   m.joints.push_back(std::move(j));
 }
 
-void Loader::readGateway(Reader& r, const YAML::Node& node, Module& m, const std::string& prefix) {
+void Loader::readGateway(Reader& r, const yamlutil::Node& node, Module& m, const std::string& prefix) {
   const std::string full = prefix + peekName(node);
   const std::string of = "gateway '" + full + "'";
   const std::string el = "gateway " + full;
@@ -339,7 +339,7 @@ void Loader::readGateway(Reader& r, const YAML::Node& node, Module& m, const std
 }
 
 // An allowed contact: {a, b, reason}.
-void Loader::readContact(Reader& r, const YAML::Node& node, Module& m, const std::string& element) {
+void Loader::readContact(Reader& r, const yamlutil::Node& node, Module& m, const std::string& element) {
   const std::string of = "allowed contact in " + element;
   MapView v(r, node, kContactKeys, of, element);
   if (!v.ok()) return;
@@ -347,7 +347,7 @@ void Loader::readContact(Reader& r, const YAML::Node& node, Module& m, const std
   c.mark = r.mark(node);
   if (auto s = requiredString(r, v, "a", of, element)) c.a = *s;
   if (auto s = requiredString(r, v, "b", of, element)) c.b = *s;
-  if (const YAML::Node* n = v.find("reason"))
+  if (const yamlutil::Node* n = v.find("reason"))
     if (auto s = r.string(*n, "reason of " + of, element)) c.reason = *s;
   m.allowed_contacts.push_back(std::move(c));
 }

@@ -10,25 +10,27 @@
 
 namespace rs::yamlutil {
 
-SourceMark markOf(const YAML::Node& node, const std::string& file) {
+SourceMark markOf(const Node& node, const std::string& file) {
   SourceMark m;
   m.file = file;
-  const YAML::Mark ym = node.Mark();
-  if (ym.line >= 0) {  // null_mark() is (-1, -1) for nodes not read from text
-    m.line = ym.line + 1;
-    m.column = ym.column + 1;
-  }
+  m.line = node.line();
+  m.column = node.column();
   return m;
 }
 
-std::string formatNumber(double x) {
+std::string_view formatNumberInto(double x, char (&buf)[32]) {
   if (std::isnan(x)) return ".nan";
   if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
   if (x == 0.0) return std::signbit(x) ? "-0.0" : "0";
-  // Shortest representation that round-trips (to_chars without a precision).
-  char buf[64];
+  // Shortest representation that round-trips (to_chars without a precision), at most 24
+  // characters ("-2.2250738585072014e-308").
   const auto res = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, res.ptr);
+  return std::string_view(buf, static_cast<size_t>(res.ptr - buf));
+}
+
+std::string formatNumber(double x) {
+  char buf[32];
+  return std::string(formatNumberInto(x, buf));
 }
 
 std::optional<double> parseNumber(const std::string& text) {
@@ -54,36 +56,36 @@ std::optional<double> parseNumber(const std::string& text) {
   return negative ? -v : v;
 }
 
-void Reader::error(const YAML::Node& at, const std::string& element, const std::string& message) {
+void Reader::error(const Node& at, const std::string& element, const std::string& message) {
   errors_.push_back({mark(at), element, message});
 }
 
-std::optional<std::string> Reader::string(const YAML::Node& node, const std::string& what, const std::string& element) {
-  if (!node.IsScalar()) {
+std::optional<std::string> Reader::string(const Node& node, const std::string& what, const std::string& element) {
+  if (!node.isScalar()) {
     error(node, element, what + " must be a string");
     return std::nullopt;
   }
-  return node.Scalar();
+  return node.scalar();
 }
 
-std::optional<double> Reader::number(const YAML::Node& node, const std::string& what, const std::string& element,
+std::optional<double> Reader::number(const Node& node, const std::string& what, const std::string& element,
                                      bool allow_infinite) {
-  if (node.IsScalar()) {
-    const std::optional<double> v = parseNumber(node.Scalar());
+  if (node.isScalar()) {
+    const std::optional<double> v = parseNumber(node.scalar());
     if (v && (allow_infinite || std::isfinite(*v))) return v;
-    error(node, element, what + (v ? " must be finite" : " must be a number") + ", got '" + node.Scalar() + "'");
+    error(node, element, what + (v ? " must be finite" : " must be a number") + ", got '" + node.scalar() + "'");
     return std::nullopt;
   }
   error(node, element, what + " must be a number");
   return std::nullopt;
 }
 
-std::optional<double> Reader::angle(const YAML::Node& node, const std::string& what, const std::string& element,
+std::optional<double> Reader::angle(const Node& node, const std::string& what, const std::string& element,
                                     bool deg, bool allow_infinite) {
-  if (node.IsMap()) {
+  if (node.isMap()) {
     // {deg: x}: the only key allowed in an angle map.
     MapView m(*this, node, {"deg"}, what, element);
-    const YAML::Node* d = m.find("deg");
+    const Node* d = m.find("deg");
     if (!m.ok()) return std::nullopt;
     if (!d) {
       error(node, element, what + " written as a map must be {deg: NUMBER}");
@@ -98,9 +100,9 @@ std::optional<double> Reader::angle(const YAML::Node& node, const std::string& w
   return deg ? degToRad(*v) : *v;
 }
 
-std::optional<std::vector<double>> Reader::numbers(const YAML::Node& node, size_t n, const std::string& what,
+std::optional<std::vector<double>> Reader::numbers(const Node& node, size_t n, const std::string& what,
                                                    const std::string& element) {
-  if (!node.IsSequence() || node.size() != n) {
+  if (!node.isSequence() || node.size() != n) {
     error(node, element, what + " must be a list of " + std::to_string(n) + " numbers");
     return std::nullopt;
   }
@@ -115,13 +117,13 @@ std::optional<std::vector<double>> Reader::numbers(const YAML::Node& node, size_
   return out;
 }
 
-std::optional<Vec3> Reader::vec3(const YAML::Node& node, const std::string& what, const std::string& element) {
+std::optional<Vec3> Reader::vec3(const Node& node, const std::string& what, const std::string& element) {
   const auto v = numbers(node, 3, what, element);
   if (!v) return std::nullopt;
   return Vec3((*v)[0], (*v)[1], (*v)[2]);
 }
 
-std::optional<Vec3> Reader::position(const YAML::Node& node, const std::string& what, const std::string& element) {
+std::optional<Vec3> Reader::position(const Node& node, const std::string& what, const std::string& element) {
   const auto v = vec3(node, what, element);
   if (!v) return std::nullopt;
   if (v->cwiseAbs().maxCoeff() > kMaxCoordinate) {
@@ -133,12 +135,12 @@ std::optional<Vec3> Reader::position(const YAML::Node& node, const std::string& 
   return v;
 }
 
-std::optional<Vec3> Reader::angles3(const YAML::Node& node, const std::string& what, const std::string& element,
+std::optional<Vec3> Reader::angles3(const Node& node, const std::string& what, const std::string& element,
                                     bool deg) {
-  if (node.IsMap()) {
+  if (node.isMap()) {
     // {deg: [a, b, c]}
     MapView m(*this, node, {"deg"}, what, element);
-    const YAML::Node* d = m.find("deg");
+    const Node* d = m.find("deg");
     if (!m.ok()) return std::nullopt;
     if (!d) {
       error(node, element, what + " written as a map must be {deg: [A, B, C]}");
@@ -148,7 +150,7 @@ std::optional<Vec3> Reader::angles3(const YAML::Node& node, const std::string& w
     if (!v) return std::nullopt;
     return Vec3(degToRad(v->x()), degToRad(v->y()), degToRad(v->z()));
   }
-  if (!node.IsSequence() || node.size() != 3) {
+  if (!node.isSequence() || node.size() != 3) {
     error(node, element, what + " must be a list of 3 angles");
     return std::nullopt;
   }
@@ -163,21 +165,21 @@ std::optional<Vec3> Reader::angles3(const YAML::Node& node, const std::string& w
   return out;
 }
 
-MapView::MapView(Reader& reader, const YAML::Node& map, const std::vector<std::string>& allowed,
+MapView::MapView(Reader& reader, const Node& map, const std::vector<std::string>& allowed,
                  const std::string& context, const std::string& element)
     : map_(map) {
-  if (!map.IsMap()) {
+  if (!map.isMap()) {
     reader.error(map, element, context + " must be a map of keys and values");
     return;
   }
   ok_ = true;
-  for (auto it = map.begin(); it != map.end(); ++it) {
-    const YAML::Node key = it->first;
-    if (!key.IsScalar()) {
+  for (const Entry e : map.entries()) {
+    const Node key = e.first;
+    if (!key.isScalar()) {
       reader.error(key, element, "a key in " + context + " must be a plain word");
       continue;
     }
-    const std::string& k = key.Scalar();
+    const std::string& k = key.scalar();
     bool known = false;
     for (const std::string& a : allowed) known = known || a == k;
     if (!known) {
@@ -191,13 +193,13 @@ MapView::MapView(Reader& reader, const YAML::Node& map, const std::vector<std::s
       reader.error(key, element, "key '" + k + "' given twice in " + context);
       continue;
     }
-    entries_.emplace_back(k, it->second);
+    entries_.emplace_back(&k, e.second);
   }
 }
 
-const YAML::Node* MapView::find(const std::string& key) const {
+const Node* MapView::find(const std::string& key) const {
   for (const auto& [k, v] : entries_)
-    if (k == key) return &v;
+    if (*k == key) return &v;
   return nullptr;
 }
 

@@ -1,15 +1,18 @@
 // Bad input the readers must refuse with file:line rather than pass on: invalid UTF-8 (which
 // would break `info --json`), coordinates beyond ±1e6 m, modules nested past 100 levels, an
 // empty file (reported without a line, there being none); and a module file included many
-// times, which is read once.
+// times, which is read once. And the YAML document every reader walks (yaml_doc.hpp): aliases,
+// NUL bytes, second documents, nulls and marks.
 #include "engine/exchange/urdf_import.hpp"
 #include "engine/model/scene_io.hpp"
 #include "engine/model/text_check.hpp"
+#include "engine/model/yaml_doc.hpp"
 
 #include "../../test_util.hpp"
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
 
 namespace rs {
@@ -160,6 +163,100 @@ TEST(InputHardening, AUrdfJointOriginAtOneE19MetresIsRefused) {
     EXPECT_EQ(d.mark.line, 7) << d.str();
     EXPECT_NE(d.message.find("out of range"), std::string::npos) << d.str();
   }
+}
+
+using yamlutil::Document;
+using yamlutil::Node;
+using yamlutil::ParseError;
+
+// The ParseError of parsing `text`, or nullopt when it parses.
+std::optional<ParseError> parseError(const std::string& text) {
+  try {
+    Document::parse(text);
+  } catch (const ParseError& e) {
+    return e;
+  }
+  return std::nullopt;
+}
+
+TEST(YamlDocument, AnAliasIsTheNodeItsAnchorNames) {
+  const Document d = Document::parse("a: &p [1, 2, 3]\nb: *p\n");
+  const Node b = d.root()["b"];
+  ASSERT_TRUE(b.isSequence());
+  ASSERT_EQ(b.size(), 3u);
+  EXPECT_EQ(b[2].scalar(), "3");
+  EXPECT_EQ(b.line(), 1);  // the anchored node's mark, where it was written
+}
+
+TEST(YamlDocument, ABillionLaughsOfAliasesIsHeldWithoutExpandingIt) {
+  // Ten levels of nine aliases each stand for 9^10 ≈ 3.5e9 leaves; the document holds 91 items.
+  std::string text = "l0: &l0 [x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i <= 10; ++i) {
+    const std::string prev = "*l" + std::to_string(i - 1);
+    text += "l" + std::to_string(i) + ": &l" + std::to_string(i) + " [" + prev;
+    for (int k = 1; k < 9; ++k) text += ", " + prev;
+    text += "]\n";
+  }
+  const Document d = Document::parse(text);
+  Node n = d.root()["l10"];
+  for (int i = 0; i <= 10; ++i) n = n[8];  // l10 → l9 → … → l0 → x
+  EXPECT_EQ(n.scalar(), "x");
+}
+
+TEST(YamlDocument, AnAliasOfAnUnknownAnchorOrOfItsOwnCollectionIsRefusedAtItsLine) {
+  const auto unknown = parseError("a: 1\nb: *nowhere\n");
+  ASSERT_TRUE(unknown);
+  EXPECT_EQ(unknown->line, 2);
+  EXPECT_NE(std::string(unknown->what()).find("'*nowhere'"), std::string::npos) << unknown->what();
+  const auto inside = parseError("a: &loop\n  b: *loop\n");
+  ASSERT_TRUE(inside);
+  EXPECT_EQ(inside->line, 2);
+  EXPECT_NE(std::string(inside->what()).find("inside the collection"), std::string::npos) << inside->what();
+}
+
+TEST(YamlDocument, ASecondDocumentIsRefusedAtItsLine) {
+  const auto e = parseError("module: a\n---\nmodule: b\n");
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->line, 2);
+  EXPECT_FALSE(parseError("---\nmodule: a\n...\n"));  // one document, with its markers
+}
+
+TEST(YamlDocument, ANulByteIsRefusedAtItsLineAndColumnNotTakenForTheEnd) {
+  // libfyaml would stop reading at the NUL and see an empty file.
+  const auto e = parseError(std::string("module: a\n# com\0ment\nlinks: []\n", 30));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->line, 2);
+  EXPECT_EQ(e->column, 6);
+}
+
+TEST(YamlDocument, NullIsTheUnquotedNullWordsOrNothing) {
+  const Document d = Document::parse("a: ~\nb: null\nc:\nd: 'null'\ne: \"\"\nf: Nil\n");
+  const Node r = d.root();
+  for (const char* k : {"a", "b", "c"}) EXPECT_TRUE(r[k].isNull()) << k;
+  for (const char* k : {"d", "e", "f"}) EXPECT_TRUE(r[k].isScalar()) << k;
+  EXPECT_EQ(r["e"].scalar(), "");
+  EXPECT_FALSE(r["missing"]);
+  EXPECT_TRUE(Document::parse("# only a comment\n").root().isNull());
+}
+
+TEST(YamlDocument, MarksAreOneBasedAndAQuotedScalarStartsAtItsQuote) {
+  const std::string text = "links:\n  - {name: \"b\", mass: 2}\n";
+  const Document d = Document::parse(text);
+  const Node item = d.root()["links"][0];
+  EXPECT_EQ(item.line(), 2);
+  EXPECT_EQ(item.column(), 5);  // the '{'
+  const Node name = item["name"];
+  EXPECT_TRUE(name.quoted());
+  EXPECT_EQ(name.column(), 12);
+  EXPECT_EQ(text[name.offset()], '"');
+  EXPECT_FALSE(item["mass"].quoted());
+}
+
+TEST(YamlDocument, ASyntaxErrorCarriesTheParsersLineAndColumn) {
+  const auto e = parseError("a: [1, 2\nb: 3\n");
+  ASSERT_TRUE(e);
+  EXPECT_GE(e->line, 1);
+  EXPECT_GE(e->column, 1);
 }
 
 }  // namespace

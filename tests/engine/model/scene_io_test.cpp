@@ -542,6 +542,53 @@ TEST(SaveScene, LoadSaveLoadGivesTheSameFlattenedGraph) {
   expectSameGraph(flatten(first, {{"arm", Level::Low}}), flatten(second, {{"arm", Level::Low}}));
 }
 
+// Names a YAML reader would take for something else when written bare (an indicator first, ": "
+// or " #" inside, a null or number spelling, blanks at an end, control characters) are saved so
+// that the reader (libfyaml, another parser than the writer) gives back the same strings: as
+// link names in block maps; as port names, contact ends and contact reasons in flow maps.
+TEST(SaveScene, NamesThatNeedQuotingReadBackAsTheSameStrings) {
+  // Names hold no '.' or '/' (the loader refuses them there); a reason may.
+  const std::vector<std::string> names = {
+      "a: b", "x #y", "-lead", "- item", "null", "~", " pad", "pad ", "tab\there", "new\nline", "quote\"s",
+      "back\\slash", "[x]", "{y}", "a,b", "\xC3\xBCn\xC3\xAF" "code", "*star", "&amp", "!bang", "%pct", "@at",
+      "`tick", "'single", "?q", ": c", "#hash", "true", "123", "a:b", "end:", "--- doc", "ctl\x01\x7F", "cr\rlf",
+      "nel\xC2\x85", "bom\xEF\xBB\xBF", "nbsp\xC2\xA0"};
+  const std::vector<std::string> reasons = {".inf", "-.inf", ".nan", "1.5", "...", "... end", "a.b: c"};
+  Scene s;
+  s.top.name = "names";
+  s.ground = "base";
+  Link base;
+  base.name = "base";
+  for (size_t i = 0; i < names.size(); ++i)
+    base.ports.push_back({names[i], SE3(Mat3::Identity(), Vec3(0.0, 0.0, 0.01 * static_cast<double>(i))), {}});
+  s.top.links.push_back(base);
+  for (size_t i = 0; i < names.size(); ++i) {
+    Link l;
+    l.name = names[i];
+    s.top.links.push_back(l);
+    s.top.allowed_contacts.push_back({"base", names[i], names[i], {}});
+  }
+  for (const std::string& r : reasons) s.top.allowed_contacts.push_back({"base", names[0], r, {}});
+  TempDir t;
+  saveScene(s, t.path("names.yaml"));
+  const Scene back = loadScene(t.path("names.yaml"));
+  ASSERT_EQ(back.top.links.size(), names.size() + 1);
+  ASSERT_EQ(back.top.links[0].ports.size(), names.size());
+  ASSERT_EQ(back.top.allowed_contacts.size(), names.size() + reasons.size());
+  for (size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(back.top.links[i + 1].name, names[i]);
+    EXPECT_EQ(back.top.links[0].ports[i].name, names[i]);
+    EXPECT_EQ(back.top.allowed_contacts[i].b, names[i]);
+    EXPECT_EQ(back.top.allowed_contacts[i].reason, names[i]);
+  }
+  for (size_t i = 0; i < reasons.size(); ++i) EXPECT_EQ(back.top.allowed_contacts[names.size() + i].reason, reasons[i]);
+  // What YAML reads as the same string stays bare, as yaml-cpp wrote it.
+  const std::string text = readText(t.path("names.yaml"));
+  for (const char* bare : {"  - name: -lead\n", "  - name: true\n", "  - name: 123\n", "  - name: a:b\n",
+                           "  - name: ?q\n", "  - name: \xC3\xBCn\xC3\xAF" "code\n", "reason: .inf}"})
+    EXPECT_NE(text.find(bare), std::string::npos) << bare;
+}
+
 TEST(SaveScene, SavingInPlaceKeepsTheSceneAndLeavesNoTemporaryFiles) {
   TempDir t;
   writeRichScene(t);
