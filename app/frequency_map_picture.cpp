@@ -106,7 +106,7 @@ render::Image frequencyMapImage(const FlatGraph& graph, const Model& model, cons
   {
     Data data(model);
     forwardKinematics(model, data, map.poses[map.lowest].q_all);
-    render::MeshCache meshes;
+    render::MeshCache& meshes = render::MeshCache::shared();
     RenderSceneOptions so;
     so.stand_in = true;
     so.grid = false;

@@ -131,9 +131,14 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     const fs::path dir = folder.path();
 
     const std::vector<LevelSet> sets = levelSets(graph);
-    // The interference check along the motion, the longest step, on a worker thread meanwhile.
+    // Two worker threads meanwhile, for what needs no OpenGL: the interference check along the
+    // motion (mesh–mesh distances), and the vibration section's simulations, modes and map.
     std::future<InterferenceRun> interference_run =
         std::async(std::launch::async, [&scene, &motion] { return interferenceAlongMotion(scene, motion); });
+    std::vector<VibrationLevelSet> vibration_sets;
+    for (const LevelSet& set : sets) vibration_sets.push_back({set.name, set.key, set.levels});
+    std::future<std::shared_ptr<const VibrationResults>> vibration_run = std::async(
+        std::launch::async, [&scene, &motion, &vibration_sets] { return computeVibration(scene, motion, vibration_sets); });
     Progress progress(err, static_cast<int>(sets.size()) + 10, o.progress);
     progress.step("pictures: the robot");
     std::vector<Diagnostic>& warnings = parts.warnings;
@@ -160,9 +165,7 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     progress.step("sizing");
     parts.sizing = sizingSection(scene, dir);
     progress.step("vibration");
-    std::vector<VibrationLevelSet> vibration_sets;
-    for (const LevelSet& set : sets) vibration_sets.push_back({set.name, set.key, set.levels});
-    parts.vibration = vibrationSection(scene, motion, vibration_sets, dir);
+    parts.vibration = vibrationSection(scene, motion, *vibration_run.get(), dir);
     progress.step("interference");  // last: its worker has had every other section's time
     parts.interference = interferenceSection(interference_run.get(), motion, dir, warnings);
 

@@ -116,11 +116,12 @@ std::string workspaceSection(const Scene& scene, const std::filesystem::path& di
 
 /// The interference check along the motion, computed apart from its section: it is the report's
 /// longest step (mesh–mesh distances), so it runs on a worker thread beside the others. Holds
-/// what the section needs; nothing in it is shared with the rest of the report.
+/// what the section needs; only the mesh files it reads are shared with the rest of the report
+/// (render::MeshCache::shared(), which takes a lock).
 struct InterferenceRun {
   FlatGraph graph;  ///< the scene at its own levels
   Model model;      ///< compiled from graph
-  std::unique_ptr<render::MeshCache> meshes = std::make_unique<render::MeshCache>();  ///< the shapes' meshes
+  render::MeshCache* meshes = &render::MeshCache::shared();  ///< the shapes' meshes
   std::vector<ExcludedPair> excluded;   ///< pairs that may touch, with why
   std::size_t checked = 0;              ///< pairs checked
   MotionInterference result;            ///< what came within the margin along the motion

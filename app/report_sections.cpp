@@ -54,7 +54,7 @@ std::vector<Picture> renderPictures(const Scene& scene, const fs::path& dir, std
   std::vector<Picture> pictures;
   render::OffscreenContext context;
   render::Renderer renderer;
-  render::MeshCache meshes;
+  render::MeshCache& meshes = render::MeshCache::shared();  // read once for every section
   render::RenderOptions options;
   options.width = 960;
   options.height = 640;

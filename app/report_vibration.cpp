@@ -25,7 +25,7 @@
 
 namespace rs::app {
 
-namespace {
+namespace vibration_detail {
 
 /// The tool point counts as settled within 0.01 mm of where it comes to rest: an arm ringing on
 /// its reducers after a motion swings about a tenth of a millimetre (the HR120 after its pick:
@@ -99,7 +99,6 @@ struct VibrationMap {
   FlatGraph graph;
   Model model;
   std::optional<FrequencyMap> map;
-  double draw_seconds = 0.0;        ///< wall time of its picture
   std::string error;
 };
 
@@ -141,20 +140,38 @@ std::string csvOf(const std::vector<VibrationRun>& runs) {
   return csv.str();
 }
 
-}  // namespace
+}  // namespace vibration_detail
 
-std::string vibrationSection(const Scene& scene, const Motion& motion, const std::vector<VibrationLevelSet>& sets,
-                             const fs::path& dir) {
-  std::ostringstream md;
+using namespace vibration_detail;
+
+struct VibrationResults {
+  std::string catalog_note;        ///< "" or why every drive is rigid
+  std::vector<VibrationRun> runs;  ///< one per level set
+  std::optional<VibrationMap> map; ///< at the intermediate level set, where there is one
+};
+
+std::shared_ptr<const VibrationResults> computeVibration(const Scene& scene, const Motion& motion,
+                                                         const std::vector<VibrationLevelSet>& sets) {
+  auto out = std::make_shared<VibrationResults>();
   static const Catalog none;
   const Catalog* catalog = &none;
   try {
     catalog = &defaultCatalog();  // read once per process, as `size` and `simulate` read it
   } catch (const std::exception& e) {
-    md << "No catalogue (" << e.what() << "): every drive is rigid.\n\n";
+    out->catalog_note = std::string("No catalogue (") + e.what() + "): every drive is rigid.\n\n";
   }
-  std::vector<VibrationRun> runs;
-  for (const VibrationLevelSet& set : sets) runs.push_back(simulateSet(scene, *catalog, motion, set));
+  for (const VibrationLevelSet& set : sets) out->runs.push_back(simulateSet(scene, *catalog, motion, set));
+  // The frequency map at the intermediate level (where the report's modes are lumped at the joints).
+  for (const VibrationLevelSet& set : sets)
+    if (set.key == "intermediate") out->map = mapSet(scene, *catalog, motion, set);
+  return out;
+}
+
+std::string vibrationSection(const Scene& scene, const Motion& motion, const VibrationResults& results,
+                             const fs::path& dir) {
+  std::ostringstream md;
+  md << results.catalog_note;
+  const std::vector<VibrationRun>& runs = results.runs;
 
   md << "The robot follows the motion under computed-torque control (1 kHz, zero-order hold, PD at 10 Hz "
         "bandwidth on the motor side, the inverse dynamics of the same level as feed-forward), integrated by "
@@ -201,9 +218,8 @@ std::string vibrationSection(const Scene& scene, const Motion& motion, const std
   modes_md << "\n";
 
   // ---- the frequency map at the intermediate level (where the report's modes are lumped at the joints)
-  std::optional<VibrationMap> map;
-  for (const VibrationLevelSet& set : sets)
-    if (set.key == "intermediate") map = mapSet(scene, *catalog, motion, set);
+  const VibrationMap* map = results.map ? &*results.map : nullptr;
+  double draw_seconds = 0.0;  // wall time of the map's picture
   std::ostringstream map_md;
   if (map && !map->map) map_md << "No frequency map at the " << map->set << " level: " << map->error << ".\n\n";
 
@@ -271,7 +287,7 @@ std::string vibrationSection(const Scene& scene, const Motion& motion, const std
           map->graph, map->model, f, renderer, 1000, 750,
           "First natural frequency, motors held: " + scene.top.name + ", " + map->set + " level", warnings);
       render::writePng(img, (dir / "vibration_frequency_map.png").string());
-      map->draw_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - drawn).count();
+      draw_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - drawn).count();
       map_md << "![The first natural frequency f1 over the workspace at the " << map->set
              << " level, motors held: the section through the base axis that " << f.joint_names[0] << " and "
              << f.joint_names[1] << " move the tool point in (stepped over their limits, " << f.grid << " × " << f.grid
@@ -295,7 +311,7 @@ std::string vibrationSection(const Scene& scene, const Motion& motion, const std
     if (f.open_loops + f.outside_limits + f.failed > 0)
       map_md << " (" << f.open_loops << " with the loops open, " << f.outside_limits << " past a limit, " << f.failed << " failed)";
     map_md << "; computed in " << number(f.seconds, 2) << " s on " << f.threads << " thread" << (f.threads == 1 ? "" : "s");
-    if (map->draw_seconds > 0) map_md << ", drawn in " << number(map->draw_seconds, 2) << " s";
+    if (draw_seconds > 0) map_md << ", drawn in " << number(draw_seconds, 2) << " s";
     map_md << " (`rstation modes --map` maps it finer).\n\n";
   }
   md << plot_md.str() << modes_md.str() << map_md.str();

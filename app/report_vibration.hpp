@@ -13,6 +13,7 @@
 #include "engine/solve/motion.hpp"
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,9 +26,18 @@ struct VibrationLevelSet {
   LevelOverrides levels;  ///< module path → level
 };
 
+/// What the section shows, computed: each level set simulated with its first modes, and the
+/// frequency map at the intermediate level (defined in report_vibration.cpp).
+struct VibrationResults;
+
+/// Computes the section's simulations, modes and map. No OpenGL: it runs on a worker thread
+/// while the report draws its other sections.
+std::shared_ptr<const VibrationResults> computeVibration(const Scene& scene, const Motion& motion,
+                                                         const std::vector<VibrationLevelSet>& sets);
+
 /// The section's markdown, its plot and CSV written into `dir`. A level set that cannot be
 /// simulated is listed with its reason; no OpenGL context gives the text without the plot.
-std::string vibrationSection(const Scene& scene, const Motion& motion, const std::vector<VibrationLevelSet>& sets,
+std::string vibrationSection(const Scene& scene, const Motion& motion, const VibrationResults& results,
                              const std::filesystem::path& dir);
 
 }  // namespace rs::app

@@ -218,7 +218,7 @@ render::Image workspaceImage(const FlatGraph& graph, const Model& model, const W
     addBins(scene, bins, false);
     Data data(model);
     forwardKinematics(model, data, model.q_init);
-    render::MeshCache meshes;
+    render::MeshCache& meshes = render::MeshCache::shared();
     RenderSceneOptions so;
     so.stand_in = true;
     const render::Scene robot = buildRenderScene(graph, model, data, meshes, so, warnings);

@@ -1,9 +1,10 @@
-// Images, PNG files and image comparison (see image.hpp). stb's implementations live in
-// libstb: only the headers are included here, without the *_IMPLEMENTATION macros.
+// Images, PNG files and image comparison (see image.hpp). PNGs are written by libspng and
+// read by stb_image (its implementation lives in libstb: only the header is included here,
+// without the *_IMPLEMENTATION macro).
 #include "render/image.hpp"
 
+#include <spng.h>
 #include <stb_image.h>
-#include <stb_image_write.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -26,22 +27,51 @@ Image Image::filled(int width, int height, std::uint8_t r, std::uint8_t g, std::
   return img;
 }
 
+namespace {
+
+// Frees a libspng context at the end of its scope.
+struct SpngContext {
+  spng_ctx* ctx = spng_ctx_new(SPNG_CTX_ENCODER);
+  ~SpngContext() { spng_ctx_free(ctx); }
+};
+
+}  // namespace
+
 void writePng(const Image& image, const std::string& path) {
   if (image.width <= 0 || image.height <= 0 || image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
     throw std::runtime_error("cannot write '" + path + "': the image is empty or malformed");
   bool opaque = true;
   for (std::size_t i = 3; i < image.rgba.size() && opaque; i += 4) opaque = image.rgba[i] == 255;
-  int ok = 0;
+  // Three channels make the file a quarter smaller and the goldens easier to diff.
+  std::vector<std::uint8_t> rgb;
   if (opaque) {
-    // Three channels make the file a quarter smaller and the goldens easier to diff.
-    std::vector<std::uint8_t> rgb(static_cast<std::size_t>(image.width) * image.height * 3);
+    rgb.resize(static_cast<std::size_t>(image.width) * image.height * 3);
     for (std::size_t p = 0, n = rgb.size() / 3; p < n; ++p)
       for (int c = 0; c < 3; ++c) rgb[3 * p + c] = image.rgba[4 * p + c];
-    ok = stbi_write_png(path.c_str(), image.width, image.height, 3, rgb.data(), image.width * 3);
-  } else {
-    ok = stbi_write_png(path.c_str(), image.width, image.height, 4, image.rgba.data(), image.width * 4);
   }
-  if (!ok) throw std::runtime_error("cannot write PNG file '" + path + "'");
+  const std::vector<std::uint8_t>& pixels = opaque ? rgb : image.rgba;
+  // zlib level 2 and the "up" filter on every row: a 960×640 picture of the robot in 14 ms and
+  // 216 kB, where stb_image_write took 51 ms for 250 kB (its level 8 and a filter chosen per row).
+  SpngContext c;
+  spng_ihdr ihdr{};
+  ihdr.width = static_cast<std::uint32_t>(image.width);
+  ihdr.height = static_cast<std::uint32_t>(image.height);
+  ihdr.bit_depth = 8;
+  ihdr.color_type = opaque ? SPNG_COLOR_TYPE_TRUECOLOR : SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
+  int err = c.ctx ? 0 : SPNG_EMEM;
+  if (!err) err = spng_set_option(c.ctx, SPNG_ENCODE_TO_BUFFER, 1);
+  if (!err) err = spng_set_option(c.ctx, SPNG_IMG_COMPRESSION_LEVEL, 2);
+  if (!err) err = spng_set_option(c.ctx, SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_UP);
+  if (!err) err = spng_set_ihdr(c.ctx, &ihdr);
+  if (!err) err = spng_encode_image(c.ctx, pixels.data(), pixels.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE);
+  std::size_t size = 0;
+  void* png = err ? nullptr : spng_get_png_buffer(c.ctx, &size, &err);
+  if (!png) throw std::runtime_error("cannot write PNG file '" + path + "': " + spng_strerror(err));
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  const bool written = f && std::fwrite(png, 1, size, f) == size;
+  const bool closed = f && std::fclose(f) == 0;
+  std::free(png);
+  if (!written || !closed) throw std::runtime_error("cannot write PNG file '" + path + "'");
 }
 
 Image readPng(const std::string& path) {

@@ -1,4 +1,4 @@
-// RGBA images, PNG files (stb_image_write / stb_image from libstb) and the comparison of two
+// RGBA images, PNG files (written by libspng, read by stb_image from libstb) and the comparison of two
 // images used by the snapshot tests (a per-channel tolerance and the share of pixels past it).
 #pragma once
 

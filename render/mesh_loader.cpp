@@ -144,10 +144,29 @@ Mesh loadMeshFile(const std::string& path, NormalMode normals) {
 
 std::shared_ptr<const Mesh> MeshCache::get(const std::string& path, NormalMode normals) {
   const auto key = std::make_pair(path, normals);
-  if (auto it = meshes_.find(key); it != meshes_.end()) return it->second;
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  const std::filesystem::file_time_type modified = std::filesystem::last_write_time(path, ec);
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (auto it = meshes_.find(key); it != meshes_.end() && it->second.size == size && it->second.modified == modified)
+      return it->second.mesh;
+  }
+  // Read outside the lock: two threads may read the same file at once, and one copy is kept.
   auto mesh = std::make_shared<const Mesh>(loadMeshFile(path, normals));
-  meshes_.emplace(key, mesh);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  meshes_[key] = Entry{mesh, size, modified};
   return mesh;
+}
+
+std::size_t MeshCache::size() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return meshes_.size();
+}
+
+MeshCache& MeshCache::shared() {
+  static MeshCache cache;
+  return cache;
 }
 
 }  // namespace rs::render

@@ -4,8 +4,11 @@
 
 #include "render/scene.hpp"
 
+#include <cstdint>
+#include <filesystem>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -35,16 +38,28 @@ Mesh withCreaseNormals(const Mesh& mesh, float crease_deg);
 /// files' own normals are kept. Throws MeshLoadError.
 Mesh loadMeshFile(const std::string& path, NormalMode normals = NormalMode::Smooth);
 
-/// Loaded meshes by (path, normal mode): each file is read once.
+/// Loaded meshes by (path, normal mode): each file is read once while it stays as it was on
+/// disk (its size and modification time; a file rewritten is read again). Safe to share
+/// between threads.
 class MeshCache {
  public:
   /// The mesh of a file, read on first use. Throws MeshLoadError (and caches nothing then).
   std::shared_ptr<const Mesh> get(const std::string& path, NormalMode normals = NormalMode::Smooth);
   /// Number of files read so far.
-  std::size_t size() const { return meshes_.size(); }
+  std::size_t size() const;
+
+  /// One cache for the whole process, for commands that draw the same robot several times
+  /// (`rstation report`: its pictures, workspace, frequency map and interference shapes).
+  static MeshCache& shared();
 
  private:
-  std::map<std::pair<std::string, NormalMode>, std::shared_ptr<const Mesh>> meshes_;
+  struct Entry {
+    std::shared_ptr<const Mesh> mesh;
+    std::uintmax_t size = 0;                       // the file's size when read
+    std::filesystem::file_time_type modified{};    // and its modification time
+  };
+  mutable std::mutex mutex_;
+  std::map<std::pair<std::string, NormalMode>, Entry> meshes_;
 };
 
 }  // namespace rs::render

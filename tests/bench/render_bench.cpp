@@ -1,6 +1,6 @@
 // Rendering benchmarks (headless, OSMesa llvmpipe): a 1280×720 frame of the PUMA 560 with
 // 4× multisampling (ms per frame, read-back included), the same without multisampling, a
-// 1280×720 plot, and PNG encoding of a 1280×720 frame (stb_image_write); the HR120 with both
+// 1280×720 plot, and PNG encoding of a 1280×720 frame (libspng); the HR120 with both
 // modules at the low level (meshes, gear trains, X-ray main links, legend): the renderer's frame,
 // and the editor's whole 1280×720 frame (UI, viewport, composition) while the camera orbits,
 // on the first still frame after it stops (the viewport redrawn in full with 4× MSAA), and idle.

@@ -182,6 +182,19 @@ TEST(MeshCache, ReadsEachFileOnce) {
   EXPECT_EQ(cache.size(), 1u);
 }
 
+TEST(MeshCache, AFileRewrittenOnDiskIsReadAgain) {
+  // The process-wide cache (the report's) must not hand out a mesh whose file has changed.
+  rs::test::TempDir dir("rs_mesh_cache_");
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const std::string path = dir.write("part.obj", tri);
+  MeshCache& cache = MeshCache::shared();
+  const auto one = cache.get(path);
+  EXPECT_EQ(one->triangles(), 1u);
+  EXPECT_EQ(cache.get(path).get(), one.get());  // unchanged: the same mesh
+  dir.write("part.obj", tri + "v 0 0 1\nf 1 2 4\n");  // a second triangle, a longer file
+  EXPECT_EQ(cache.get(path)->triangles(), 2u);
+}
+
 // Back faces are culled only on solids: a closed surface wound outward. Flipping the winding,
 // removing a face or turning one face round makes a box open or inconsistent.
 TEST(MeshTopology, ABoxIsAClosedOutwardSolidAndAnyDefectMakesItNone) {
