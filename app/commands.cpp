@@ -32,10 +32,6 @@ constexpr int kPastedDigits = 12;
 /// Runs a command body; every failure, bad input or not, exits 2 for these commands.
 int guarded(std::ostream& err, const std::function<int()>& body) { return runReportingErrors(err, body, kBadInput); }
 
-void printWarnings(const LoadedScene& s, std::ostream& err) {
-  for (const Diagnostic& d : s.graph.warnings) err << "rstation: warning: " << d.str() << "\n";
-}
-
 json warningsJson(const LoadedScene& s) {
   json w = json::array();
   for (const Diagnostic& d : s.graph.warnings) w.push_back(d.str());
@@ -229,7 +225,7 @@ int runInfo(const SceneOptions& o, std::ostream& out, std::ostream& err) {
   return guarded(err, [&] {
     const LoadedScene s = loadCompiled(o.scene, parseLevelSets(o.sets));
     const Model& m = s.model;
-    printWarnings(s, err);
+    printWarnings(s.graph.warnings, err);
     const Counts now = countModel(s.graph, m);
 
     // The same scene with every module at one level, for the per-level table.
@@ -340,10 +336,10 @@ int runInfo(const SceneOptions& o, std::ostream& out, std::ostream& err) {
 int runCheck(const SceneOptions& o, std::ostream& out, std::ostream& err) {
   return guarded(err, [&] {
     const LoadedScene s = loadCompiled(o.scene, parseLevelSets(o.sets));
-    printWarnings(s, err);
+    printWarnings(s.graph.warnings, err);
     const Counts c = countModel(s.graph, s.model);
     const MotionChecks motions = checkMotions(s);
-    for (const Diagnostic& d : motions.warnings) err << "rstation: warning: " << d.str() << "\n";
+    printWarnings(motions.warnings, err);
     for (const Diagnostic& d : motions.errors) err << "rstation: error: " << d.str() << "\n";
     const bool ok = motions.errors.empty();
     const size_t warnings = s.graph.warnings.size() + motions.warnings.size();

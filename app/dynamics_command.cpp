@@ -124,7 +124,7 @@ int runDynamics(const DynamicsOptions& o, std::ostream& out, std::ostream& err) 
     for (const auto& [path, l] : parseLevelSets(o.sets)) levels[path] = l;
     const FlatGraph graph = flatten(scene, levels);
     const Model model = compile(graph);
-    for (const Diagnostic& d : graph.warnings) err << "rstation: warning: " << d.str() << "\n";
+    printWarnings(graph.warnings, err);
     Motion motion = !o.motion.empty() ? loadSceneMotion(scene, o.motion)
                     : o.traj.empty()  ? loadMotionProfile(o.profile)
                                       : loadMotionCsv(o.traj);

@@ -44,7 +44,7 @@ int runImport(const ImportCommandOptions& options, std::ostream& out, std::ostre
     o.flange = options.flange;
     UrdfImportNotes notes;
     const Scene scene = importUrdf(options.urdf, o, &notes);
-    for (const Diagnostic& d : scene.warnings) err << "rstation: warning: " << d.str() << "\n";
+    printWarnings(scene.warnings, err);
     saveScene(scene, options.output);  // temporary file, renamed into place
     const Scene back = loadScene(options.output);  // what was written loads
     int movable = 0;
@@ -71,7 +71,7 @@ int runExport(const ExportCommandOptions& options, std::ostream& out, std::ostre
     LevelOverrides levels = uniformLevel(first.graph, *level);
     for (const auto& [path, l] : parseLevelSets(options.sets)) levels[path] = l;
     const LoadedScene s = loadCompiled(options.scene, levels);
-    for (const Diagnostic& d : s.scene.warnings) err << "rstation: warning: " << d.str() << "\n";
+    printWarnings(s.scene.warnings, err);
     ExportOptions o;
     o.name = s.scene.top.name;
     for (size_t i = 0; i < s.scene.top.gateways.size() && i < s.graph.modules[0].gateways.size(); ++i)

@@ -42,7 +42,7 @@ json gearJson(const GearBody& g) {
 int run(const SceneOptions& o, std::ostream& out, std::ostream& err) {
   const LoadedScene s = loadCompiled(o.scene, parseLevelSets(o.sets));
   const Model& m = s.model;
-  for (const Diagnostic& d : s.graph.warnings) err << "rstation: warning: " << d.str() << "\n";
+  printWarnings(s.graph.warnings, err);
   Data data(m);
   std::vector<int> rows;
   const MatX C = mainCoupling(m, data, m.q_init, &rows);

@@ -63,7 +63,7 @@ int runInterference(const InterferenceOptions& o, std::ostream& out, std::ostrea
     render::MeshCache meshes;
     std::vector<Diagnostic> warnings;
     const InterferenceChecker checker(m, s.graph, collisionShapes(s.graph, m, meshes, warnings), allowed);
-    for (const Diagnostic& d : warnings) err << "rstation: warning: " << d.str() << "\n";
+    printWarnings(warnings, err);
 
     std::set<std::string> offending;  // links drawn red
     json report{{"scene", o.scene}, {"margin", o.margin}, {"checked_pairs", checker.checked().size()}};

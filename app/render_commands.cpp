@@ -228,7 +228,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     LoadOptions load;
     load.missing_mesh_is_warning = o.stand_in;
     const LoadedScene s = loadCompiled(o.scene, levels, load);
-    for (const Diagnostic& d : s.graph.warnings) err << "rstation: warning: " << d.str() << "\n";
+    printWarnings(s.graph.warnings, err);
     const Model& m = s.model;
     Data data(m);
     // Every configuration first, so a bad one fails before anything is drawn.
@@ -251,7 +251,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     render::MeshCache meshes;
     std::vector<Diagnostic> warnings;
     const RenderSceneBuilder builder(s.graph, m, so, meshes, warnings);
-    for (const Diagnostic& d : warnings) err << "rstation: warning: " << d.str() << "\n";
+    printWarnings(warnings, err);
 
     // The camera is fitted once, to every pose together, so a sequence neither zooms nor
     // loses the robot out of the frame.

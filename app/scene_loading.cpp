@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <ostream>
 #include <sstream>
 
@@ -20,6 +21,27 @@ LoadedScene loadCompiled(const std::string& path, const LevelOverrides& override
   out.graph = flatten(out.scene, overrides);
   out.model = compile(out.graph);
   return out;
+}
+
+void printWarnings(const std::vector<Diagnostic>& warnings, std::ostream& err, size_t shown_each) {
+  std::map<std::string, size_t> seen;  // message -> warnings with it so far
+  std::map<std::string, std::pair<size_t, std::string>> more;  // message -> (not shown, first not shown)
+  std::vector<std::string> order;  // messages with warnings not shown, in the order first met
+  for (const Diagnostic& d : warnings) {
+    if (++seen[d.message] <= shown_each) {
+      err << "rstation: warning: " << d.str() << "\n";
+      continue;
+    }
+    auto& [count, first] = more[d.message];
+    if (count++ == 0) {
+      first = d.element.empty() ? d.mark.file + ":" + std::to_string(d.mark.line) : d.element;
+      order.push_back(d.message);
+    }
+  }
+  for (const std::string& message : order) {
+    const auto& [count, first] = more.at(message);
+    err << "rstation: warning: " << count << " more the same (from " << first << "): " << message << "\n";
+  }
 }
 
 LevelOverrides parseLevelSets(const std::vector<std::string>& sets) {

@@ -7,6 +7,7 @@
 #include "engine/model/scene_io.hpp"
 
 #include <functional>
+#include <ostream>
 #include <iosfwd>
 #include <stdexcept>
 #include <string>
@@ -35,6 +36,12 @@ LevelOverrides parseLevelSets(const std::vector<std::string>& sets);
 
 /// Parses whitespace- or comma-separated numbers. Throws UsageError naming the option.
 std::vector<double> parseNumbers(const std::string& text, const std::string& option);
+
+/// Prints warnings on err as "rstation: warning: FILE:LINE:COL: element: message", at most
+/// `shown_each` of each message; the rest of a message's warnings are summed up in one line
+/// naming how many and the first of their elements (an imported 10,000-joint chain without
+/// limits gives 6 lines, not 9,999).
+void printWarnings(const std::vector<Diagnostic>& warnings, std::ostream& err, size_t shown_each = 5);
 
 /// Runs a command body, turning every failure into "rstation: error: …" on err: a bad scene
 /// (SceneError) or bad usage gives 2, any other failure `otherwise` (1: the analysis failed).

@@ -64,7 +64,7 @@ ElasticScene loadElastic(const std::string& path, const std::string& level, cons
   s.scene = loadScene(path);
   s.graph = flatten(s.scene, levelsOf(s.scene, level, sets));
   s.model = compile(s.graph);
-  for (const Diagnostic& d : s.graph.warnings) err << "rstation: warning: " << d.str() << "\n";
+  printWarnings(s.graph.warnings, err);
   for (int m = 0; m < static_cast<int>(s.model.module_level.size()); ++m)
     if (s.model.module_level[m] == Level::Kinematic)
       throw UsageError("module '" + (s.model.module_path[m].empty() ? s.scene.top.name : s.model.module_path[m]) +
@@ -357,7 +357,7 @@ ExitStatus runFrequencyMap(const ModesOptions& o, const ElasticScene& s, const V
     const std::string title = "First natural frequency, motors held: " + s.scene.top.name + ", " + levelWords(s) +
                               (payload >= 0 ? ", carrying " + o.payload : "");
     const render::Image img = frequencyMapImage(s.graph, m, map, renderer, width, height, title, warnings);
-    for (const Diagnostic& d : warnings) err << "rstation: warning: " << d.str() << "\n";
+    printWarnings(warnings, err);
     render::writePng(img, o.output);
   }
   auto coordinate = [&](const FrequencyMapPose& p) {

@@ -423,7 +423,7 @@ int runWorkspace(const WorkspaceCommandOptions& o, std::ostream& out, std::ostre
     LevelOverrides levels = uniformLevel(flatten(loadScene(o.scene)), level);
     for (const auto& [path, l] : parseLevelSets(o.sets)) levels[path] = l;
     const LoadedScene s = loadCompiled(o.scene, levels);
-    for (const Diagnostic& d : s.graph.warnings) err << "rstation: warning: " << d.str() << "\n";
+    printWarnings(s.graph.warnings, err);
     const Model& m = s.model;
     if (!o.frame.empty() && m.findFrame(o.frame) < 0) {
       const std::string hint = didYouMean(o.frame, m.frame_name);
@@ -448,7 +448,7 @@ int runWorkspace(const WorkspaceCommandOptions& o, std::ostream& out, std::ostre
       render::MeshCache meshes;
       std::vector<Diagnostic> shape_warnings;
       shapes = collisionShapes(s.graph, m, meshes, shape_warnings);
-      for (const Diagnostic& d : shape_warnings) err << "rstation: warning: " << d.str() << "\n";
+      printWarnings(shape_warnings, err);
       wo.filter = [&](const VecX& q) {
         PerThread* mine = nullptr;
         {
@@ -476,7 +476,7 @@ int runWorkspace(const WorkspaceCommandOptions& o, std::ostream& out, std::ostre
       render::Renderer renderer;
       std::vector<Diagnostic> warnings;
       const render::Image img = workspaceImage(s.graph, m, r, renderer, width, height, warnings);
-      for (const Diagnostic& d : warnings) err << "rstation: warning: " << d.str() << "\n";
+      printWarnings(warnings, err);
       render::writePng(img, o.output);
     }
     if (o.json) {

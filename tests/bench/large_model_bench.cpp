@@ -18,14 +18,19 @@ namespace {
 
 using namespace rs;
 
-// A folder of this run's own for the generated files.
+// A folder of this run's own for the generated files (about 5 MB), removed when the run ends.
 std::filesystem::path benchDir() {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("rstation_large_model_bench_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  struct Folder {
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("rstation_large_model_bench_" + std::to_string(::getpid()));
+    Folder() { std::filesystem::create_directories(path); }
+    ~Folder() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Folder folder;
+  return folder.path;
 }
 
 // chainN.urdf: links l0 … l(N−1), each 1 kg, joined by revolute joints 0.1 m apart.

@@ -1,12 +1,15 @@
 // `rstation import` says which link became the flange and why, takes --flange (a wrong name
-// is an error with a did-you-mean), and `rstation export --format mjcf` converts COLLADA
+// is an error with a did-you-mean), sums up a warning repeated on many joints, and `rstation export --format mjcf` converts COLLADA
 // meshes to STL beside the file and says so, with the fixed links it merged.
 #include "app/exchange_command.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -44,6 +47,34 @@ TEST(ImportCommand, FlangeOptionChoosesTheLinkAndAWrongNameIsAnError) {
   EXPECT_NE(runImport(o, out2, err2), kDone);
   EXPECT_NE(err2.str().find("(did you mean 'panda_link8'?)"), std::string::npos) << err2.str();
   EXPECT_FALSE(std::filesystem::exists(o.output));  // nothing written
+}
+
+TEST(ImportCommand, AWarningRepeatedOnTwelveJointsIsShownFiveTimesAndSummedUp) {
+  // A 13-link chain whose 12 revolute joints have no <limit>: one warning each.
+  const std::string dir = scratch("chain13");
+  {
+    std::ofstream urdf(dir + "/chain.urdf");
+    urdf << "<robot name=\"chain\">\n";
+    for (int i = 0; i < 13; ++i)
+      urdf << "<link name=\"l" << i << "\"><inertial><mass value=\"1\"/><inertia ixx=\"0.01\" iyy=\"0.01\" "
+           << "izz=\"0.01\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n";
+    for (int i = 1; i < 13; ++i)
+      urdf << "<joint name=\"j" << i << "\" type=\"revolute\"><parent link=\"l" << i - 1 << "\"/><child link=\"l" << i
+           << "\"/><origin xyz=\"0.1 0 0\"/><axis xyz=\"0 0 1\"/></joint>\n";
+    urdf << "</robot>\n";
+  }
+  ImportCommandOptions o;
+  o.urdf = dir + "/chain.urdf";
+  o.output = dir + "/chain.yaml";
+  std::ostringstream out, err;
+  ASSERT_EQ(runImport(o, out, err), kDone) << err.str();
+  std::istringstream lines(err.str());
+  std::vector<std::string> limit_lines;
+  for (std::string line; std::getline(lines, line);)
+    if (line.find("without <limit>") != std::string::npos) limit_lines.push_back(line);
+  ASSERT_EQ(limit_lines.size(), 6u) << err.str();
+  EXPECT_NE(limit_lines[0].find("joint 'j1'"), std::string::npos) << limit_lines[0];
+  EXPECT_NE(limit_lines[5].find("7 more the same (from joint 'j6')"), std::string::npos) << limit_lines[5];
 }
 
 TEST(ExportCommand, MjcfConvertsColladaMeshesToStlBesideTheFileAndSaysSo) {
