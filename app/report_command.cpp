@@ -131,12 +131,15 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     const fs::path dir = folder.path();
 
     const std::vector<LevelSet> sets = levelSets(graph);
-    // Two worker threads meanwhile, for what needs no OpenGL: the interference check along the
-    // motion (mesh–mesh distances), and the vibration section's simulations, modes and map.
+    // Worker threads meanwhile, for what needs no OpenGL: the interference check along the
+    // motion (mesh–mesh distances), the workspace's samples, and the vibration section's
+    // simulations, modes and map.
     std::future<InterferenceRun> interference_run =
         std::async(std::launch::async, [&scene, &motion] { return interferenceAlongMotion(scene, motion); });
     std::vector<VibrationLevelSet> vibration_sets;
     for (const LevelSet& set : sets) vibration_sets.push_back({set.name, set.key, set.levels});
+    std::future<WorkspaceRun> workspace_run =
+        std::async(std::launch::async, [&scene] { return workspaceForReport(scene); });
     std::future<std::shared_ptr<const VibrationResults>> vibration_run = std::async(
         std::launch::async, [&scene, &motion, &vibration_sets] { return computeVibration(scene, motion, vibration_sets); });
     Progress progress(err, static_cast<int>(sets.size()) + 10, o.progress);
@@ -161,7 +164,7 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     progress.step("gear coupling");
     parts.coupling = compareCoupling(scene, graph, motion, dir);
     progress.step("workspace");
-    parts.workspace = workspaceSection(scene, dir, warnings);
+    parts.workspace = workspaceSection(workspace_run.get(), dir, warnings);
     progress.step("sizing");
     parts.sizing = sizingSection(scene, dir);
     progress.step("vibration");

@@ -10,6 +10,7 @@
 #include "engine/format/model.hpp"
 #include "engine/solve/motion.hpp"
 #include "engine/solve/dynamics.hpp"
+#include "engine/solve/workspace.hpp"
 #include "render/image.hpp"
 #include "render/mesh_loader.hpp"
 
@@ -110,9 +111,18 @@ struct CouplingComparison {
 CouplingComparison compareCoupling(const Scene& scene, const FlatGraph& graph, const Motion& motion,
                                    const std::filesystem::path& dir);
 
-/// The workspace section: the default frame sampled at the kinematic level (as the paper does),
-/// its picture (workspace.png) when a GL context can be made, and its table.
-std::string workspaceSection(const Scene& scene, const std::filesystem::path& dir, std::vector<Diagnostic>& warnings);
+/// The workspace of the default frame sampled at the kinematic level (as the paper does),
+/// computed apart from its section (no OpenGL) so that it runs on a worker thread.
+struct WorkspaceRun {
+  FlatGraph graph;                      ///< the scene at the kinematic level
+  Model model;                          ///< compiled from graph
+  std::optional<WorkspaceResult> result;  ///< the samples, voxels and singular curves
+  std::string error;                    ///< "" or why it was not computed
+};
+/// Samples the workspace for the report (500,000 configurations).
+WorkspaceRun workspaceForReport(const Scene& scene);
+/// The workspace section: its picture (workspace.png) when a GL context can be made, and its table.
+std::string workspaceSection(const WorkspaceRun& run, const std::filesystem::path& dir, std::vector<Diagnostic>& warnings);
 
 /// The interference check along the motion, computed apart from its section: it is the report's
 /// longest step (mesh–mesh distances), so it runs on a worker thread beside the others. Holds

@@ -377,17 +377,26 @@ CouplingComparison compareCoupling(const Scene& scene, const FlatGraph& graph, c
 
 // [SECTION] workspace ------------------------------------------------------------------------
 
-/// The workspace section: the default frame sampled at the kinematic level (as the paper does),
-/// its picture (workspace.png) when a GL context can be made, and its table.
-std::string workspaceSection(const Scene& scene, const fs::path& dir, std::vector<Diagnostic>& warnings) {
-  std::ostringstream md;
+WorkspaceRun workspaceForReport(const Scene& scene) {
+  WorkspaceRun run;
   try {
-    const FlatGraph graph = flatten(scene, uniformLevel(flatten(scene), Level::Kinematic));
-    const Model model = compile(graph);
+    run.graph = flatten(scene, uniformLevel(flatten(scene), Level::Kinematic));
+    run.model = compile(run.graph);
     WorkspaceOptions o;
     o.samples = 500000;
     o.voxel_divisions = 48;  // coarser than the command's reach / 64: enough hits per voxel in 3D at this count
-    const WorkspaceResult r = computeWorkspace(model, o);
+    run.result = computeWorkspace(run.model, o);
+  } catch (const std::exception& e) {
+    run.error = e.what();
+  }
+  return run;
+}
+
+std::string workspaceSection(const WorkspaceRun& run, const fs::path& dir, std::vector<Diagnostic>& warnings) {
+  std::ostringstream md;
+  if (!run.result) return "Not computed: " + run.error + "\n";
+  const WorkspaceResult& r = *run.result;
+  try {
     md << "The reachable set of `" << r.frame << "`: " << r.samples << " configurations drawn uniformly within the "
        << "joint limits at the kinematic level, in voxels of " << number(r.grid.size, 3) << " m, on " << r.threads << " threads; voxels coloured by Yoshikawa's "
        << "manipulability (`rstation workspace` for more samples or another frame).\n\n";
@@ -395,7 +404,7 @@ std::string workspaceSection(const Scene& scene, const fs::path& dir, std::vecto
     try {
       render::OffscreenContext context;
       render::Renderer renderer;
-      writePngAtomically(workspaceImage(graph, model, r, renderer, 1600, 1200, warnings), dir / "workspace.png");
+      writePngAtomically(workspaceImage(run.graph, run.model, r, renderer, 1600, 1200, warnings), dir / "workspace.png");
       md << "![Workspace: iso view and sections](workspace.png)\n\n";
     } catch (const render::ContextError& e) {
       md << "No picture: " << e.what() << "\n\n";
