@@ -1,4 +1,4 @@
-// The articulated-body algorithm on a tree, in joint frames.
+// The articulated-body algorithm on a tree, in the ground frame.
 #include "engine/solve/articulated_body.hpp"
 
 #include <cmath>
@@ -7,41 +7,48 @@ namespace rs {
 
 namespace {
 
-/// Ad_{T⁻¹}ᵀ I Ad_{T⁻¹} for a symmetric I = [A B; Bᵀ C] (twists (ω, v), T = (R, p)): with
-/// A' = R A Rᵀ, B' = R B Rᵀ, C' = R C Rᵀ and P = [p],
-///   [A' + P B'ᵀ − B' P − P C' P,   B' + P C';   B'ᵀ − C' P,   C'].
-/// added to `parent`. Articulated inertias are no rigid body's (C is not m·1), so the general
-/// congruence, by 3×3 blocks (two 6×6 products with Ad_{T⁻¹} measured slower).
-void addCongruenceToParent(const SE3& T, const Mat6& I, Mat6& parent) {
-  const Mat3& R = T.R;
-  const Vec3& p = T.p;
-  const Mat3 A = R * I.topLeftCorner<3, 3>() * R.transpose();
-  const Mat3 B = R * I.topRightCorner<3, 3>() * R.transpose();
-  const Mat3 C = R * I.bottomRightCorner<3, 3>() * R.transpose();
-  // The products with P = [p] column by column as cross products (P X)_j = p × X_j, and
-  // (X Pᵀ) row by row, (X Pᵀ)_i = p × X_iᵀ: half the multiplications of a dense [p].
-  Mat3 PC, PBt, PCPt;
-  for (int j = 0; j < 3; ++j) {
-    PC.col(j) = p.cross(C.col(j));
-    PBt.col(j) = p.cross(B.row(j).transpose());
-  }
-  for (int i = 0; i < 3; ++i) PCPt.row(i) = p.cross(PC.row(i).transpose()).transpose();
-  const Mat3 BPC = B + PC;
-  parent.topLeftCorner<3, 3>() += A + PBt + PBt.transpose() + PCPt;  // −B'P = (P B'ᵀ)ᵀ, −P C' P = P C' Pᵀ
-  parent.topRightCorner<3, 3>() += BPC;
-  parent.bottomLeftCorner<3, 3>() += BPC.transpose();
-  parent.bottomRightCorner<3, 3>() += C;
+/// Mass m, centre of mass r and rotational inertia I_c about r of a rigid body's generalized
+/// inertia J = [I_c + m[r][r]ᵀ, m[r]; m[r]ᵀ, m 1] (the upper-right block is [h], h = m r).
+void bodyOf(const Mat6& J, double& m, Vec3& r, Mat3& I_c) {
+  m = J(3, 3);
+  const Vec3 h(J(2, 4), J(0, 5), J(1, 3));
+  r = m > 0.0 ? Vec3(h / m) : Vec3::Zero();
+  // I_c = Ī − m [r][r]ᵀ = Ī − m (|r|² 1 − r rᵀ)
+  I_c = J.topLeftCorner<3, 3>() + m * r * r.transpose();
+  I_c.diagonal().array() -= m * r.squaredNorm();
+}
+
+/// J = [I_c + m[r]ᵀ[r], m[r]; m[r]ᵀ, m 1], the generalized inertia of mass m with its centre
+/// at r and rotational inertia I_c about it, written entry by entry (m[r]ᵀ[r] = m(|r|² 1 − r rᵀ)).
+void rigidInertia(double m, const Vec3& r, const Mat3& I_c, Mat6& J) {
+  const Vec3 h = m * r;
+  const double xx = h.x() * r.x(), yy = h.y() * r.y(), zz = h.z() * r.z();
+  J(0, 0) = I_c(0, 0) + yy + zz;
+  J(1, 1) = I_c(1, 1) + xx + zz;
+  J(2, 2) = I_c(2, 2) + xx + yy;
+  J(1, 0) = J(0, 1) = I_c(1, 0) - h.x() * r.y();
+  J(2, 0) = J(0, 2) = I_c(2, 0) - h.x() * r.z();
+  J(2, 1) = J(1, 2) = I_c(2, 1) - h.y() * r.z();
+  // m[r] = [h] above, m[r]ᵀ = −[h] below, m 1
+  J(0, 3) = J(1, 4) = J(2, 5) = J(3, 0) = J(4, 1) = J(5, 2) = 0.0;
+  J(3, 4) = J(3, 5) = J(4, 3) = J(4, 5) = J(5, 3) = J(5, 4) = 0.0;
+  J(3, 3) = J(4, 4) = J(5, 5) = m;
+  J(1, 3) = J(3, 1) = h.z();
+  J(0, 4) = J(4, 0) = -h.z();
+  J(0, 5) = J(5, 0) = h.y();
+  J(2, 3) = J(3, 2) = -h.y();
+  J(2, 4) = J(4, 2) = h.x();
+  J(1, 5) = J(5, 1) = -h.x();
 }
 
 }  // namespace
 
-ArticulatedBodyScratch::ArticulatedBodyScratch(const Model& model)
-    : inertia(model.nlinks, Mat6::Zero()),
-      bias(model.nlinks, Vec6::Zero()),
-      U(model.nlinks, Vec6::Zero()),
-      velocity_acc(model.nlinks, Vec6::Zero()),
-      D(model.nlinks, 0.0),
-      u(model.nlinks, 0.0) {}
+ArticulatedBodyScratch::ArticulatedBodyScratch(const Model& model) : link(model.nlinks) {
+  for (int k = 1; k < model.nlinks; ++k) {
+    Link& l = link[k];
+    bodyOf(model.link_joint_frame[k].inertia, l.mass, l.com, l.inertia_com);
+  }
+}
 
 bool articulatedBodyApplies(const Model& model) {
   if (model.nc != 0 || model.ncut != 0 || model.ngear != 0) return false;
@@ -50,85 +57,108 @@ bool articulatedBodyApplies(const Model& model) {
   return off.cwiseAbs().maxCoeff() == 0.0;
 }
 
-void articulatedBodyAccelerations(const Model& model, Data& data, const VecX& q, const VecX& qd, const VecX& tau,
+void articulatedBodyAccelerations(const Model& model, const Data& data, const VecX& q, const VecX& qd, const VecX& tau,
                                   const std::vector<Vec6>* f_ext, VecX& qdd, ArticulatedBodyScratch& s) {
   const int n = model.nlinks;
   const bool armature = model.armature.size() > 0;
-  data.body_twist[0].setZero();
-  // Outward: joint transforms (as the RNEA forms them), twists, velocity-product accelerations,
-  // the rigid inertias and bias wrenches.
+  const int payload_link = data.payload >= 0 ? model.payloads[data.payload].link : -1;
+  ArticulatedBodyScratch::Link* const L = s.link.data();
+  L[0].pose = SE3();
+  L[0].twist.setZero();
+  // Outward: poses, screws, twists, velocity-product accelerations, the rigid inertias and biases.
   for (int k = 1; k < n; ++k) {
-    const int p = model.link_parent[k];
+    ArticulatedBodyScratch::Link& l = L[k];
+    const ArticulatedBodyScratch::Link& parent = L[model.link_parent[k]];
     const int i = model.link_q[k];
     const JointFrame& f = model.link_joint_frame[k];
-    SE3& T = data.joint_rel[k];
-    Vec6& V = data.body_twist[k];
-    Vec6& c = s.velocity_acc[k];
+    const SE3& Xp = parent.pose;
+    SE3& X = l.pose;
     if (i < 0) {
-      T = f.M;
-      V = AdInv(T, data.body_twist[p]);
-      c.setZero();
+      X = Xp * f.M;
+      l.twist = parent.twist;
     } else {
-      // T_pk = M' exp([S'] q): R = R_M Rz(w q), p = p_M + v q · (R_M ẑ)
+      // X_k = X_p M' exp([S'] q): R = (R_p R_M) Rz(w q),  p = p_p + R_p p_M + v q (R_p R_M ẑ)
+      const Mat3 RpM = Xp.R * f.M.R;
       if (f.w != 0.0) {
         double sn, cs;
         sincos(f.w * q[i], &sn, &cs);
-        T.R.col(0) = cs * f.M.R.col(0) + sn * f.M.R.col(1);
-        T.R.col(1) = cs * f.M.R.col(1) - sn * f.M.R.col(0);
-        T.R.col(2) = f.M.R.col(2);
+        X.R.col(0) = cs * RpM.col(0) + sn * RpM.col(1);
+        X.R.col(1) = cs * RpM.col(1) - sn * RpM.col(0);
+        X.R.col(2) = RpM.col(2);
       } else {
-        T.R = f.M.R;
+        X.R = RpM;
       }
-      T.p = f.M.p + (f.v * q[i]) * f.M.R.col(2);
-      V = AdInv(T, data.body_twist[p]);
-      const double wq = f.w * qd[i], vq = f.v * qd[i];
-      V[2] += wq;
-      V[5] += vq;
-      // c = ad_V S' q̇ = (wq V_y, −wq V_x, 0, vq V_y + wq v_y, −(vq V_x + wq v_x), 0)
-      c << wq * V[1], -wq * V[0], 0.0, vq * V[1] + wq * V[4], -(vq * V[0] + wq * V[3]), 0.0;
+      X.p = Xp.p + Xp.R * f.M.p + (f.v * q[i]) * RpM.col(2);
+      // S = Ad_X S' = (w z, v z + p × w z), z = R ẑ
+      const Vec3 z = RpM.col(2);
+      l.S.head<3>() = f.w * z;
+      l.S.tail<3>() = f.v * z + X.p.cross(l.S.head<3>());
+      // V = V_p + S q̇,  c = ad_V (S q̇) = ad_{V_p} (S q̇)
+      const Vec6 Sqd = l.S * qd[i];
+      l.twist = parent.twist + Sqd;
+      l.c = ad(parent.twist, Sqd);
     }
-    s.inertia[k] = f.inertia;
-    if (data.payload >= 0 && model.payloads[data.payload].link == k) s.inertia[k] += model.payloads[data.payload].joint_inertia;
-    // p^A = −ad*_V (J V) − F_ext (F_ext given in the link frame: Ad_Xᵀ F_ext in the joint frame)
-    s.bias[k] = -dad(V, s.inertia[k] * V);
-    if (f_ext) s.bias[k] -= dAd(f.X, (*f_ext)[k]);
+    // The rigid body in the ground frame: centre of mass r⁰ = p + R r, I⁰_c = R I_c Rᵀ,
+    //   J⁰ = [I⁰_c + m (|r⁰|² 1 − r⁰ r⁰ᵀ), m[r⁰]; m[r⁰]ᵀ, m 1]
+    double m = l.mass;
+    Vec3 r = l.com;
+    Mat3 I_c = l.inertia_com;
+    if (k == payload_link) bodyOf(f.inertia + model.payloads[data.payload].joint_inertia, m, r, I_c);
+    const Vec3 r0 = X.p + X.R * r;
+    const Mat3 I0 = X.R * I_c * X.R.transpose();
+    rigidInertia(m, r0, I0, l.inertia);
+    // p^A = −ad*_V (J⁰ V) − F_ext: with the centre of mass's velocity v_c = v + ω × r⁰,
+    //   −ad*_V (J⁰ V) = (r⁰ × f + ω × I⁰_c ω, f),  f = m ω × v_c
+    // (F_ext given in the link frame: Ad*_{X_k⁻¹} Ad_Xᵀ F_ext in the ground frame)
+    const Vec3 w = l.twist.head<3>();
+    const Vec3 fc = m * w.cross(l.twist.tail<3>() + w.cross(r0));
+    l.bias.head<3>() = r0.cross(fc) + w.cross(I0 * w);
+    l.bias.tail<3>() = fc;
+    if (f_ext) l.bias -= dAdInv(X, dAd(f.X, (*f_ext)[k]));
   }
   // Inward: articulated inertias and biases, children before parents.
   for (int k = n - 1; k > 0; --k) {
+    ArticulatedBodyScratch::Link& l = L[k];
     const int p = model.link_parent[k];
     const int i = model.link_q[k];
-    const JointFrame& f = model.link_joint_frame[k];
-    Mat6& IA = s.inertia[k];
-    Vec6& pA = s.bias[k];
-    if (i >= 0) {
-      Vec6& U = s.U[k];
-      U = f.w * IA.col(2) + f.v * IA.col(5);
-      s.D[k] = f.w * U[2] + f.v * U[5] + (armature ? model.armature(i, i) : 0.0);
-      s.u[k] = tau[i] - (f.w * pA[2] + f.v * pA[5]);
+    if (i < 0) {
       if (p == 0) continue;
-      // I^a = I^A − U Uᵀ / D,  p^a = p^A + I^a c + U u / D
-      IA.noalias() -= (U / s.D[k]) * U.transpose();
-      pA.noalias() += IA * s.velocity_acc[k];
-      pA += U * (s.u[k] / s.D[k]);
-    } else if (p == 0) {
+      L[p].inertia += l.inertia;
+      L[p].bias += l.bias;
       continue;
     }
-    addCongruenceToParent(data.joint_rel[k], IA, s.inertia[p]);
-    s.bias[p] += dAdInv(data.joint_rel[k], pA);
+    // U = I^A S and I^A c, column by column
+    const Mat6& IA = l.inertia;
+    Vec6 Ic = IA.col(0) * l.c[0];
+    l.U = IA.col(0) * l.S[0];
+    for (int j = 1; j < 6; ++j) {
+      l.U += IA.col(j) * l.S[j];
+      Ic += IA.col(j) * l.c[j];
+    }
+    l.D_inv = 1.0 / (l.S.dot(l.U) + (armature ? model.armature(i, i) : 0.0));
+    l.u = tau[i] - l.S.dot(l.bias);
+    if (p == 0) continue;
+    // I^A_p += I^a = I^A − U Uᵀ / D,  p^A_p += p^a = p^A + I^a c + U u / D = p^A + I^A c + (U / D)(u − Uᵀ c)
+    const Vec6 Ud = l.U * l.D_inv;
+    Mat6& IAp = L[p].inertia;
+    for (int j = 0; j < 6; ++j) IAp.col(j) += IA.col(j) - Ud * l.U[j];
+    L[p].bias += l.bias + Ic + Ud * (l.u - l.U.dot(l.c));
   }
   // Outward: accelerations, gravity as the ground's upward acceleration.
-  data.body_accel[0].head<3>().setZero();
-  data.body_accel[0].tail<3>() = -model.gravity;
+  L[0].accel.head<3>().setZero();
+  L[0].accel.tail<3>() = -model.gravity;
   for (int k = 1; k < n; ++k) {
+    ArticulatedBodyScratch::Link& l = L[k];
     const int i = model.link_q[k];
-    const JointFrame& f = model.link_joint_frame[k];
-    Vec6& a = data.body_accel[k];
-    a = AdInv(data.joint_rel[k], data.body_accel[model.link_parent[k]]) + s.velocity_acc[k];
-    if (i < 0) continue;
-    const double qddi = (s.u[k] - s.U[k].dot(a)) / s.D[k];
+    const Vec6& ap = L[model.link_parent[k]].accel;
+    if (i < 0) {
+      l.accel = ap;
+      continue;
+    }
+    l.accel = ap + l.c;
+    const double qddi = (l.u - l.U.dot(l.accel)) * l.D_inv;
     qdd[i] = qddi;
-    a[2] += f.w * qddi;
-    a[5] += f.v * qddi;
+    l.accel += l.S * qddi;
   }
 }
 

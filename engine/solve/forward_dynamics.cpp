@@ -184,6 +184,10 @@ ForwardDynamics::ForwardDynamics(const Model& m)
   for (int c = 0; identity_ && c < m.nq; ++c) identity_ = m.independent[c] == c;
   articulated_ = identity_ && articulatedBodyApplies(m);
   for (const SpringDamper& s : m.springs) link_wrenches_ = link_wrenches_ || !s.torsional;
+  has_springs_ = !m.springs.empty();
+  for (const Friction& f : m.q_friction) has_friction_ = has_friction_ || f.any();
+  for (const MotorRotor& r : m.motors) has_friction_ = has_friction_ || r.friction.any();
+  for (const ReflectedFriction& r : m.reflected_friction) has_friction_ = has_friction_ || r.friction.any();
   if (articulated_) {
     aba_ = ArticulatedBodyScratch(m);
     last_q_.setZero(m.nq);
@@ -220,20 +224,26 @@ void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& t
       gamma_bias_full[model.dependent[r]] = data.gamma_bias[r];
     }
   }
-  // Q: springs, dampers and friction, as the inverse dynamics applies them.
-  if (link_wrenches_) std::fill(f_ext_.begin(), f_ext_.end(), Vec6::Zero());
-  q_force.setZero();
-  // With loops, the bias's velocity pass left the poses and twists at (q, q̇) in data.
-  if (model.nc > 0) springDamperForcesAtVelocities(model, data, q, qd, f_ext_, q_force);
-  else springDamperForces(model, data, q, qd, f_ext_, q_force);
-  addFrictionForces(model, qd, q_force);
-  if (q_extra) q_force += *q_extra;
+  // Q: springs, dampers and friction, as the inverse dynamics applies them (a model with none
+  // and no q_extra leaves Q = 0 and skips them).
+  const bool forces = has_springs_ || has_friction_ || q_extra;
+  if (forces || !q_force_zero_) {
+    if (link_wrenches_) std::fill(f_ext_.begin(), f_ext_.end(), Vec6::Zero());
+    q_force.setZero();
+    // With loops, the bias's velocity pass left the poses and twists at (q, q̇) in data.
+    if (model.nc > 0) springDamperForcesAtVelocities(model, data, q, qd, f_ext_, q_force);
+    else springDamperForces(model, data, q, qd, f_ext_, q_force);
+    if (has_friction_) addFrictionForces(model, qd, q_force);
+    if (q_extra) q_force += *q_extra;
+    q_force_zero_ = !forces;
+  }
   data.payload = payload;
   if (articulated_) {
     // A tree in its own coordinates: the articulated-body algorithm under τ + Q, the springs'
     // wrenches on the links; M and h only when asked for (formMatrices).
-    tau_full_ = tau_u + q_force;
-    articulatedBodyAccelerations(model, data, q, qd, tau_full_, link_wrenches_ ? &f_ext_ : nullptr, qdd, aba_);
+    if (forces) tau_full_ = tau_u + q_force;
+    articulatedBodyAccelerations(model, data, q, qd, forces ? tau_full_ : tau_u, link_wrenches_ ? &f_ext_ : nullptr, qdd,
+                                 aba_);
     if (!qdd.allFinite()) {
       refuseNonFiniteInputs(model, q, qd, tau_u, q_extra);
       throw std::runtime_error("forward dynamics: the mass matrix is not positive definite (a coordinate moves no mass)");

@@ -94,6 +94,9 @@ class ForwardDynamics {
   bool identity_ = false;  // a tree with q_u = q in order: Γ̃ = 1
   bool articulated_ = false;  // identity_ and at most a diagonal armature: ABA
   bool link_wrenches_ = false;  // a spring-damper between points: f_ext_ carries link wrenches
+  bool has_springs_ = false;    // the model has spring-dampers
+  bool has_friction_ = false;   // the model has joint, rotor or reflected friction
+  bool q_force_zero_ = true;    // q_force is zero (the last call had no generalized forces)
   bool matrices_current_ = true;  // M_, M_r_, h_r_ are at the last call
   bool gamma_current_ = false;  // closeLoops left Γ at the q the next accelerations() gets
   std::vector<Mat6> composite_;
