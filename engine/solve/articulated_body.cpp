@@ -13,9 +13,10 @@ void bodyOf(const Mat6& J, double& m, Vec3& r, Mat3& I_c) {
   m = J(3, 3);
   const Vec3 h(J(2, 4), J(0, 5), J(1, 3));
   r = m > 0.0 ? Vec3(h / m) : Vec3::Zero();
-  // I_c = Ī − m [r][r]ᵀ = Ī − m (|r|² 1 − r rᵀ)
+  // I_c = Ī − m [r][r]ᵀ = Ī − m (|r|² 1 − r rᵀ), its rounding made symmetric
   I_c = J.topLeftCorner<3, 3>() + m * r * r.transpose();
   I_c.diagonal().array() -= m * r.squaredNorm();
+  I_c = (0.5 * (I_c + I_c.transpose())).eval();
 }
 
 /// J = [I_c + m[r]ᵀ[r], m[r]; m[r]ᵀ, m 1], the generalized inertia of mass m with its centre
@@ -77,26 +78,29 @@ void articulatedBodyAccelerations(const Model& model, const Data& data, const Ve
       X = Xp * f.M;
       l.twist = parent.twist;
     } else {
-      // X_k = X_p M' exp([S'] q): R = (R_p R_M) Rz(w q),  p = p_p + R_p p_M + v q (R_p R_M ẑ)
-      const Mat3 RpM = Xp.R * f.M.R;
+      // T_pk = M' exp([S'] q): R = R_M Rz(w q), p = p_M + v q (R_M ẑ); X_k = X_p T_pk
+      SE3 T;
       if (f.w != 0.0) {
         double sn, cs;
         sincos(f.w * q[i], &sn, &cs);
-        X.R.col(0) = cs * RpM.col(0) + sn * RpM.col(1);
-        X.R.col(1) = cs * RpM.col(1) - sn * RpM.col(0);
-        X.R.col(2) = RpM.col(2);
+        T.R.col(0) = cs * f.M.R.col(0) + sn * f.M.R.col(1);
+        T.R.col(1) = cs * f.M.R.col(1) - sn * f.M.R.col(0);
+        T.R.col(2) = f.M.R.col(2);
       } else {
-        X.R = RpM;
+        T.R = f.M.R;
       }
-      X.p = Xp.p + Xp.R * f.M.p + (f.v * q[i]) * RpM.col(2);
+      T.p = f.M.p + (f.v * q[i]) * f.M.R.col(2);
+      const bool root = model.link_parent[k] == 0;  // the ground: X_0 = 1, V_0 = 0
+      X = root ? T : Xp * T;
       // S = Ad_X S' = (w z, v z + p × w z), z = R ẑ
-      const Vec3 z = RpM.col(2);
+      const Vec3 z = X.R.col(2);
       l.S.head<3>() = f.w * z;
       l.S.tail<3>() = f.v * z + X.p.cross(l.S.head<3>());
       // V = V_p + S q̇,  c = ad_V (S q̇) = ad_{V_p} (S q̇)
       const Vec6 Sqd = l.S * qd[i];
       l.twist = parent.twist + Sqd;
-      l.c = ad(parent.twist, Sqd);
+      if (root) l.c.setZero();
+      else l.c = ad(parent.twist, Sqd);
     }
     // The rigid body in the ground frame: centre of mass r⁰ = p + R r, I⁰_c = R I_c Rᵀ,
     //   J⁰ = [I⁰_c + m (|r⁰|² 1 − r⁰ r⁰ᵀ), m[r⁰]; m[r⁰]ᵀ, m 1]
@@ -109,7 +113,8 @@ void articulatedBodyAccelerations(const Model& model, const Data& data, const Ve
     rigidInertia(m, r0, I0, l.inertia);
     // p^A = −ad*_V (J⁰ V) − F_ext: with the centre of mass's velocity v_c = v + ω × r⁰,
     //   −ad*_V (J⁰ V) = (r⁰ × f + ω × I⁰_c ω, f),  f = m ω × v_c
-    // (F_ext given in the link frame: Ad*_{X_k⁻¹} Ad_Xᵀ F_ext in the ground frame)
+    // (F_ext is given in the link frame: Ad_{X_J}ᵀ takes it to the joint frame, X_J = f.X the
+    // joint frame on the link, and Ad*_{X_k⁻¹} on to the ground frame)
     const Vec3 w = l.twist.head<3>();
     const Vec3 fc = m * w.cross(l.twist.tail<3>() + w.cross(r0));
     l.bias.head<3>() = r0.cross(fc) + w.cross(I0 * w);
@@ -127,22 +132,22 @@ void articulatedBodyAccelerations(const Model& model, const Data& data, const Ve
       L[p].bias += l.bias;
       continue;
     }
-    // U = I^A S and I^A c, column by column
+    // U = I^A S, column by column
     const Mat6& IA = l.inertia;
-    Vec6 Ic = IA.col(0) * l.c[0];
     l.U = IA.col(0) * l.S[0];
-    for (int j = 1; j < 6; ++j) {
-      l.U += IA.col(j) * l.S[j];
-      Ic += IA.col(j) * l.c[j];
-    }
+    for (int j = 1; j < 6; ++j) l.U += IA.col(j) * l.S[j];
     l.D_inv = 1.0 / (l.S.dot(l.U) + (armature ? model.armature(i, i) : 0.0));
     l.u = tau[i] - l.S.dot(l.bias);
     if (p == 0) continue;
     // I^A_p += I^a = I^A − U Uᵀ / D,  p^A_p += p^a = p^A + I^a c + U u / D = p^A + I^A c + (U / D)(u − Uᵀ c)
     const Vec6 Ud = l.U * l.D_inv;
+    Vec6 pa = l.bias + Ud * (l.u - l.U.dot(l.c));
     Mat6& IAp = L[p].inertia;
-    for (int j = 0; j < 6; ++j) IAp.col(j) += IA.col(j) - Ud * l.U[j];
-    L[p].bias += l.bias + Ic + Ud * (l.u - l.U.dot(l.c));
+    for (int j = 0; j < 6; ++j) {
+      pa += IA.col(j) * l.c[j];
+      IAp.col(j) += IA.col(j) - Ud * l.U[j];
+    }
+    L[p].bias += pa;
   }
   // Outward: accelerations, gravity as the ground's upward acceleration.
   L[0].accel.head<3>().setZero();

@@ -58,6 +58,10 @@ Mat6 inertiaInParent(const SE3& T, const Mat6& J) {
   return out;
 }
 
+/// True when every entry of v is finite: x · 0 is 0 for a finite x, NaN for ±inf and NaN (a cheaper
+/// reduction than Eigen's allFinite).
+bool allFinite(const VecX& v) { return (v.array() * 0.0).sum() == 0.0; }
+
 /// Throws naming the first input that is not a finite number (NaN or ±inf): where the solve gave
 /// no finite q̈, the inputs are looked at first, so that the error says what was wrong.
 void refuseNonFiniteInputs(const Model& model, const VecX& q, const VecX& qd, const VecX& tau_u, const VecX* q_extra) {
@@ -244,12 +248,12 @@ void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& t
     if (forces) tau_full_ = tau_u + q_force;
     articulatedBodyAccelerations(model, data, q, qd, forces ? tau_full_ : tau_u, link_wrenches_ ? &f_ext_ : nullptr, qdd,
                                  aba_);
-    if (!qdd.allFinite()) {
+    if (!allFinite(qdd)) {
       refuseNonFiniteInputs(model, q, qd, tau_u, q_extra);
       throw std::runtime_error("forward dynamics: the mass matrix is not positive definite (a coordinate moves no mass)");
     }
-    last_q_ = q;
-    last_qd_ = qd;
+    std::copy_n(q.data(), model.nq, last_q_.data());  // sized by the constructor
+    std::copy_n(qd.data(), model.nq, last_qd_.data());
     matrices_current_ = false;
     return;
   }

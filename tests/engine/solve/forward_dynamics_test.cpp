@@ -1,11 +1,11 @@
 // Forward dynamics (engine/solve/forward_dynamics.hpp): it inverts the inverse dynamics at random
 // states at every level, the HR120 included, mixed levels and the loop and gear scenes, by the
-// articulated-body algorithm on trees; its mass matrix gives the kinetic energy the links' own
-// twists and inertias give. Free runs by RK4 conserve the energy (PUMA; the HR120 with elastic
-// joints) and keep the parallelogram closed. MuJoCo (mjcf_export_test) and KDL
-// (urdf_export_test) check it too. Beside this file, in forward_dynamics_test/ (one executable):
-// the plant (plant.cpp), the stiff integrator (stiff_integration.cpp), the frequency map
-// (frequency_map.cpp).
+// articulated-body algorithm on trees (a branched one with a slide, a screw, springs and friction
+// too); its mass matrix gives the kinetic energy the links' own twists and inertias give. Free
+// runs by RK4 conserve the energy (PUMA; the HR120 with elastic joints) and keep the
+// parallelogram closed. MuJoCo (mjcf_export_test) and KDL (urdf_export_test) check it too.
+// Beside this file, in forward_dynamics_test/ (one executable): the plant (plant.cpp), the stiff
+// integrator (stiff_integration.cpp), the frequency map (frequency_map.cpp).
 
 #include "engine/solve/forward_dynamics.hpp"
 #include "engine/solve/frequency_map.hpp"
@@ -144,6 +144,63 @@ TEST(ForwardDynamics, TheArticulatedBodyAlgorithmSolvesTheMassMatrixEquationOfTh
     worst = std::max(worst, (qdd - expected).cwiseAbs().maxCoeff() / std::max(1.0, expected.cwiseAbs().maxCoeff()));
   }
   EXPECT_LT(worst, 1e-10);
+}
+
+/// A branched tree at the low level (its springs act): a revolute, a prismatic and a screw joint
+/// in a row with a fixed tool at the end, and a revolute branch on an oblique axis; ports turned
+/// every way; a linear spring-damper from the ground to the screw's link (link wrenches), a
+/// torsional one on the branch; viscous and Coulomb friction on two joints.
+const char* const kBranchedTreeWithSlides = R"(
+module: slides
+ground: base
+level: low
+links:
+  - name: base
+    ports:
+      - {name: s, xyz: [0, 0, 0.3]}
+      - {name: anchor, xyz: [0.2, 0.1, 0]}
+  - name: L1
+    mass: 3.0
+    com: [0.05, 0.02, 0.1]
+    inertia: [0.02, 0.03, 0.015, 0.001, -0.002, 0.0005]
+    ports:
+      - {name: slide, xyz: [0.1, 0, 0.2], rpy: [0.3, -0.2, 0.5]}
+      - {name: side, xyz: [0, 0.1, 0.05], rpy: [1.0, 0, 0]}
+  - name: L2
+    mass: 2.0
+    com: [0.1, -0.03, 0.02]
+    inertia: [0.004, 0.01, 0.012, 0, 0.0008, 0]
+    ports:
+      - {name: nut, xyz: [0.05, 0, 0.1], rpy: [0, 0.4, 0]}
+  - name: L3
+    mass: 1.0
+    com: [0.01, 0.04, 0.06]
+    inertia: [0.003, 0.002, 0.004, 0.0002, 0, -0.0003]
+    ports:
+      - {name: tool, xyz: [0, 0, 0.15], rpy: [0.2, 0.1, -0.3]}
+      - {name: pin, xyz: [0.05, 0.05, 0]}
+  - {name: L4, mass: 0.5, com: [0.02, 0, 0.03], inertia: [0.0005, 0.0006, 0.0004, 0, 0, 0]}
+  - {name: B1, mass: 1.5, com: [0, 0.12, 0.02], inertia: [0.008, 0.002, 0.007, 0, 0, 0.0004]}
+joints:
+  - {name: q1, type: revolute, parent: base.s, child: L1, axis: [0, 0, 1], friction: {viscous: 0.5, coulomb: 0.8}}
+  - {name: q2, type: prismatic, parent: L1.slide, child: L2, axis: [1, 0, 0],
+     friction: {viscous: 2.0, coulomb: 1.5, smoothing: 0.05}}
+  - {name: q3, type: screw, parent: L2.nut, child: L3, axis: [0, 1, 0], pitch: 0.02}
+  - {name: fix, type: fixed, parent: L3.tool, child: L4}
+  - {name: q4, type: revolute, parent: L1.side, child: B1, axis: [0.6, 0, 0.8]}
+springs:
+  - {name: pull, type: linear, a: base.anchor, b: L3.pin, stiffness: 300, damping: 5, rest_length: 0.3, preload: 10}
+  - {name: twist, type: torsional, joint: q4, stiffness: 20, rest_deg: 5, damping: 0.3}
+)";
+
+TEST(ForwardDynamics, TheArticulatedBodyAlgorithmInvertsTheInverseDynamicsOfATreeWithSlidesAScrewSpringsAndFriction) {
+  // The joints and forces the scenes' trees do not have (kBranchedTreeWithSlides): the RNEA with
+  // the springs' wrenches and the friction taken off, then the articulated-body algorithm, at 500
+  // random states.
+  const Model m = compile(flatten(sceneFromText(kBranchedTreeWithSlides)));
+  ASSERT_TRUE(ForwardDynamics(m).articulatedBody());
+  ASSERT_EQ(m.springs.size(), 2u);
+  EXPECT_LT(worstInversionError(m, 500, 7), 1e-10);
 }
 
 TEST(ForwardDynamics, InvertsTheInverseDynamicsOfTheHr120AtEveryLevel) {
