@@ -66,6 +66,21 @@ Data::Data(const Model& model)
       body_wrench(model.nlinks, Vec6::Zero()),
       tau(VecX::Zero(model.nq)) {
   eliminateGearRows(model, *this);  // the constant part of the loop solver for this independent set
+  // The links a joint loop's closure and a spring-damper's force depend on, and every ancestor.
+  std::vector<bool> read(model.nlinks, false);
+  auto withAncestors = [&](int k) {
+    for (; k > 0 && !read[k]; k = model.link_parent[k]) read[k] = true;
+  };
+  for (const CutJoint& c : model.cuts) {
+    withAncestors(c.link_a);
+    withAncestors(c.link_b);
+  }
+  for (const SpringDamper& s : model.springs)
+    if (!s.torsional) {
+      withAncestors(s.link_a);
+      withAncestors(s.link_b);
+    }
+  for (int k = 1; k < model.nlinks; ++k) (read[k] ? solver_links : other_links).push_back(k);
   // The loops' constraint forces (engine/solve/losses.hpp): τ_r,v = Φ̃_vᵀ λ.
   const Eigen::Index nv = static_cast<Eigen::Index>(model.dependent.size());
   constraint_force = VecX::Zero(model.nc);

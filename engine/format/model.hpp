@@ -291,6 +291,9 @@ struct Data {
   MatX gamma;                   ///< nv × nu: q̇_v = Γ q̇_u
   VecX gamma_bias;              ///< nv: q̈_v = Γ q̈_u + γ
   VecX q_work;                  ///< nq scratch
+  std::vector<int> solver_links; ///< links the loop solver poses and the acceleration bias moves: each cut joint's and each
+                                 ///< spring-damper's two links and their ancestors, ascending (LinkPoses::SolverLinks)
+  std::vector<int> other_links;  ///< every other link but the ground, ascending
 
   // ---- the loop solver (engine/solve/loops.hpp). Gear rows G q = offset are linear with
   //      constant coefficients: eliminated once here, for the model's independent set, by

@@ -136,6 +136,50 @@ DynamicsSampler::DynamicsSampler(const Model& m, const Motion& motion, const Dyn
   want_gear_forces_ = m.ngear > 0 && m.actuated == Actuated::Exact && (request.gear_forces || mesh_losses_);
   lumped_trains_ = trainsLumpedAtJoints(m);
   if (want_gear_forces_) gear_forces.assign(m.ngear, GearMeshForce{});
+  // The model's Γ from the driven copy's: both solve the same constraints, so with q̇_u = U q̇_P
+  // (U square: exact actuation by as many actuators as the motion has joints) q̇ = Γ̃_d U⁻¹ q̇_u.
+  const Eigen::Index nu = static_cast<Eigen::Index>(m.independent.size());
+  main_are_actuators_ = main_driven == m.independent;
+  derive_gamma_ = !shares_independent_ && m.nc > 0 && nu == np && m.actuated == Actuated::Exact;
+  if (derive_gamma_) {
+    actuator_rates_.setZero(nu, np);
+    actuator_rates_inverse_.setZero(np, nu);
+    eye_ = MatX::Identity(nu, nu);
+    dependent_rates_.setZero(m.dependent.size(), np);
+    actuator_lu_ = Eigen::PartialPivLU<MatX>(nu);
+    tau_prescribed_.setZero(np);
+    main_is_prescribed_ = main_driven.size() == prescribed.size();
+    for (int i : main_driven) {
+      const auto it = std::find(prescribed.begin(), prescribed.end(), i);
+      main_is_prescribed_ = main_is_prescribed_ && it != prescribed.end();
+      main_in_prescribed_.push_back(it == prescribed.end() ? -1 : static_cast<int>(it - prescribed.begin()));
+    }
+  }
+}
+
+bool DynamicsSampler::deriveModelGamma() {
+  // Row i of Γ̃_d: a unit row for a prescribed coordinate, its row of the driven Γ otherwise.
+  auto fullRow = [&](int i, auto row) {
+    const int u = ddata_.independent_index[i];
+    if (u >= 0) {
+      row.setZero();
+      row[u] = 1.0;
+    } else {
+      row = ddata_.gamma.row(ddata_.dependent_index[i]);
+    }
+  };
+  for (size_t c = 0; c < model.independent.size(); ++c) fullRow(model.independent[c], actuator_rates_.row(c));
+  actuator_lu_.compute(actuator_rates_);
+  // The motors must determine the motion's joints: U's pivots (the diagonal of its LU factor)
+  // within 1e-12 of each other in size, else U⁻¹ is not trusted (rcond() would allocate).
+  const auto pivots = actuator_lu_.matrixLU().diagonal().cwiseAbs();
+  if (!(pivots.minCoeff() > 1e-12 * pivots.maxCoeff())) return false;
+  actuator_rates_inverse_.noalias() = actuator_lu_.solve(eye_);
+  for (size_t r = 0; r < model.dependent.size(); ++r) fullRow(model.dependent[r], dependent_rates_.row(r));
+  data_.gamma.noalias() = dependent_rates_ * actuator_rates_inverse_;
+  // The joint loops' rows of Φ at q, which the gear-force solve reads (the gear rows are constant).
+  if (model.ncut > 0) data_.constraint_jacobian.topRows(6 * model.ncut) = ddata_.constraint_jacobian.topRows(6 * model.ncut);
+  return true;
 }
 
 void DynamicsSampler::sample(double t) {
@@ -167,7 +211,7 @@ void DynamicsSampler::sample(double t) {
   }
   for (int c = 0; c < np; ++c) q[prescribed[c]] = qp_[c];
   if (driven_.nc > 0) {
-    LoopSolveResult closed = solveLoops(driven_, ddata_, q, 1e-12, 50);
+    LoopSolveResult closed = solveLoops(driven_, ddata_, q, 1e-12, 50, LinkPoses::SolverLinks);
     if (!closed.converged && !first) {
       // Far from the last sample: follow the motion there in small steps (continuation).
       q = q_last_;
@@ -175,7 +219,7 @@ void DynamicsSampler::sample(double t) {
       for (int n = 1; n <= steps; ++n) {
         motion.sample(t_last_ + (t - t_last_) * n / steps, qs_, qds_, qdds_);
         for (int c = 0; c < np; ++c) q[prescribed[c]] = qs_[c];
-        closed = solveLoops(driven_, ddata_, q, 1e-12, 50);
+        closed = solveLoops(driven_, ddata_, q, 1e-12, 50, LinkPoses::SolverLinks);
         if (!closed.converged) break;
       }
     }
@@ -219,14 +263,16 @@ void DynamicsSampler::sample(double t) {
   // The model's Γ (actuators u) is the driven copy's when both have the same independent set;
   // otherwise it is factored at the same poses.
   Data& data = shares_independent_ ? ddata_ : data_;
-  if (!shares_independent_ && model.nc > 0) {
+  const bool derived = derive_gamma_ && deriveModelGamma();
+  if (!shares_independent_ && model.nc > 0 && !derived) {
     data.link_pose = ddata_.link_pose;
     loopVelocityMapAtPoses(model, data, q);
   }
   std::fill(f_ext_.begin(), f_ext_.end(), Vec6::Zero());
   q_force_.setZero();
   power = PowerFlow{};
-  // With loops, ddata_ holds the poses and twists at (q, q̇) already (the bias's velocity pass).
+  // With loops, ddata_ holds the poses and twists at (q, q̇) of the solver links, the springs' among
+  // them (solveLoops and the bias's velocity pass).
   if (driven_.nc > 0) springDamperForcesAtVelocities(model, ddata_, q, qd, f_ext_, q_force_, &power.damper);
   else springDamperForces(model, data, q, qd, f_ext_, q_force_, &power.damper);
   // Friction at joints and motors: generalized forces −τ_f(q̇), like the torsional springs'.
@@ -262,17 +308,25 @@ void DynamicsSampler::sample(double t) {
     const GatewayJoint& gj = model.gateway_joints[g];
     gateway_wrench[g] = dAd(model.link_joint_frame[gj.link].X.inverseTimes(gj.port), data.body_wrench[gj.link]);
   }
-  // Γ_D: rows of the driven main joints in q̇ = [q̇_u; Γ q̇_u]; τ_D = (Γ_Dᵀ)⁺ τ_u, least norm.
   const int nu = static_cast<int>(model.independent.size());
-  for (size_t r = 0; r < main_driven.size(); ++r) {
-    const int i = main_driven[r];
-    for (int c = 0; c < nu; ++c) {
-      const int v = data.dependent_index[i];
-      gamma_main_t_(c, r) = data.independent_index[i] == c ? 1.0 : v >= 0 && model.nc > 0 ? data.gamma(v, c) : 0.0;
+  if (main_are_actuators_) {
+    tau_main = tau_u;  // D = u in order: Γ_D = 1
+  } else if (derived && main_is_prescribed_) {
+    // D is the prescribed set reordered: Γ_D = Π U⁻¹, so τ_D = (Γ_Dᵀ)⁻¹ τ_u = Π Uᵀ τ_u.
+    tau_prescribed_.noalias() = actuator_rates_.transpose() * tau_u;
+    for (size_t r = 0; r < main_driven.size(); ++r) tau_main[r] = tau_prescribed_[main_in_prescribed_[r]];
+  } else {
+    // Γ_D: rows of the driven main joints in q̇ = [q̇_u; Γ q̇_u]; τ_D = (Γ_Dᵀ)⁺ τ_u, least norm.
+    for (size_t r = 0; r < main_driven.size(); ++r) {
+      const int i = main_driven[r];
+      for (int c = 0; c < nu; ++c) {
+        const int v = data.dependent_index[i];
+        gamma_main_t_(c, r) = data.independent_index[i] == c ? 1.0 : v >= 0 && model.nc > 0 ? data.gamma(v, c) : 0.0;
+      }
     }
+    main_solver_.factor(gamma_main_t_);
+    main_solver_.solve(tau_u, tau_main);
   }
-  main_solver_.factor(gamma_main_t_);
-  main_solver_.solve(tau_u, tau_main);
   seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   t_last_ = t;
   ++samples;

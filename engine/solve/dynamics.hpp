@@ -17,6 +17,8 @@
 #include "engine/solve/losses.hpp"
 #include "engine/solve/motion.hpp"
 
+#include <Eigen/LU>
+
 #include <string>
 #include <vector>
 
@@ -103,6 +105,20 @@ class DynamicsSampler {
   bool lumped_trains_ = false;          // some coordinate has a lumped train efficiency
   MatX gamma_main_t_;                   // Γ_Dᵀ (nu × nD)
   MinNormLeastSquares main_solver_;     // τ_D = (Γ_Dᵀ)⁺ τ_u
+  // The model's Γ from the driven copy's (deriveModelGamma), when the actuators are as many as
+  // the motion's joints: U = Γ̃_d rows u, Γ_m = Γ̃_d rows v · U⁻¹.
+  bool main_are_actuators_ = false;     // D = model.independent in order: τ_D = τ_u
+  bool derive_gamma_ = false;           // the model's Γ is derived, not factored again
+  bool main_is_prescribed_ = false;     // D is a reordering of the prescribed set: τ_D = Uᵀ τ_u
+  std::vector<int> main_in_prescribed_; // per D: its column in the prescribed set
+  MatX actuator_rates_;                 // U (nu × np): q̇_u = U q̇_P
+  MatX actuator_rates_inverse_, eye_, dependent_rates_;  // U⁻¹; 1; Γ̃_d rows v (nv × np)
+  Eigen::PartialPivLU<MatX> actuator_lu_; // of U
+  VecX tau_prescribed_;                 // Uᵀ τ_u: forces of equal power on the prescribed joints
+
+  /// Γ of the model at the driven copy's Γ (same constraints, other independent set). False when
+  /// U is singular to working precision (the caller factors the model's own Φ instead).
+  bool deriveModelGamma();
 };
 
 /// Runs inverse dynamics at `samples` evenly spaced times over the motion (at least 2).

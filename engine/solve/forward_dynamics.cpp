@@ -43,14 +43,23 @@ void jointTransforms(const Model& model, Data& data, const VecX& q) {
 /// A rigid body's (or a composite's) generalized inertia J_b = [Ī, [h]; [h]ᵀ, m 1] (Ī about the
 /// origin, h = m c the first moment) re-expressed in frame a, T_ab = (R, p), by its parameters
 /// rather than Ad_{T⁻¹}ᵀ J Ad_{T⁻¹} (two 6×6 products):
-///   m_a = m,  h_a = R h + m p,  Ī_a = R Ī Rᵀ − m [p][p] − [p][R h] − [R h][p].
+///   m_a = m,  h_a = R h + m p,  Ī_a = R Ī Rᵀ − m [p][p] − [p][R h] − [R h][p],
+/// where [a][b] = b aᵀ − (a·b) 1 turns the last three terms into
+///   m (|p|² 1 − p pᵀ) + 2 (p·Rh) 1 − Rh pᵀ − p Rhᵀ.
 Mat6 inertiaInParent(const SE3& T, const Mat6& J) {
   const double m = J(3, 3);
   const Vec3 h(J(2, 4), J(0, 5), J(1, 3));  // the upper-right block is [h]
-  const Vec3 Rh = T.R * h, ha = Rh + m * T.p;
-  const Mat3 P = skew(T.p), RH = skew(Rh);
+  const Vec3& p = T.p;
+  const Vec3 Rh = T.R * h, ha = Rh + m * p;
+  const Mat3 RI = T.R * J.topLeftCorner<3, 3>();
+  Mat3 I = RI * T.R.transpose();
+  const double diagonal = m * p.squaredNorm() + 2.0 * p.dot(Rh);
+  const Vec3 c = m * p + Rh;  // m p pᵀ + Rh pᵀ + p Rhᵀ = c pᵀ + p Rhᵀ
+  I.noalias() -= c * p.transpose();
+  I.noalias() -= p * Rh.transpose();
+  I.diagonal().array() += diagonal;
   Mat6 out;
-  out.topLeftCorner<3, 3>() = T.R * J.topLeftCorner<3, 3>() * T.R.transpose() - m * P * P - P * RH - RH * P;
+  out.topLeftCorner<3, 3>() = I;
   const Mat3 Ha = skew(ha);
   out.topRightCorner<3, 3>() = Ha;
   out.bottomLeftCorner<3, 3>() = Ha.transpose();
@@ -78,6 +87,33 @@ void refuseNonFiniteInputs(const Model& model, const VecX& q, const VecX& qd, co
   check(qd, "the rate", false);
   check(tau_u, "the actuator force", true);
   if (q_extra) check(*q_extra, "the generalized force", false);
+}
+
+/// Where each column of Γ̃ can be nonzero. Coordinates that share a constraint row (a joint loop,
+/// a gear row) are coupled, and coupling is transitive: Φ is block diagonal over the coupled
+/// groups, so a dependent rate follows only the independent ones of its group. Column a of Γ̃ is
+/// the unit entry at u_a and the dependent coordinates of u_a's group (the HR120's gear trains
+/// form one group an axis, the parallelogram joins L's and U's).
+std::vector<std::vector<int>> structuralGammaRows(const Model& model) {
+  std::vector<int> group(model.nq);
+  for (int i = 0; i < model.nq; ++i) group[i] = i;
+  auto root = [&](int i) {
+    while (group[i] != i) i = group[i] = group[group[i]];
+    return i;
+  };
+  auto join = [&](const std::vector<int>& coordinates) {
+    for (size_t n = 1; n < coordinates.size(); ++n) group[root(coordinates[n])] = root(coordinates[0]);
+  };
+  for (const LoopMap& loop : model.loops) join(loop.q);
+  for (const GearLoop& g : model.gear_loops) join(g.q);
+  std::vector<std::vector<int>> rows(model.independent.size());
+  for (size_t a = 0; a < model.independent.size(); ++a) {
+    const int u = model.independent[a];
+    rows[a].push_back(u);
+    for (int v : model.dependent)
+      if (root(v) == root(u)) rows[a].push_back(v);
+  }
+  return rows;
 }
 
 }  // namespace
@@ -181,6 +217,7 @@ ForwardDynamics::ForwardDynamics(const Model& m)
                              " degrees of freedom)");
   composite_.resize(m.nlinks, Mat6::Zero());
   mg_.setZero(m.nq, m.independent.size());
+  gamma_rows_ = structuralGammaRows(m);
   // Independent rows of Γ̃ are unit rows, constant.
   for (size_t c = 0; c < m.independent.size(); ++c) gamma_full(m.independent[c], c) = 1.0;
   // A tree whose coordinates are its independent ones in order: Γ̃ = 1, no products with it.
@@ -202,7 +239,7 @@ ForwardDynamics::ForwardDynamics(const Model& m)
 
 double ForwardDynamics::closeLoops(VecX& q, VecX& qd) {
   if (model.nc == 0) return 0.0;
-  const LoopSolveResult r = solveLoops(model, data, q, 1e-12, 50);
+  const LoopSolveResult r = solveLoops(model, data, q, 1e-12, 50, LinkPoses::SolverLinks);
   if (!r.converged) {
     std::ostringstream msg;
     msg << "the loops do not close after " << r.iterations << " Newton steps: "
@@ -275,12 +312,27 @@ void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& t
     }
     return;
   }
-  // M_r = Γ̃ᵀ M Γ̃, h_r = Γ̃ᵀ (h − Q + M γ̃)
-  mg_.noalias() = M_ * gamma_full;
-  M_r_.noalias() = gamma_full.transpose() * mg_;
+  // M_r = Γ̃ᵀ M Γ̃, h_r = Γ̃ᵀ (h − Q + M γ̃), over the entries of Γ̃ that can be nonzero (gamma_rows_:
+  // with its five elastic meshes, the HR120's low level has 59 such entries of 11 × 26).
+  const Eigen::Index nu = static_cast<Eigen::Index>(model.independent.size());
+  for (Eigen::Index a = 0; a < nu; ++a) {
+    auto column = mg_.col(a);  // (M Γ̃)_a = Σ_i M_i Γ̃_ia
+    column.setZero();
+    for (int i : gamma_rows_[a]) column += gamma_full(i, a) * M_.col(i);
+  }
   work_ = h_ - q_force;
   if (model.nc > 0) work_.noalias() += M_ * gamma_bias_full;
-  h_r_.noalias() = gamma_full.transpose() * work_;
+  for (Eigen::Index a = 0; a < nu; ++a) {
+    double h = 0.0;
+    for (int i : gamma_rows_[a]) h += gamma_full(i, a) * work_[i];
+    h_r_[a] = h;
+    for (Eigen::Index b = a; b < nu; ++b) {
+      double m = 0.0;
+      for (int i : gamma_rows_[a]) m += gamma_full(i, a) * mg_(i, b);
+      M_r_(a, b) = m;
+      M_r_(b, a) = m;
+    }
+  }
   // M_r q̈_u = τ_u − h_r
   llt_.compute(M_r_);
   rhs_ = tau_u - h_r_;

@@ -100,6 +100,7 @@ class ForwardDynamics {
   bool matrices_current_ = true;  // M_, M_r_, h_r_ are at the last call
   bool gamma_current_ = false;  // closeLoops left Γ at the q the next accelerations() gets
   std::vector<Mat6> composite_;
+  std::vector<std::vector<int>> gamma_rows_;  // per column a of Γ̃: the coordinates where it may be nonzero
   ArticulatedBodyScratch aba_;
   MatX mg_;
   VecX zero_, h_, work_, qdd_u_, rhs_, last_q_, last_qd_, tau_full_;

@@ -13,6 +13,15 @@ void forwardKinematics(const Model& model, Data& data, const VecX& q) {
   }
 }
 
+void forwardKinematicsOf(const Model& model, Data& data, const VecX& q, const std::vector<int>& links) {
+  data.link_pose[0] = SE3();
+  for (int k : links) {
+    const int i = model.link_q[k];
+    const SE3& parent = data.link_pose[model.link_parent[k]];
+    data.link_pose[k] = i < 0 ? parent * model.link_M[k] : parent * model.link_motion[k].at(q[i]);
+  }
+}
+
 SE3 framePose(const Model& model, const Data& data, int frame) {
   return data.link_pose[model.frame_link[frame]] * model.frame_pose[frame];
 }
@@ -43,22 +52,35 @@ void forwardVelocity(const Model& model, Data& data, const VecX& q, const VecX& 
   linkVelocities(model, data, qd);
 }
 
+namespace {
+
+/// V_k and A_k of link k from its parent's (see linkVelocities).
+inline void linkVelocity(const Model& model, Data& data, const VecX& qd, int k) {
+  const int p = model.link_parent[k];
+  const int i = model.link_q[k];
+  if (i < 0) {
+    data.link_twist[k] = data.link_twist[p];
+    data.link_bias[k] = data.link_bias[p];
+    return;
+  }
+  // ξ_k = Ad_{T_0k} S_k; V_k = V_p + ξ_k q̇_k; A_k = A_p + ad_{V_p} ξ_k q̇_k (spatial: dξ/dt = ad_V ξ).
+  const Vec6 xi = Ad(data.link_pose[k], model.link_S[k]);
+  data.link_twist[k] = data.link_twist[p] + xi * qd[i];
+  data.link_bias[k] = data.link_bias[p] + ad(data.link_twist[p], xi) * qd[i];
+}
+
+}  // namespace
+
+void linkVelocitiesOf(const Model& model, Data& data, const VecX& qd, const std::vector<int>& links) {
+  data.link_twist[0].setZero();
+  data.link_bias[0].setZero();
+  for (int k : links) linkVelocity(model, data, qd, k);
+}
+
 void linkVelocities(const Model& model, Data& data, const VecX& qd) {
   data.link_twist[0].setZero();
   data.link_bias[0].setZero();
-  for (int k = 1; k < model.nlinks; ++k) {
-    const int p = model.link_parent[k];
-    const int i = model.link_q[k];
-    if (i < 0) {
-      data.link_twist[k] = data.link_twist[p];
-      data.link_bias[k] = data.link_bias[p];
-      continue;
-    }
-    // ξ_k = Ad_{T_0k} S_k; V_k = V_p + ξ_k q̇_k; A_k = A_p + ad_{V_p} ξ_k q̇_k (spatial: dξ/dt = ad_V ξ).
-    const Vec6 xi = Ad(data.link_pose[k], model.link_S[k]);
-    data.link_twist[k] = data.link_twist[p] + xi * qd[i];
-    data.link_bias[k] = data.link_bias[p] + ad(data.link_twist[p], xi) * qd[i];
-  }
+  for (int k = 1; k < model.nlinks; ++k) linkVelocity(model, data, qd, k);
 }
 
 }  // namespace rs

@@ -15,6 +15,10 @@ namespace rs {
 /// coordinates are ignored here. Writes data.link_pose.
 void forwardKinematics(const Model& model, Data& data, const VecX& q);
 
+/// Poses of the listed links only (ascending, each one's parent listed before it or already
+/// posed at q): the rest of data.link_pose is left as it was.
+void forwardKinematicsOf(const Model& model, Data& data, const VecX& q, const std::vector<int>& links);
+
 /// Pose of a frame in the ground frame, from data.link_pose (call forwardKinematics first).
 SE3 framePose(const Model& model, const Data& data, int frame);
 
@@ -34,5 +38,8 @@ void forwardVelocity(const Model& model, Data& data, const VecX& q, const VecX& 
 /// The same velocity pass at the poses already in data.link_pose (forwardKinematics at q run
 /// before): writes data.link_twist and data.link_bias only.
 void linkVelocities(const Model& model, Data& data, const VecX& qd);
+
+/// The velocity pass of the listed links only (ascending, closed under ancestors, posed at q).
+void linkVelocitiesOf(const Model& model, Data& data, const VecX& qd, const std::vector<int>& links);
 
 }  // namespace rs

@@ -63,10 +63,9 @@ void jointRowsTimesDependent(const Model& model, const Data& data, const VecX& w
     }
 }
 
-}  // namespace
-
-double loopResidual(const Model& model, Data& data, const VecX& q) {
-  forwardKinematics(model, data, q);
+/// Loop-closure errors and the largest one at the poses already in data.link_pose (of the
+/// loops' links, Data::solver_links, at least).
+double residualAtPoses(const Model& model, Data& data, const VecX& q) {
   double worst = 0.0;
   for (int g = 0; g < model.ngear; ++g) {
     const GearLoop& gl = model.gear_loops[g];
@@ -93,6 +92,13 @@ double loopResidual(const Model& model, Data& data, const VecX& q) {
   return worst;
 }
 
+}  // namespace
+
+double loopResidual(const Model& model, Data& data, const VecX& q) {
+  forwardKinematics(model, data, q);
+  return residualAtPoses(model, data, q);
+}
+
 void loopJacobian(const Model& model, Data& data, const VecX& q) {
   data.constraint_jacobian.setZero();
   writeJointLoopColumns(model, data, q);
@@ -102,14 +108,17 @@ void loopJacobian(const Model& model, Data& data, const VecX& q) {
   }
 }
 
-LoopSolveResult solveLoops(const Model& model, Data& data, VecX& q, double tol, int max_iterations) {
+LoopSolveResult solveLoops(const Model& model, Data& data, VecX& q, double tol, int max_iterations, LinkPoses poses) {
   LoopSolveResult result;
   if (model.nc == 0) {
     result.converged = true;
     return result;
   }
   const int nj = 6 * model.ncut;
-  result.residual = loopResidual(model, data, q);
+  // Newton moves only what the loops read: the poses of Data::solver_links (none for gear rows
+  // alone); the other links are posed once at the end, when asked for.
+  forwardKinematicsOf(model, data, q, data.solver_links);
+  result.residual = residualAtPoses(model, data, q);
   while (result.residual > tol && result.iterations < max_iterations) {
     // Newton on Φ_v Δq_v = e with the gear rows eliminated (Data::gear_null):
     //   Δq_v = G_v⁺ e_g + N Δz,   (Φ_J,v N) Δz = e_J − Φ_J,v G_v⁺ e_g   (least squares, least norm),
@@ -135,9 +144,11 @@ LoopSolveResult solveLoops(const Model& model, Data& data, VecX& q, double tol, 
         if (data.dependent_index[i] >= 0) biggest = std::max(biggest, std::abs(data.dependent_step[data.dependent_index[i]]));
     if (biggest > 0.5) data.dependent_step *= 0.5 / biggest;
     for (size_t n = 0; n < model.dependent.size(); ++n) q[model.dependent[n]] += data.dependent_step[n];
-    result.residual = loopResidual(model, data, q);
+    forwardKinematicsOf(model, data, q, data.solver_links);
+    result.residual = residualAtPoses(model, data, q);
     ++result.iterations;
   }
+  if (poses == LinkPoses::Every) forwardKinematicsOf(model, data, q, data.other_links);
   result.converged = result.residual <= tol;
   return result;
 }
@@ -167,6 +178,8 @@ void loopVelocityMapAtPoses(const Model& model, Data& data, const VecX& q) {
         data.reduced_independent.middleRows<6>(6 * c).noalias() += xi * data.gear_gamma.row(data.dependent_index[i]);
     }
   for (Eigen::Index c = 0; c < data.gamma.cols(); ++c) {
+    // An actuator the joint loops do not see (a zero column: its gear train off the loops) keeps Γ_g's column.
+    if ((data.reduced_independent.col(c).array() == 0.0).all()) continue;
     data.reduced_solver.solve(data.reduced_independent.col(c), data.reduced_step);
     data.gamma.col(c).noalias() -= data.gear_null * data.reduced_step;
   }
@@ -189,7 +202,7 @@ void loopAccelerationBias(const Model& model, Data& data, const VecX& q, const V
 
 void loopAccelerationBiasAtPoses(const Model& model, Data& data, const VecX& q, const VecX& qd) {
   if (model.nc == 0) return;
-  linkVelocities(model, data, qd);
+  linkVelocitiesOf(model, data, qd, data.solver_links);
   for (int c = 0; c < model.ncut; ++c) {
     const CutJoint& cut = model.cuts[c];
     // Spatial acceleration of X_a minus that of X_b with q̈ = 0:

@@ -37,9 +37,17 @@ double loopResidual(const Model& model, Data& data, const VecX& q);
 /// data.link_pose (call forwardKinematics or loopResidual first) and coordinates q.
 void loopJacobian(const Model& model, Data& data, const VecX& q);
 
+/// Which links a loop solve leaves posed at its solution.
+enum class LinkPoses {
+  Every,        ///< every link (data.link_pose is forward kinematics at q)
+  SolverLinks,  ///< only Data::solver_links: enough for Γ, γ and the spring-dampers, not for drawing
+};
+
 /// Solves the dependent coordinates of q so that every joint loop and gear loop closes,
-/// starting from q (warm start); the independent coordinates are not changed.
-LoopSolveResult solveLoops(const Model& model, Data& data, VecX& q, double tol = 1e-12, int max_iterations = 50);
+/// starting from q (warm start); the independent coordinates are not changed. Newton poses
+/// only Data::solver_links; with loops, data.link_pose holds the links `poses` asks for at q.
+LoopSolveResult solveLoops(const Model& model, Data& data, VecX& q, double tol = 1e-12, int max_iterations = 50,
+                           LinkPoses poses = LinkPoses::Every);
 
 /// Γ (data.gamma, nv × nu) at a closed configuration q: q̇_v = Γ q̇_u. Runs forward kinematics.
 void loopVelocityMap(const Model& model, Data& data, const VecX& q);
@@ -55,8 +63,9 @@ void completeVelocity(const Model& model, const Data& data, VecX& qd);
 /// Needs loopVelocityMap at q first (it reuses the factorization of Φ_J,v N). Runs forwardVelocity.
 void loopAccelerationBias(const Model& model, Data& data, const VecX& q, const VecX& qd);
 
-/// The same at the poses already in data.link_pose for q: runs only the velocity pass
-/// (linkVelocities: data.link_twist, data.link_bias). Needs loopVelocityMap(AtPoses) at q first.
+/// The same at the poses already in data.link_pose for q (of Data::solver_links at least): runs
+/// only their velocity pass (data.link_twist, data.link_bias of Data::solver_links, which the
+/// spring-dampers read too). Needs loopVelocityMap(AtPoses) at q first.
 void loopAccelerationBiasAtPoses(const Model& model, Data& data, const VecX& q, const VecX& qd);
 
 /// The coupling of the main joints to the independent (actuated) coordinates at a closed q:

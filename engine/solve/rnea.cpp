@@ -72,7 +72,7 @@ void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const V
     data.body_wrench[k].noalias() = J * data.body_accel[k];
     data.body_wrench[k] -= dad(data.body_twist[k], momentum);
     // F_ext is given in the link's frame: in the joint frame it is Ad_Xᵀ F_ext.
-    if (f_ext) data.body_wrench[k] -= dAd(f.X, (*f_ext)[k]);
+    if (f_ext && ((*f_ext)[k].array() != 0.0).any()) data.body_wrench[k] -= dAd(f.X, (*f_ext)[k]);
   }
   // The payload carried rides on its link: F_k += J_p V̇_k − ad*_{V_k}(J_p V_k), J_p in k's joint frame.
   if (data.payload >= 0) {
