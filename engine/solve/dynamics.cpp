@@ -207,7 +207,15 @@ void DynamicsSampler::sample(double t) {
     step_ = dt * qd + (0.5 * dt * dt) * qdd;
     bool short_in_loops = true;
     for (int i = 0; i < model.nq; ++i) short_in_loops &= !in_joint_loop_[i] || std::abs(step_[i]) <= 0.05;
-    if (short_in_loops) q += step_;
+    if (short_in_loops) {
+      q += step_;
+      // The motion puts its joints at q_P(t), not where the Taylor step did: the dependent
+      // coordinates follow that difference through the last sample's Γ (δq_v = Γ δq_P), which
+      // leaves Newton the error of the expansion alone, not the motion's jerk over Δt.
+      for (int c = 0; c < np; ++c) qs_[c] = qp_[c] - q[prescribed[c]];
+      qdd_v_.noalias() = ddata_.gamma * qs_;
+      for (size_t r = 0; r < driven_.dependent.size(); ++r) q[driven_.dependent[r]] += qdd_v_[r];
+    }
   }
   for (int c = 0; c < np; ++c) q[prescribed[c]] = qp_[c];
   if (driven_.nc > 0) {
