@@ -216,6 +216,9 @@ ForwardDynamics::ForwardDynamics(const Model& m)
                              std::to_string(m.independent.size()) + " for " + std::to_string(m.dof) +
                              " degrees of freedom)");
   composite_.resize(m.nlinks, Mat6::Zero());
+  last_u_.setZero(m.independent.size());
+  step_u_.setZero(m.independent.size());
+  step_v_.setZero(m.dependent.size());
   mg_.setZero(m.nq, m.independent.size());
   gamma_rows_ = structuralGammaRows(m);
   // Independent rows of Γ̃ are unit rows, constant.
@@ -239,6 +242,21 @@ ForwardDynamics::ForwardDynamics(const Model& m)
 
 double ForwardDynamics::closeLoops(VecX& q, VecX& qd) {
   if (model.nc == 0) return 0.0;
+  // Predictor: from the last closed configuration (q's dependent part, its Γ in data.gamma), a
+  // short step δq_u of the independent coordinates moves the dependent ones by Γ δq_u, so that
+  // Newton starts next to the solution (an RK4 stage is such a step).
+  const Eigen::Index nu = static_cast<Eigen::Index>(model.independent.size());
+  if (has_last_u_) {
+    double biggest = 0.0;
+    for (Eigen::Index c = 0; c < nu; ++c) {
+      step_u_[c] = q[model.independent[c]] - last_u_[c];
+      biggest = std::max(biggest, std::abs(step_u_[c]));
+    }
+    if (biggest > 0.0 && biggest <= 0.05) {
+      step_v_.noalias() = data.gamma * step_u_;
+      for (size_t r = 0; r < model.dependent.size(); ++r) q[model.dependent[r]] += step_v_[r];
+    }
+  }
   const LoopSolveResult r = solveLoops(model, data, q, 1e-12, 50, LinkPoses::SolverLinks);
   if (!r.converged) {
     std::ostringstream msg;
@@ -251,6 +269,8 @@ double ForwardDynamics::closeLoops(VecX& q, VecX& qd) {
   loopVelocityMapAtPoses(model, data, q);
   completeVelocity(model, data, qd);
   gamma_current_ = true;
+  for (Eigen::Index c = 0; c < nu; ++c) last_u_[c] = q[model.independent[c]];
+  has_last_u_ = true;
   return r.residual;
 }
 

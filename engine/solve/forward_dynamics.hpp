@@ -52,7 +52,8 @@ class ForwardDynamics {
   explicit ForwardDynamics(const Model& model);
 
   /// Closes the loops at q for the independent coordinates it has (the dependent ones solved
-  /// from a warm start) and completes q̇ from its independent rates. Returns the loop residual;
+  /// from a warm start: q's, moved by Γ δq_u when q_u is a short step from the last call's) and
+  /// completes q̇ from its independent rates. Returns the loop residual;
   /// throws std::runtime_error naming the residual when the loops do not close.
   double closeLoops(VecX& q, VecX& qd);
 
@@ -99,6 +100,8 @@ class ForwardDynamics {
   bool q_force_zero_ = true;    // q_force is zero (the last call had no generalized forces)
   bool matrices_current_ = true;  // M_, M_r_, h_r_ are at the last call
   bool gamma_current_ = false;  // closeLoops left Γ at the q the next accelerations() gets
+  bool has_last_u_ = false;     // last_u_ holds the independent coordinates closeLoops last closed
+  VecX last_u_, step_u_, step_v_;  // those coordinates; the predictor's δq_u and Γ δq_u
   std::vector<Mat6> composite_;
   std::vector<std::vector<int>> gamma_rows_;  // per column a of Γ̃: the coordinates where it may be nonzero
   ArticulatedBodyScratch aba_;
