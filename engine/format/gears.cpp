@@ -7,7 +7,8 @@
 // [SECTION] extraction
 #include "engine/format/gears.hpp"
 
-#include <Eigen/SVD>
+#include <Eigen/Cholesky>
+#include <Eigen/QR>
 
 #include <algorithm>
 #include <cmath>
@@ -610,16 +611,20 @@ void eliminateGearRows(const Model& model, Data& data) {
     data.gear_null = MatX::Identity(nv, nv);
     data.gear_particular = MatX::Zero(nv, model.ngear);
   } else {
-    // G_v = U Σ Vᵀ: the first r columns of V span the row space, the rest the null space;
-    // G_v⁺ = V_r Σ_r⁻¹ U_rᵀ.
-    Eigen::JacobiSVD<MatX> svd(Gv, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const VecX& s = svd.singularValues();
-    const double cut = 1e-10 * std::max(1.0, s.size() ? s[0] : 0.0);
-    int r = 0;
-    while (r < s.size() && s[r] > cut) ++r;
-    data.gear_null = svd.matrixV().rightCols(nv - r);
-    data.gear_particular = svd.matrixV().leftCols(r) * s.head(r).cwiseInverse().asDiagonal() *
-                           svd.matrixU().leftCols(r).transpose();
+    // Rank-revealing QR of the transpose, G_vᵀ P = Q R with R = [R_r; 0] (r × ngear): the first
+    // r columns of Q span G_v's row space and the rest its null space, N = Q_{r…}. From the
+    // full-rank factorization G_v = (P R_rᵀ) Q_rᵀ,
+    //   G_v⁺ = Q_r (R_r R_rᵀ)⁻¹ R_r Pᵀ.
+    // (An SVD gives the same N up to a rotation within the null space, and the same G_v⁺, at
+    // several times the cost: this runs for every Data, e.g. twice a dynamics run.)
+    Eigen::ColPivHouseholderQR<MatX> qr(Gv.transpose());
+    qr.setThreshold(1e-10);
+    const int r = static_cast<int>(qr.rank());
+    const MatX Q = qr.householderQ();
+    data.gear_null = Q.rightCols(nv - r);
+    const MatX Rr = qr.matrixR().topRows(r).template triangularView<Eigen::Upper>();
+    const MatX RRt = Rr * Rr.transpose();
+    data.gear_particular = Q.leftCols(r) * RRt.llt().solve(Rr * qr.colsPermutation().transpose());
   }
   data.gear_gamma = -data.gear_particular * Gu;
   const int nz = static_cast<int>(data.gear_null.cols());
