@@ -196,15 +196,10 @@ double Plant::coordinates(const VecX& y, const VecX& yd, VecX& q, VecX& qd) {
   return dynamics.closeLoops(q, qd);
 }
 
-void Plant::accelerations(const VecX& y, const VecX& yd, const VecX& tau_actuators, VecX& q, VecX& qd, VecX& ydd) {
-  coordinates(y, yd, q, qd);
-  // Actuator forces on q_u; the elastic joints' motors act on θ instead.
-  tau_u_.setZero();
+void Plant::elasticTorquesAt(const VecX& y, const VecX& yd, const VecX& q, const VecX& qd) {
+  // The torques (elastic_) and their generalized forces on the links (q_extra_).
   q_extra_.setZero();
-  for (size_t r = 0; r < actuator.size(); ++r)
-    if (actuator[r] < nu) tau_u_[actuator[r]] += tau_actuators[r];
   // Elastic joints: τ = τ_e(θ − q) + c (θ̇ − q̇) on q, −τ on θ.
-  ydd.resize(ny());
   for (int a = 0; a < ne; ++a) {
     const ElasticJoint& j = joints[a];
     const double d = y[nu + a] - q[j.q], dd = yd[nu + a] - qd[j.q];
@@ -224,6 +219,16 @@ void Plant::accelerations(const VecX& y, const VecX& yd, const VecX& tau_actuato
     elastic_[ne + n] = force;
     for (size_t i = 0; i < g.q.size(); ++i) q_extra_[g.q[i]] -= g.k[i] * force;
   }
+}
+
+void Plant::accelerations(const VecX& y, const VecX& yd, const VecX& tau_actuators, VecX& q, VecX& qd, VecX& ydd) {
+  coordinates(y, yd, q, qd);
+  // Actuator forces on q_u; the elastic joints' motors act on θ instead.
+  tau_u_.setZero();
+  for (size_t r = 0; r < actuator.size(); ++r)
+    if (actuator[r] < nu) tau_u_[actuator[r]] += tau_actuators[r];
+  elasticTorquesAt(y, yd, q, qd);
+  ydd.resize(ny());
   dynamics.accelerations(q, qd, tau_u_, &q_extra_, qdd_);
   for (int c = 0; c < nu; ++c) ydd[c] = qdd_[model.independent[c]];
   if (ne == 0) return;

@@ -96,6 +96,10 @@ class Plant {
   /// on θ at elastic joints, on q_u elsewhere. Fills `q`, `qd` as coordinates() does.
   void accelerations(const VecX& y, const VecX& yd, const VecX& tau_actuators, VecX& q, VecX& qd, VecX& ydd);
 
+  /// The elastic torques (elasticTorques()) at (y, ẏ) alone, its coordinates q, q̇ from
+  /// coordinates(): no dynamics. accelerations() runs it too.
+  void elasticTorquesAt(const VecX& y, const VecX& yd, const VecX& q, const VecX& qd);
+
   /// The inertia of (q_u, θ) at the last accelerations(): [M_r, Γ̃ᵀB; BᵀΓ̃, A].
   MatX massMatrix();
 
@@ -108,6 +112,7 @@ class Plant {
   ForwardDynamics dynamics;              ///< of model
 
  private:
+
   VecX tau_u_, q_extra_, qdd_, elastic_, motor_rhs_, full_rhs_;
   Eigen::LDLT<MatX> motor_factor_;  // of motor_inertia
   bool coupled_ = false;            // B ≠ 0: the full system is solved

@@ -112,7 +112,7 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
   Data tool_data(plant.model), ref_data(rigid);
   const bool tool = o.tool_frame >= 0;
   run.peak_joint_error.assign(D.size(), 0.0);
-  VecX tau = VecX::Zero(na), ydd(plant.ny());
+  VecX tau = VecX::Zero(na);
   // The reference at a time, solved once per time (the record at the end of a period and the
   // controller at the start of the next share it).
   double sampled_at = std::numeric_limits<double>::quiet_NaN();
@@ -124,6 +124,7 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
   auto record = [&](double t) {
     referenceAt(t);  // the errors compare the state and the reference at the same time
     run.max_loop_residual = std::max(run.max_loop_residual, plant.coordinates(y, yd, q, qd));
+    plant.elasticTorquesAt(y, yd, q, qd);
     VecX qD(D.size()), qrD(D.size()), motor(na);
     for (size_t r = 0; r < D.size(); ++r) {
       qD[r] = q[D[r]];
@@ -150,7 +151,6 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
       }
     }
   };
-  plant.accelerations(y, yd, tau, q, qd, ydd);  // elastic torques of the start
   record(t0);
 
   // BDF on x = (y, ẏ): ẋ = (ẏ, ÿ(y, ẏ, τ)), τ the period's held torques. A trial state whose
@@ -245,7 +245,6 @@ SimulationRun simulate(const Model& rigid, Plant& plant, const Model& feedforwar
                                  std::to_string(substeps) + " RK4 steps a control period): ask for more steps a period");
     }
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    plant.accelerations(y, yd, tau, q, qd, ydd);  // the elastic torques at the sample
     record(t + period);
   }
   run.seconds = seconds;
