@@ -5,11 +5,7 @@
 
 namespace rs {
 
-namespace {
-
-/// Mass m, centre of mass r and rotational inertia I_c about r of a rigid body's generalized
-/// inertia J = [I_c + m[r][r]ᵀ, m[r]; m[r]ᵀ, m 1] (the upper-right block is [h], h = m r).
-void bodyOf(const Mat6& J, double& m, Vec3& r, Mat3& I_c) {
+void rigidBodyOf(const Mat6& J, double& m, Vec3& r, Mat3& I_c) {
   m = J(3, 3);
   const Vec3 h(J(2, 4), J(0, 5), J(1, 3));
   r = m > 0.0 ? Vec3(h / m) : Vec3::Zero();
@@ -18,6 +14,8 @@ void bodyOf(const Mat6& J, double& m, Vec3& r, Mat3& I_c) {
   I_c.diagonal().array() -= m * r.squaredNorm();
   I_c = (0.5 * (I_c + I_c.transpose())).eval();
 }
+
+namespace {
 
 /// J = [I_c + m[r]ᵀ[r], m[r]; m[r]ᵀ, m 1], the generalized inertia of mass m with its centre
 /// at r and rotational inertia I_c about it, written entry by entry (m[r]ᵀ[r] = m(|r|² 1 − r rᵀ)).
@@ -47,7 +45,7 @@ void rigidInertia(double m, const Vec3& r, const Mat3& I_c, Mat6& J) {
 ArticulatedBodyScratch::ArticulatedBodyScratch(const Model& model) : link(model.nlinks) {
   for (int k = 1; k < model.nlinks; ++k) {
     Link& l = link[k];
-    bodyOf(model.link_joint_frame[k].inertia, l.mass, l.com, l.inertia_com);
+    rigidBodyOf(model.link_joint_frame[k].inertia, l.mass, l.com, l.inertia_com);
   }
 }
 
@@ -107,7 +105,7 @@ void articulatedBodyAccelerations(const Model& model, const Data& data, const Ve
     double m = l.mass;
     Vec3 r = l.com;
     Mat3 I_c = l.inertia_com;
-    if (k == payload_link) bodyOf(f.inertia + model.payloads[data.payload].joint_inertia, m, r, I_c);
+    if (k == payload_link) rigidBodyOf(f.inertia + model.payloads[data.payload].joint_inertia, m, r, I_c);
     const Vec3 r0 = X.p + X.R * r;
     const Mat3 I0 = X.R * I_c * X.R.transpose();
     rigidInertia(m, r0, I0, l.inertia);

@@ -40,6 +40,10 @@ struct ArticulatedBodyScratch {
   explicit ArticulatedBodyScratch(const Model& model = Model());
 };
 
+/// Mass m, centre of mass r and rotational inertia I_c about r of a rigid body's generalized
+/// inertia J = [I_c + m[r][r]ᵀ, m[r]; m[r]ᵀ, m 1] (the upper-right block is [h], h = m r).
+void rigidBodyOf(const Mat6& J, double& m, Vec3& r, Mat3& I_c);
+
 /// True when the articulated-body algorithm applies: a tree (no cut joints, no gear rows) whose
 /// reflected rotor inertia, if any, is diagonal.
 bool articulatedBodyApplies(const Model& model);

@@ -40,33 +40,6 @@ void jointTransforms(const Model& model, Data& data, const VecX& q) {
   }
 }
 
-/// A rigid body's (or a composite's) generalized inertia J_b = [Ī, [h]; [h]ᵀ, m 1] (Ī about the
-/// origin, h = m c the first moment) re-expressed in frame a, T_ab = (R, p), by its parameters
-/// rather than Ad_{T⁻¹}ᵀ J Ad_{T⁻¹} (two 6×6 products):
-///   m_a = m,  h_a = R h + m p,  Ī_a = R Ī Rᵀ − m [p][p] − [p][R h] − [R h][p],
-/// where [a][b] = b aᵀ − (a·b) 1 turns the last three terms into
-///   m (|p|² 1 − p pᵀ) + 2 (p·Rh) 1 − Rh pᵀ − p Rhᵀ.
-Mat6 inertiaInParent(const SE3& T, const Mat6& J) {
-  const double m = J(3, 3);
-  const Vec3 h(J(2, 4), J(0, 5), J(1, 3));  // the upper-right block is [h]
-  const Vec3& p = T.p;
-  const Vec3 Rh = T.R * h, ha = Rh + m * p;
-  const Mat3 RI = T.R * J.topLeftCorner<3, 3>();
-  Mat3 I = RI * T.R.transpose();
-  const double diagonal = m * p.squaredNorm() + 2.0 * p.dot(Rh);
-  const Vec3 c = m * p + Rh;  // m p pᵀ + Rh pᵀ + p Rhᵀ = c pᵀ + p Rhᵀ
-  I.noalias() -= c * p.transpose();
-  I.noalias() -= p * Rh.transpose();
-  I.diagonal().array() += diagonal;
-  Mat6 out;
-  out.topLeftCorner<3, 3>() = I;
-  const Mat3 Ha = skew(ha);
-  out.topRightCorner<3, 3>() = Ha;
-  out.bottomLeftCorner<3, 3>() = Ha.transpose();
-  out.bottomRightCorner<3, 3>() = m * Mat3::Identity();
-  return out;
-}
-
 /// True when every entry of v is finite: x · 0 is 0 for a finite x, NaN for ±inf and NaN (a cheaper
 /// reduction than Eigen's allFinite).
 bool allFinite(const VecX& v) { return (v.array() * 0.0).sum() == 0.0; }
@@ -118,46 +91,93 @@ std::vector<std::vector<int>> structuralGammaRows(const Model& model) {
 
 }  // namespace
 
+CompositeScratch::CompositeScratch(const Model& model) : link(model.nlinks) {
+  for (int k = 1; k < model.nlinks; ++k)
+    rigidBodyOf(model.link_joint_frame[k].inertia, link[k].body_mass, link[k].body_com, link[k].body_inertia);
+}
+
+namespace {
+
+/// Adds a body of mass m, centre of mass c (joint frame) and rotational inertia I_c about it
+/// (joint-frame axes) to a link's composite, in the ground frame through the joint frame's pose X:
+///   m,   h = m c₀ (c₀ = X c),   Ī = R I_c Rᵀ + m (|c₀|² 1 − c₀ c₀ᵀ)   (about the ground origin).
+void addBody(CompositeScratch::Link& l, double m, const Vec3& c, const Mat3& I_c) {
+  const Vec3 c0 = l.pose.act(c);
+  l.mass += m;
+  l.moment += m * c0;
+  l.inertia.noalias() += l.pose.R * I_c * l.pose.R.transpose();
+  l.inertia.noalias() -= (m * c0) * c0.transpose();
+  l.inertia.diagonal().array() += m * c0.squaredNorm();
+}
+
+}  // namespace
+
 /// M from the joint transforms already in data.joint_rel (the RNEA's forward pass leaves them).
-static void massMatrixAtTransforms(const Model& model, const Data& data, MatX& M, std::vector<Mat6>& composite) {
+static void massMatrixAtTransforms(const Model& model, const Data& data, MatX& M, CompositeScratch& s) {
   M.setZero(model.nq, model.nq);
   if (model.armature.size() > 0) M = model.armature;
-  composite.resize(model.nlinks);
-  for (int k = 1; k < model.nlinks; ++k) composite[k] = model.link_joint_frame[k].inertia;
-  if (data.payload >= 0) composite[model.payloads[data.payload].link] += model.payloads[data.payload].joint_inertia;
-  // Children come after their parents: from the tips inwards each composite is whole when used.
-  for (int k = model.nlinks - 1; k > 0; --k) {
-    const int i = model.link_q[k];
+  CompositeScratch::Link* const L = s.link.data();
+  L[0].pose = SE3();
+  // Outward: each joint frame's pose X_k = X_p T_pk, its screw S_k = Ad_{X_k} (0, 0, w, 0, 0, v)
+  // = (w ẑ_k, p_k × w ẑ_k + v ẑ_k), and its body about the ground origin.
+  for (int k = 1; k < model.nlinks; ++k) {
+    CompositeScratch::Link& l = L[k];
     const JointFrame& f = model.link_joint_frame[k];
+    l.pose = L[model.link_parent[k]].pose * data.joint_rel[k];
+    const Vec3 z = l.pose.R.col(2);
+    l.S.head<3>() = f.w * z;
+    l.S.tail<3>() = l.pose.p.cross(l.S.head<3>()) + f.v * z;
+    l.mass = 0.0;
+    l.moment.setZero();
+    l.inertia.setZero();
+    addBody(l, l.body_mass, l.body_com, l.body_inertia);
+  }
+  if (data.payload >= 0) {
+    const PayloadBody& p = model.payloads[data.payload];
+    double m;
+    Vec3 c;
+    Mat3 I_c;
+    rigidBodyOf(p.joint_inertia, m, c, I_c);
+    addBody(L[p.link], m, c, I_c);
+  }
+  // Inward: children come after their parents, so each composite is whole when reached.
+  for (int k = model.nlinks - 1; k > 0; --k) {
+    CompositeScratch::Link& l = L[k];
+    const int i = model.link_q[k];
     if (i >= 0) {
-      // F = I_k^c S'_k, the wrench of a unit rate of joint i on everything outboard of it;
-      // M_ii = S'_kᵀ F; carried inwards, F gives M_ji = S'_jᵀ F at each joint j on the path.
-      Vec6 F = f.w * composite[k].col(2) + f.v * composite[k].col(5);
-      M(i, i) += f.w * F[2] + f.v * F[5];
-      for (int j = k; model.link_parent[j] > 0;) {
-        F = dAdInv(data.joint_rel[j], F);
-        j = model.link_parent[j];
+      // F = I_k^c S_k = (Ī ω + h × v, m v − h × ω), the wrench of a unit rate of joint i on
+      // everything outboard of it; M_ji = S_jᵀ F at joint i and each joint j inboard.
+      const Vec3 w = l.S.head<3>(), v = l.S.tail<3>();
+      Vec6 F;
+      F.head<3>().noalias() = l.inertia * w;
+      F.head<3>() += l.moment.cross(v);
+      F.tail<3>() = l.mass * v - l.moment.cross(w);
+      M(i, i) += l.S.dot(F);
+      for (int j = model.link_parent[k]; j > 0; j = model.link_parent[j]) {
         const int n = model.link_q[j];
         if (n < 0) continue;
-        const JointFrame& fj = model.link_joint_frame[j];
-        const double m = fj.w * F[2] + fj.v * F[5];
+        const double m = L[j].S.dot(F);
         M(n, i) += m;
         M(i, n) += m;
       }
     }
+    // I_p^c += I_k^c: in one frame, the sums of masses, first moments and inertias.
     const int p = model.link_parent[k];
-    // I_p^c += Ad_{T_pk⁻¹}ᵀ I_k^c Ad_{T_pk⁻¹}
-    if (p > 0) composite[p] += inertiaInParent(data.joint_rel[k], composite[k]);
+    if (p > 0) {
+      L[p].mass += l.mass;
+      L[p].moment += l.moment;
+      L[p].inertia += l.inertia;
+    }
   }
 }
 
-void massMatrix(const Model& model, Data& data, const VecX& q, MatX& M, std::vector<Mat6>& composite) {
+void massMatrix(const Model& model, Data& data, const VecX& q, MatX& M, CompositeScratch& composite) {
   jointTransforms(model, data, q);
   massMatrixAtTransforms(model, data, M, composite);
 }
 
 void massMatrix(const Model& model, Data& data, const VecX& q, MatX& M) {
-  std::vector<Mat6> composite;
+  CompositeScratch composite(model);
   massMatrix(model, data, q, M, composite);
 }
 
@@ -215,11 +235,11 @@ ForwardDynamics::ForwardDynamics(const Model& m)
     throw std::runtime_error("forward dynamics: the model's independent coordinates do not determine its motion (" +
                              std::to_string(m.independent.size()) + " for " + std::to_string(m.dof) +
                              " degrees of freedom)");
-  composite_.resize(m.nlinks, Mat6::Zero());
   last_u_.setZero(m.independent.size());
   step_u_.setZero(m.independent.size());
   step_v_.setZero(m.dependent.size());
   mg_.setZero(m.nq, m.independent.size());
+  composite_ = CompositeScratch(m);
   gamma_rows_ = structuralGammaRows(m);
   // Independent rows of Γ̃ are unit rows, constant.
   for (size_t c = 0; c < m.independent.size(); ++c) gamma_full(m.independent[c], c) = 1.0;

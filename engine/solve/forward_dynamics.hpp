@@ -1,9 +1,10 @@
 // Forward dynamics: the accelerations a set of actuator forces gives, at every level.
 //
 // Tree: the joint-space equation of motion M(q) q̈ + h(q, q̇) = τ + Q, with M by the composite
-// rigid body algorithm (Featherstone 2008, §6.2) in each link's joint frame,
-//   I_k^c = J_k + Σ_{c child of k} Ad_{T_kc⁻¹}ᵀ I_c^c Ad_{T_kc⁻¹},
-//   M_jk = S_jᵀ (the wrench I_k^c S_k carried to joint j's frame), j = k and every joint inboard,
+// rigid body algorithm (Featherstone 2008, §6.2) in the ground frame, where inertias add
+// without a transform (every one about the ground origin, by its mass, first moment and
+// rotational inertia) and a wrench needs no carrying to another joint:
+//   I_k^c = J_k + Σ_{c child of k} I_c^c,   M_jk = S_jᵀ I_k^c S_k, j = k and every joint inboard,
 // plus the reflected rotor inertia (Model::armature), and h = RNEA(q, q̇, 0) (gravity, Coriolis,
 // the payload carried). Q: the spring-dampers' and the friction's generalized forces.
 // Closed chains and gear rows (DESIGN.md §4): the coordinates u (Model::independent) determine
@@ -26,11 +27,29 @@
 
 namespace rs {
 
+/// Scratch of the composite-rigid-body algorithm, one entry per link, in the ground frame.
+struct CompositeScratch {
+  /// One link: its body (model constants) and the algorithm's quantities for it.
+  struct Link {
+    SE3 pose;                          ///< X_k = T_0k of the joint frame
+    Vec6 S = Vec6::Zero();             ///< the joint's screw Ad_{X_k} S'
+    double mass = 0.0;                 ///< composite: the mass of k and everything outboard of it
+    Vec3 moment = Vec3::Zero();        ///< composite: its first moment about the ground origin, Σ m c
+    Mat3 inertia = Mat3::Zero();       ///< composite: its rotational inertia about the ground origin
+    double body_mass = 0.0;            ///< the link's own mass
+    Vec3 body_com = Vec3::Zero();      ///< its centre of mass in the joint frame
+    Mat3 body_inertia = Mat3::Zero();  ///< its rotational inertia about that centre, joint-frame axes
+  };
+  std::vector<Link> link;  ///< one per link, the ground's first
+  /// Sized for the model's links, their bodies read from Model::link_joint_frame.
+  explicit CompositeScratch(const Model& model = Model());
+};
+
 /// The joint-space mass matrix M(q) (nq × nq) of the spanning tree, reflected rotor inertia
 /// included, by the composite rigid body algorithm; zero rows and columns for cut joints. The
-/// payload data.payload names rides on its link. Writes data.joint_rel; `composite` is scratch
-/// (one 6×6 per link), allocation-free once it and M are sized.
-void massMatrix(const Model& model, Data& data, const VecX& q, MatX& M, std::vector<Mat6>& composite);
+/// payload data.payload names rides on its link. Writes data.joint_rel; allocation-free once M
+/// is sized and `composite` built for the model.
+void massMatrix(const Model& model, Data& data, const VecX& q, MatX& M, CompositeScratch& composite);
 
 /// The same with its own scratch (allocates).
 void massMatrix(const Model& model, Data& data, const VecX& q, MatX& M);
@@ -102,7 +121,7 @@ class ForwardDynamics {
   bool gamma_current_ = false;  // closeLoops left Γ at the q the next accelerations() gets
   bool has_last_u_ = false;     // last_u_ holds the independent coordinates closeLoops last closed
   VecX last_u_, step_u_, step_v_;  // those coordinates; the predictor's δq_u and Γ δq_u
-  std::vector<Mat6> composite_;
+  CompositeScratch composite_;
   std::vector<std::vector<int>> gamma_rows_;  // per column a of Γ̃: the coordinates where it may be nonzero
   ArticulatedBodyScratch aba_;
   MatX mg_;
