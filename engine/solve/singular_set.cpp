@@ -5,6 +5,8 @@
 #include "engine/solve/kinematics.hpp"
 #include "engine/solve/loops.hpp"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
 #include <algorithm>
@@ -16,11 +18,151 @@
 
 namespace rs {
 
+// ---- sin and cos
+
+void sinCos(double x, double& s, double& c) {
+  // x = k π/2 + r, |r| ≤ π/4: π/2 in three parts, the first two of 27 bits, so that k · part
+  // is exact for |k| < 2^26 (Cody & Waite).
+  constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;  // 2/π
+  constexpr double kP1 = 0x1.921fb54p+0, kP2 = 0x1.10b461p-30, kP3 = 0x1.a62633145c06ep-58;  // P1 + P2 + P3 = π/2
+  constexpr double kRound = 0x1.8p52;  // adding and taking it off rounds to the nearest integer (IEEE arithmetic: no -ffast-math)
+  const double kf = (x * kTwoOverPi + kRound) - kRound;
+  const double r = ((x - kf * kP1) - kf * kP2) - kf * kP3;
+  const double r2 = r * r;
+  // sin r = r (1 − r²/3! + r⁴/5! − … − r¹⁶/17!),  cos r = 1 − r²/2! + r⁴/4! − … + r¹⁸/18!
+  const double sr =
+      r + r * r2 *
+              (-1.0 / 6 +
+               r2 * (1.0 / 120 +
+                     r2 * (-1.0 / 5040 +
+                           r2 * (1.0 / 362880 +
+                                 r2 * (-1.0 / 39916800 +
+                                       r2 * (1.0 / 6227020800.0 +
+                                             r2 * (-1.0 / 1307674368000.0 + r2 * (1.0 / 355687428096000.0))))))));
+  const double cr =
+      1.0 + r2 * (-0.5 +
+                  r2 * (1.0 / 24 +
+                        r2 * (-1.0 / 720 +
+                              r2 * (1.0 / 40320 +
+                                    r2 * (-1.0 / 3628800 +
+                                          r2 * (1.0 / 479001600.0 +
+                                                r2 * (-1.0 / 87178291200.0 +
+                                                      r2 * (1.0 / 20922789888000.0 + r2 * (-1.0 / 6402373705728000.0)))))))));
+  // Quadrant k mod 4: (sin, cos) = (s, c), (c, −s), (−s, −c), (−c, s), without a branch (the
+  // quadrant of a random angle is random: a branch on it would be mispredicted half the time).
+  const long long k = static_cast<long long>(kf);
+  const double v[2] = {sr, cr}, sign[2] = {1.0, -1.0};
+  s = v[k & 1] * sign[(k >> 1) & 1];
+  c = v[(k & 1) ^ 1] * sign[((k + 1) >> 1) & 1];
+}
+
+// ---- ChainKinematics
+
+bool ChainKinematics::applies(const Model& m, int frame) {
+  if (m.nc > 0) return false;
+  std::vector<int> seen;
+  for (int k = m.frame_link[frame]; k > 0; k = m.link_parent[k]) {
+    if (m.link_q[k] < 0) continue;
+    if (std::find(seen.begin(), seen.end(), m.link_q[k]) != seen.end()) return false;
+    seen.push_back(m.link_q[k]);
+  }
+  return true;
+}
+
+ChainKinematics::ChainKinematics(const Model& m, int frame) {
+  // The point in its link's frame, carried inwards over fixed links and over the outermost
+  // joints that do not move it (v + ω × x = 0: a revolute whose axis passes through x).
+  Vec3 x = m.frame_pose[frame].p;
+  int k = m.frame_link[frame];
+  for (; k > 0; k = m.link_parent[k]) {
+    if (m.link_q[k] >= 0) {
+      const Vec3 w = m.link_S[k].head<3>(), v = m.link_S[k].tail<3>();
+      if (w.squaredNorm() == 0.0 || (v + w.cross(x)).norm() > 1e-12 * std::max(1.0, x.norm())) break;
+    }
+    x = m.link_M[k].act(x);
+  }
+  // The joints ground → k, each with the fixed links before it folded into its M'.
+  std::vector<int> path;
+  for (int j = k; j > 0; j = m.link_parent[j]) path.push_back(j);
+  std::reverse(path.begin(), path.end());
+  SE3 F;  // fixed transforms since the last joint
+  for (int j : path) {
+    F = F * m.link_M[j];
+    if (m.link_q[j] < 0) continue;
+    const JointMotion jm = JointMotion::of(F, m.link_S[j]);
+    Joint J;
+    J.rotates = jm.rotates;
+    J.R0 = jm.R0, J.Rc = jm.Rc, J.Rs = jm.Rs;
+    J.p0 = jm.p0, J.a = jm.a;
+    J.b = jm.rotates ? jm.b : Vec3::Zero();  // a slide: p = p0 + q a
+    J.d = jm.rotates ? jm.d : Vec3::Zero();
+    const Vec6 S = Ad(F, m.link_S[j]);
+    J.w = S.head<3>(), J.v = S.tail<3>();
+    joint_.push_back(J);
+    q_.push_back(m.link_q[j]);
+    F = SE3();
+  }
+  // T_n x = R(q) x + p(q) = (R0 x + p0 + b) + cos q (Rc x − b) + sin q (Rs x − d) + q (a + d).
+  if (!joint_.empty()) {
+    const Joint& J = joint_.back();
+    X0_ = J.R0 * x + J.p0 + J.b;
+    Xc_ = J.Rc * x - J.b;
+    Xs_ = J.Rs * x - J.d;
+    Xq_ = J.a + J.d;
+  } else {
+    X0_ = F.act(x), Xc_ = Xs_ = Xq_ = Vec3::Zero();
+  }
+  col_.resize(joint_.size());
+  w_.resize(joint_.size());
+  o_.resize(joint_.size());
+}
+
+Vec3 ChainKinematics::evaluate(const VecX& q) {
+  const std::size_t n = joint_.size();
+  if (n == 0) return X0_;
+  Mat3 R = Mat3::Identity();  // T_{j−1}: the ground's for j = 1
+  Vec3 o = Vec3::Zero(), p;
+  Vec3* col = col_.data();
+  Vec3* w = w_.data();
+  Vec3* org = o_.data();
+  for (std::size_t j = 0; j < n; ++j) {
+    const Joint& J = joint_[j];
+    const double qj = q[q_[j]];
+    double s = 0.0, c = 1.0;
+    if (J.rotates) sinCos(qj, s, c);
+    w[j] = j == 0 ? J.w : Vec3(R * J.w);
+    org[j] = o;
+    col[j] = j == 0 ? J.v : Vec3(R * J.v);  // R_{j−1} v', completed below
+    if (j + 1 < n) {
+      const Mat3 Rl = J.R0 + c * J.Rc + s * J.Rs;
+      const Vec3 pl = J.p0 + qj * J.a + (1.0 - c) * J.b + (qj - s) * J.d;
+      if (j == 0) {
+        R = Rl, o = pl;
+      } else {
+        o += R * pl;
+        R = R * Rl;
+      }
+    } else {
+      const Vec3 xl = X0_ + c * Xc_ + s * Xs_ + qj * Xq_;
+      p = j == 0 ? xl : Vec3(R * xl + o);
+    }
+  }
+  for (std::size_t j = 0; j < n; ++j) col[j] += w[j].cross(p - org[j]);
+  return p;
+}
+
 // ---- PositionEvaluator
 
 PositionEvaluator::PositionEvaluator(const SingularSetProblem& p)
-    : m_(*p.model), data_(*p.model), frame_(p.frame), cols_(p.cols), loops_(p.model->nc > 0), J_(6, p.model->nq),
-      Jp_(3, p.cols.size()), Jplus_(3, p.cols.size()), Jminus_(3, p.cols.size()), q_(p.model->nq) {}
+    : m_(*p.model), data_(*p.model), frame_(p.frame), cols_(p.cols), loops_(p.model->nc > 0),
+      use_chain_(ChainKinematics::applies(*p.model, p.frame)), chain_(*p.model, p.frame), J_(6, p.model->nq),
+      Jp_(3, p.cols.size()), Jplus_(3, p.cols.size()), Jminus_(3, p.cols.size()), q_(p.model->nq) {
+  for (int i : chain_.coordinates()) {
+    const auto it = std::find(cols_.begin(), cols_.end(), i);
+    if (it == cols_.end()) use_chain_ = false;  // a coordinate not sampled (not on an open tree)
+    chain_col_.push_back(static_cast<int>(it - cols_.begin()));
+  }
+}
 
 PositionEvaluator::Closure PositionEvaluator::close(VecX& q, bool warm) {
   if (!loops_) return Closure::Ok;
@@ -44,6 +186,12 @@ PositionEvaluator::Closure PositionEvaluator::close(VecX& q, bool warm) {
 }
 
 Vec3 PositionEvaluator::evaluate(const VecX& q, Mat3X& Jp) {
+  if (use_chain_) {
+    const Vec3 p = chain_.evaluate(q);
+    Jp.setZero();
+    for (std::size_t j = 0; j < chain_col_.size(); ++j) Jp.col(chain_col_[j]) = chain_.columns()[j];
+    return p;
+  }
   forwardKinematics(m_, data_, q);
   const SE3 T = framePose(m_, data_, frame_);
   frameJacobianBody(m_, data_, frame_, J_);
@@ -59,6 +207,17 @@ Vec3 PositionEvaluator::evaluate(const VecX& q, Mat3X& Jp) {
     }
   }
   return T.p;
+}
+
+void PositionEvaluator::derivative(int c, Mat3X& dJ) const {
+  dJ.setZero(3, static_cast<Eigen::Index>(cols_.size()));
+  const auto i = std::find(chain_col_.begin(), chain_col_.end(), c) - chain_col_.begin();
+  if (i == static_cast<std::ptrdiff_t>(chain_col_.size())) return;  // q_i does not move the frame
+  const std::vector<Vec3>& col = chain_.columns();
+  const std::vector<Vec3>& w = chain_.axes();
+  for (std::size_t j = 0; j < chain_col_.size(); ++j) {
+    dJ.col(chain_col_[j]) = static_cast<std::ptrdiff_t>(j) > i ? w[i].cross(col[j]) : w[j].cross(col[i]);
+  }
 }
 
 double PositionEvaluator::sigmaGradient(const VecX& q, int rank, VecX& grad) {
@@ -102,6 +261,7 @@ class SingularSystem {
     for (std::size_t k = 0; k < p.eff.size(); ++k)
       if (static_cast<int>(k) != fixed) {
         free_.push_back(p.cols[p.eff[k]]);
+        free_col_.push_back(p.eff[k]);
         lo_.push_back(p.lo[p.eff[k]]);
         hi_.push_back(p.hi[p.eff[k]]);
       }
@@ -157,8 +317,9 @@ class SingularSystem {
     if (configuration(x, qh_) == PositionEvaluator::Closure::NoClose) return false;
     ev_.evaluate(qh_, Jp_);
     const auto eta = x.tail(E_.cols());
+    const Vec3 w = E_ * eta;  // (Eᵀ c)·η = c·(E η)
     G.resize(equations());
-    for (std::size_t k = 0; k < eff_.size(); ++k) G[k] = (E_.transpose() * Jp_.col(eff_[k])).dot(eta);
+    for (std::size_t k = 0; k < eff_.size(); ++k) G[k] = w.dot(Jp_.col(eff_[k]));
     G[eff_.size()] = 0.5 * (eta.squaredNorm() - 1.0);
     return true;
   }
@@ -171,8 +332,16 @@ class SingularSystem {
     const auto eta = x.tail(m);
     const Vec3 w = E_ * eta;  // ∂(J_pᵀ E η)/∂q_i = (∂J_p/∂q_i)ᵀ w
     A.setZero(equations(), unknowns());
-    for (int k = 0; k < ne; ++k) A.block(k, freeCount(), 1, m) = (E_.transpose() * Jp_.col(eff_[k])).transpose();
+    for (int k = 0; k < ne; ++k)
+      for (int c = 0; c < m; ++c) A(k, freeCount() + c) = E_.col(c).dot(Jp_.col(eff_[k]));
     A.block(ne, freeCount(), 1, m) = eta.transpose();
+    if (ev_.chain()) {  // ∂J_p/∂q_i in closed form
+      for (int i = 0; i < freeCount(); ++i) {
+        ev_.derivative(free_col_[i], Jplus_);
+        for (int k = 0; k < ne; ++k) A(k, i) = w.dot(Jplus_.col(eff_[k]));
+      }
+      return true;
+    }
     constexpr double h = 1e-6;
     const VecX q = qh_;
     for (int i = 0; i < freeCount(); ++i) {
@@ -200,6 +369,7 @@ class SingularSystem {
   const std::vector<int>& eff_;  // indices into the sampled coordinates of those that move the frame
   Mat3X E_;
   std::vector<int> free_;        // indices into q of the unknowns
+  std::vector<int> free_col_;    // the same as indices into the sampled coordinates
   std::vector<double> lo_, hi_;
   VecX q_, last_, qh_;           // the base configuration, the last closed one, scratch
   Mat3X Jp_, Jplus_, Jminus_;
@@ -222,6 +392,54 @@ struct TraceSettings {
   int max_points = 4000;
 };
 
+/// ∂G/∂x = A (r × (r + 1), full row rank on the regular part of the set) at a point of a
+/// branch, factored once for the steps from it: Cholesky of A Aᵀ for the minimum-norm solves
+///   d = A⁺ G = Aᵀ (A Aᵀ)⁻¹ G,
+/// and the tangent, the unit null vector of A, as the projection of a direction e near it onto
+/// the null space, t ∝ (1 − A⁺ A) e (for e the last tangent: its orientation kept). Regular when
+/// σ_min(A) > 1e-6 σ_max(A): the eigenvalues of A Aᵀ, λ_min > 1e-12 λ_max (the SVD's test).
+class Linearization {
+ public:
+  /// Factors A; false when it has lost rank (the set meets itself, or the slice is not transversal).
+  bool factor(const MatX& A) {
+    A_ = A;
+    AAt_.noalias() = A_ * A_.transpose();
+    double lambda_min, lambda_max;  // of A Aᵀ, by a fixed-size solver for the usual 3 and 4 rows
+    if (AAt_.rows() == 4) {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(Eigen::Matrix4d(AAt_), Eigen::EigenvaluesOnly);
+      lambda_min = eig.eigenvalues()[0], lambda_max = eig.eigenvalues()[3];
+    } else if (AAt_.rows() == 3) {
+      const Eigen::SelfAdjointEigenSolver<Mat3> eig(Mat3(AAt_), Eigen::EigenvaluesOnly);
+      lambda_min = eig.eigenvalues()[0], lambda_max = eig.eigenvalues()[2];
+    } else {
+      eig_.compute(AAt_, Eigen::EigenvaluesOnly);
+      lambda_min = eig_.eigenvalues()[0], lambda_max = eig_.eigenvalues()[AAt_.rows() - 1];
+    }
+    if (!(lambda_min > 1e-12 * lambda_max)) return false;
+    llt_.compute(AAt_);
+    return llt_.info() == Eigen::Success;
+  }
+  /// d = A⁺ G.
+  void solve(const VecX& G, VecX& d) {
+    y_ = llt_.solve(G);
+    d.noalias() = A_.transpose() * y_;
+  }
+  /// The unit tangent nearest e: t = (e − A⁺ A e) / |…|.
+  void tangent(const VecX& e, VecX& t) {
+    Ae_.noalias() = A_ * e;
+    y_ = llt_.solve(Ae_);
+    t = e;
+    t.noalias() -= A_.transpose() * y_;
+    t.normalize();
+  }
+
+ private:
+  MatX A_, AAt_;
+  VecX Ae_, y_;  // scratch (no allocation once sized)
+  Eigen::SelfAdjointEigenSolver<MatX> eig_;
+  Eigen::LLT<MatX> llt_;
+};
+
 /// One branch of a curve, from x0 along t0 (excluded: its points after x0).
 struct Branch {
   std::vector<VecX> x;
@@ -234,7 +452,8 @@ Branch march(SingularSystem& sys, const VecX& x0, const VecX& t0, const TraceSet
   Branch b;
   MatX A;
   if (!sys.jacobian(x0, A)) return b;
-  Svd svd(A, Eigen::ComputeThinU | Eigen::ComputeFullV), svd_new;
+  Linearization lin, lin_new;
+  if (!lin.factor(A)) return b;
   VecX x = x0, t = t0, xp, G, d, t_new;
   const double cos_turn = std::cos(25.0 * M_PI / 180.0);
   double h = 0.5 * ts.h_max, arc = 0.0;
@@ -263,7 +482,7 @@ Branch march(SingularSystem& sys, const VecX& x0, const VecX& t0, const TraceSet
         ok = true;
         break;
       }
-      d = svd.solve(G);
+      lin.solve(G, d);
       if (d.norm() > 0.5 * d_prev) break;  // not contracting
       xp -= d;
       d_prev = d.norm();
@@ -271,10 +490,9 @@ Branch march(SingularSystem& sys, const VecX& x0, const VecX& t0, const TraceSet
     ok = ok && (xp - x - step * t).norm() <= 0.5 * step;
     bool regular = false;
     if (ok && sys.jacobian(xp, A)) {
-      svd_new.compute(A, Eigen::ComputeThinU | Eigen::ComputeFullV);
-      regular = tangentOf(svd_new, t_new);
+      regular = lin_new.factor(A);
       if (regular) {
-        if (t_new.dot(t) < 0.0) t_new = -t_new;
+        lin_new.tangent(t, t_new);
         ok = t_new.dot(t) >= cos_turn;
       }
     } else {
@@ -289,7 +507,7 @@ Branch march(SingularSystem& sys, const VecX& x0, const VecX& t0, const TraceSet
     x = xp;
     if (!regular) break;
     t = t_new;
-    std::swap(svd, svd_new);
+    std::swap(lin, lin_new);
     if (limit) {
       b.at_limit = true;
       break;
@@ -304,30 +522,61 @@ Branch march(SingularSystem& sys, const VecX& x0, const VecX& t0, const TraceSet
   return b;
 }
 
+/// The minimum-norm solution d = A⁺ G of A d = G for A with fewer rows than columns: for a
+/// full row rank d = Aᵀ (A Aᵀ)⁻¹ G, by Cholesky of the small A Aᵀ; by SVD when that is
+/// ill-conditioned (a pivot of L below 1e-6 of the largest: cond A above about 1e6).
+void minNormSolve(const MatX& A, const VecX& G, MatX& AAt, VecX& d) {
+  AAt.noalias() = A * A.transpose();
+  const Eigen::LLT<MatX> llt(AAt);
+  if (llt.info() == Eigen::Success) {
+    const auto L = llt.matrixLLT().diagonal();
+    if (L.minCoeff() > 1e-6 * L.maxCoeff()) {
+      d.noalias() = A.transpose() * llt.solve(G);
+      return;
+    }
+  }
+  d = Svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV).solve(G);
+}
+
 /// Newton (minimum-norm steps, ∂G/∂x at every iterate) from x onto G = 0, each iterate
 /// projected onto the joint limits; at most `steps` steps.
 bool correct(SingularSystem& sys, VecX& x, double tol, int steps) {
-  VecX G;
-  MatX A;
+  VecX G, d;
+  MatX A, AAt;
   for (int it = 0; it < steps; ++it) {
     sys.projectToLimits(x);
     if (!sys.residual(x, G)) return false;
     if (G.norm() <= tol) return true;
     if (!sys.jacobian(x, A)) return false;
-    x -= Svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV).solve(G);
+    minNormSolve(A, G, AAt, d);
+    x -= d;
   }
   sys.projectToLimits(x);
   return sys.residual(x, G) && G.norm() <= tol;
 }
 
-/// The unit η of a configuration: the left singular vector of σ_m of Eᵀ J_p,eff.
+/// The unit η of a configuration: the left singular vector of σ_m of B = Eᵀ J_p,eff, the
+/// eigenvector of the smallest eigenvalue σ_m² of B Bᵀ (m × m, in closed form; a start for
+/// Newton, which makes it exact).
 VecX etaOf(PositionEvaluator& ev, const SingularSetProblem& p, const VecX& q) {
   Mat3X Jp(3, p.cols.size());
   ev.evaluate(q, Jp);
-  MatX B(p.E.cols(), p.eff.size());
-  for (std::size_t k = 0; k < p.eff.size(); ++k) B.col(k) = p.E.transpose() * Jp.col(p.eff[k]);
-  const Svd svd(B, Eigen::ComputeFullU);
-  return svd.matrixU().col(p.E.cols() - 1);
+  const int m = static_cast<int>(p.E.cols());
+  Mat3 BBt = Mat3::Zero();
+  for (std::size_t k = 0; k < p.eff.size(); ++k) {
+    Vec3 b = Vec3::Zero();
+    b.head(m) = p.E.transpose() * Jp.col(p.eff[k]);
+    BBt.noalias() += b * b.transpose();
+  }
+  if (m == 1) return VecX::Ones(1);
+  if (m == 2) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig;
+    eig.computeDirect(BBt.topLeftCorner<2, 2>());
+    return eig.eigenvectors().col(0);
+  }
+  Eigen::SelfAdjointEigenSolver<Mat3> eig;
+  eig.computeDirect(BBt);
+  return eig.eigenvectors().col(0);
 }
 
 /// The scalar Newton step on σ_m, q ← q − σ_m ∇σ_m / |∇σ_m|² (limits respected), for the sets

@@ -26,9 +26,11 @@
 // curve for a planar arm; for m = 3 a surface, whether J_p is square or not, sliced into curves
 // by holding one coordinate fixed (one family per coordinate: for the PUMA's wrist centre q1
 // fixed gives meridians, q2 fixed circles about axis 1). Predictor: the tangent, the null vector
-// of ∂G/∂x (∂J_p/∂q by central differences); corrector: chord-Newton minimum-norm steps to
-// |G| ≤ tol; the step halves on a failed correction or a tangent that turns more than 25°, and
-// grows by 1.5 after an easy one; a branch stops at a joint limit (landing on it), where ∂G/∂x
+// of ∂G/∂x (∂J_p/∂q in closed form on an open chain, by central differences with loops), the
+// last tangent projected onto it; corrector: chord-Newton minimum-norm steps to |G| ≤ tol (by
+// Cholesky of the small ∂G/∂x ∂G/∂xᵀ); the step halves on a failed correction or a tangent that
+// turns more than 25°, and grows by 1.5 after an easy one; a branch stops at a joint limit
+// (landing on it), where ∂G/∂x
 // loses rank (the set meeting itself, or the slice not transversal: a coordinate held fixed
 // that is constant on the set, as R1 and B on parts of the HR120 tool point's), or back at its
 // start (a closed curve). A start within trace_spacing of a curve already traced in the same
@@ -62,8 +64,54 @@ struct SingularSetProblem {
   double extent = 1.0;           ///< largest extent of the frame's positions [m], for tolerances
 };
 
+/// sin x and cos x at once, for joint angles (|x| < 1e6): reduction by π/2 in three parts
+/// (Cody–Waite), then the Taylor series on |r| ≤ π/4 to r¹⁷ and r¹⁸ (truncation below 1e-19);
+/// within 2.5 ulp, an absolute error below 2e-16 (checked against sinl, cosl on 2·10⁷ angles),
+/// at a third of the cost of std::sin and std::cos.
+void sinCos(double x, double& s, double& c);
+
+/// The frame's position and the columns of its positional Jacobian on an open tree, in one pass
+/// along the path ground → frame (no FK of the rest of the tree, no 6 × n Jacobian). Fixed links
+/// are folded into the next joint's M, and so are the outermost joints that leave the frame's
+/// point where it is (a revolute whose axis passes through it, as joint 4 of a wrist centre):
+/// their columns of J_p are zero. For the joints j = 1 … n left, ground outwards,
+///   T_j = T_{j−1} · M'_j exp([S_j] q_j) = T_{j−1} · (R_j(q), p_j(q)),
+///   R_j(q) = R0 + cos q Rc + sin q Rs,  p_j(q) = p0 + q a + (1 − cos q) b + (q − sin q) d
+/// (Rodrigues, as JointMotion), the last applied to the point x only:
+///   T_n x = T_{n−1} (X0 + cos q Xc + sin q Xs + q Xq),
+/// and the columns in ground axes, the joint's screw S'_j = Ad_{M'_j} S_j = (ω', v') carried by
+/// the pose before it:
+///   ω_j = R_{j−1} ω',  c_j = v_j + ω_j × p = R_{j−1} v' + ω_j × (p − p_{j−1}).
+class ChainKinematics {
+ public:
+  /// True when the model has no loops and no two links on the frame's path share a coordinate.
+  static bool applies(const Model& m, int frame);
+  /// For a frame of a model that applies.
+  ChainKinematics(const Model& m, int frame);
+  /// Coordinates (indices into q) whose joints move the frame, ground outwards.
+  const std::vector<int>& coordinates() const { return q_; }
+  /// p = p_0F(q); the columns c_j of J_p for coordinates()[j] into columns() (ground axes).
+  Vec3 evaluate(const VecX& q);
+  /// The columns of the last evaluate, one per coordinates() entry.
+  const std::vector<Vec3>& columns() const { return col_; }
+  /// The joints' axes ω_j in ground axes at the last evaluate (zero for a slide).
+  const std::vector<Vec3>& axes() const { return w_; }
+
+ private:
+  struct Joint {
+    bool rotates = false;
+    Mat3 R0, Rc, Rs;      // R_j(q) in the previous joint's link frame
+    Vec3 p0, a, b, d;     // p_j(q)
+    Vec3 w, v;            // S'_j in the previous joint's link frame
+  };
+  std::vector<Joint> joint_;
+  std::vector<int> q_;
+  Vec3 X0_, Xc_, Xs_, Xq_;  // the point through the last joint
+  std::vector<Vec3> col_, w_, o_;  // columns, ω_j and p_{j−1} (scratch)
+};
+
 /// A frame's position and its positional Jacobian on the sampled coordinates, loops closed
-/// (one per thread: it owns the Data).
+/// (one per thread: it owns the Data). An open tree is evaluated by ChainKinematics.
 class PositionEvaluator {
  public:
   /// For the problem's model, frame and sampled coordinates.
@@ -84,6 +132,14 @@ class PositionEvaluator {
   Vec3 evaluate(const VecX& q) { return evaluate(q, Jp_); }
   /// The Jacobian of the last evaluate(q).
   const Mat3X& jacobian() const { return Jp_; }
+  /// True when the frame's path is an open chain: derivative() is available.
+  bool chain() const { return use_chain_; }
+  /// On a chain, ∂J_p/∂q_i at the last evaluate, for the sampled coordinate cols[c], exactly:
+  ///   ∂c_j/∂q_i = ω_i × c_j  for j outboard of i,   ω_j × c_i  otherwise
+  /// (c_j = v_j + ω_j × p; p moves by c_i; an outboard joint's screw turns with joint i,
+  /// ∂ξ_j/∂q_i = ad_{ξ_i} ξ_j, and the two together leave ω_i × c_j by the Jacobi identity;
+  /// an inboard one stays, and only p moves).
+  void derivative(int c, Mat3X& dJ) const;
 
   /// σ_m and its gradient in the sampled coordinates at a closed q, ∂σ_m/∂q_i = u_mᵀ (∂J_p/∂q_i) v_m
   /// (central differences); −1 when a perturbed configuration does not close.
@@ -97,6 +153,9 @@ class PositionEvaluator {
   int frame_;
   const std::vector<int>& cols_;
   bool loops_;
+  bool use_chain_;
+  ChainKinematics chain_;
+  std::vector<int> chain_col_;  // column of J_p (index into cols) of each chain coordinate
   Mat6X J_;
   Mat3X Jp_, Jplus_, Jminus_;
   VecX q_;

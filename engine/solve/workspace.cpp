@@ -1,6 +1,7 @@
-// Workspace by dense sampling: chunks of samples on worker threads, voxel accumulators merged
-// at the end; the samples with small σ_m handed to the singular set's refinement and
-// continuation (engine/solve/singular_set.cpp; see workspace.hpp).
+// Workspace by dense sampling: chunks of samples on worker threads into one shared voxel box
+// (and per-thread maps of the voxels outside it, merged at the end); the samples with small σ_m
+// handed to the singular set's refinement and continuation (engine/solve/singular_set.cpp; see
+// workspace.hpp).
 #include "engine/solve/workspace.hpp"
 
 #include "engine/solve/kinematics.hpp"
@@ -14,7 +15,9 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <thread>
 
@@ -24,17 +27,25 @@ namespace {
 
 constexpr long long kChunk = 4096;       // samples per chunk (one generator each)
 constexpr long long kPilot = 4096;       // samples of the pilot run (extent, rank, threshold)
+constexpr int kPilotRank = 256;          // pilot samples whose J_p's rank is taken (by SVD) at most
 constexpr int kKeyBits = 21;             // bits per axis of a voxel key
 constexpr long long kKeyBias = 1LL << (kKeyBits - 1);
+constexpr std::size_t kDenseCells = std::size_t(1) << 23;  // voxels of the dense box at most (64 MB)
 
-/// splitmix64 step: a uniform double in [0, 1).
-double uniform(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+/// splitmix64 output of a counter: a uniform double in [0, 1).
+double splitmix(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   z ^= z >> 31;
   return static_cast<double>(z >> 11) * 0x1.0p-53;
 }
+
+/// splitmix64 step: a uniform double in [0, 1).
+double uniform(std::uint64_t& state) { return splitmix(state += 0x9e3779b97f4a7c15ULL); }
+
+/// Draw t (from 0) of the generator started at state: splitmix64 is a counter, state + (t + 1) γ
+/// mixed, so a sample's coordinates can be drawn in any order, and only those needed.
+double uniformAt(std::uint64_t state, std::uint64_t t) { return splitmix(state + (t + 1) * 0x9e3779b97f4a7c15ULL); }
 
 /// The generator state of one chunk (the pilot is chunk −1).
 std::uint64_t chunkState(std::uint64_t seed, long long chunk) {
@@ -49,12 +60,19 @@ struct Cell {
   float w = 0.0f;
 };
 
-std::uint64_t voxelKey(const Vec3& p, const Vec3& anchor, double v) {
+/// The lattice index of p along axis a: round((p_a − anchor_a) / v) (by adding and taking off
+/// 1.5 · 2^52: to the nearest, ties to even; IEEE arithmetic, no -ffast-math), clamped to 21 bits,
+/// [−2^20, 2^20).
+long long latticeIndex(const Vec3& p, const Vec3& anchor, double v, int a) {
+  constexpr double kRound = 0x1.8p52, kFar = 0x1p30;
+  const double x = std::clamp((p[a] - anchor[a]) / v, -kFar, kFar);
+  return std::clamp<long long>(static_cast<long long>((x + kRound) - kRound), -kKeyBias, kKeyBias - 1);
+}
+
+/// The key of a voxel: its lattice indices, biased by 2^20, 21 bits each.
+std::uint64_t voxelKey(const long long (&i)[3]) {
   std::uint64_t key = 0;
-  for (int a = 0; a < 3; ++a) {
-    const long long i = std::llround((p[a] - anchor[a]) / v) + kKeyBias;
-    key |= static_cast<std::uint64_t>(std::clamp<long long>(i, 0, (1LL << kKeyBits) - 1)) << (kKeyBits * a);
-  }
+  for (int a = 0; a < 3; ++a) key |= static_cast<std::uint64_t>(i[a] + kKeyBias) << (kKeyBits * a);
   return key;
 }
 
@@ -116,11 +134,65 @@ class CellMap {
   int shift_ = 64;  // 64 − log2(slots)
 };
 
+/// The voxels of the box the pilot run saw, padded, in one array that all threads share: a
+/// sample adds one to its voxel's count and raises its largest w, atomically when several
+/// threads run (a sum and a maximum do not depend on the order: nor does the result). A sample
+/// outside the box goes to its thread's CellMap. Calloc'd: the pages are zero until touched.
+class DenseCells {
+ public:
+  /// The lattice box [lo, hi] (indices per axis); empty when it has more than `max_cells`.
+  DenseCells(const long long (&lo)[3], const long long (&hi)[3], std::size_t max_cells) {
+    std::size_t n = 1;
+    for (int a = 0; a < 3; ++a) {
+      base_[a] = lo[a];
+      dims_[a] = hi[a] - lo[a] + 1;
+      n *= static_cast<std::size_t>(std::max(0LL, dims_[a]));
+      if (n > max_cells) return;
+    }
+    cells_.reset(static_cast<Cell*>(std::calloc(n, sizeof(Cell))));
+  }
+  /// The cell of lattice indices i, or null outside the box.
+  Cell* at(const long long (&i)[3]) const {
+    if (!cells_) return nullptr;
+    long long n = 0;
+    for (int a = 2; a >= 0; --a) {
+      const long long l = i[a] - base_[a];
+      if (l < 0 || l >= dims_[a]) return nullptr;
+      n = n * dims_[a] + l;
+    }
+    return cells_.get() + n;
+  }
+  /// One more hit with manipulability w in cell c, atomically or not.
+  static void add(Cell& c, float w, bool atomic) {
+    if (!atomic) {
+      ++c.hits;
+      c.w = std::max(c.w, w);
+      return;
+    }
+    std::atomic_ref<std::uint32_t>(c.hits).fetch_add(1, std::memory_order_relaxed);
+    std::atomic_ref<float> cw(c.w);
+    for (float cur = cw.load(std::memory_order_relaxed); cur < w && !cw.compare_exchange_weak(cur, w, std::memory_order_relaxed);) {
+    }
+  }
+  bool empty() const { return !cells_; }
+  long long base(int a) const { return base_[a]; }
+  long long dim(int a) const { return dims_[a]; }
+  const Cell* data() const { return cells_.get(); }
+
+ private:
+  struct Free {
+    void operator()(Cell* c) const { std::free(c); }
+  };
+  long long base_[3] = {0, 0, 0}, dims_[3] = {0, 0, 0};
+  std::unique_ptr<Cell[], Free> cells_;
+};
+
 /// Everything one thread accumulates.
 struct Accumulator {
-  CellMap cells;
+  CellMap cells;  // voxels outside the dense box
   long long accepted = 0, rejected_loops = 0, rejected_limits = 0, rejected_filter = 0, candidates = 0;
   double reach = 0.0, reach_origin = 0.0, w_max = 0.0;
+  long long kmin[3] = {kKeyBias, kKeyBias, kKeyBias}, kmax[3] = {-kKeyBias, -kKeyBias, -kKeyBias};  // lattice box of the hits
 };
 
 /// Distance of p from the first joint's axis (or its point when the axis is zero).
@@ -129,71 +201,36 @@ double axisDistance(const Vec3& p, const Vec3& point, const Vec3& axis) {
   return (d - d.dot(axis) * axis).norm();
 }
 
-/// The frame's position and J_p J_pᵀ on an open tree in one pass along the path ground → frame
-/// (the links off the path do not move the frame, and their columns of J_p are zero): no 6 × n
-/// Jacobian, no frame transform of it, no FK of the rest of the tree.
-class ChainSampler {
- public:
-  /// For the frame of an open tree.
-  ChainSampler(const Model& m, int frame) : m_(m), frame_pose_(m.frame_pose[frame]) {
-    for (int k = m.frame_link[frame]; k > 0; k = m.link_parent[k]) path_.push_back(k);
-    std::reverse(path_.begin(), path_.end());
-    pose_.resize(path_.size());
+/// J_p J_pᵀ = Σ_j c_j c_jᵀ of the columns c_j of a chain (the zero columns left out).
+Mat3 outerSum(const std::vector<Vec3>& columns) {
+  double xx = 0.0, xy = 0.0, xz = 0.0, yy = 0.0, yz = 0.0, zz = 0.0;
+  for (const Vec3& c : columns) {
+    xx += c.x() * c.x(), xy += c.x() * c.y(), xz += c.x() * c.z();
+    yy += c.y() * c.y(), yz += c.y() * c.z(), zz += c.z() * c.z();
   }
-
-  /// True when no two links on the path share a coordinate (each column of J_p is one joint's).
-  static bool applies(const Model& m, int frame) {
-    std::vector<int> seen;
-    for (int k = m.frame_link[frame]; k > 0; k = m.link_parent[k]) {
-      if (m.link_q[k] < 0) continue;
-      if (std::find(seen.begin(), seen.end(), m.link_q[k]) != seen.end()) return false;
-      seen.push_back(m.link_q[k]);
-    }
-    return true;
-  }
-
-  /// p = p_0F(q) and JJt = J_p J_pᵀ = Σ_j c_j c_jᵀ over the joints j on the path, with
-  ///   c_j = v_j + ω_j × p = R_0j v_Sj + ω_j × (p − p_0j),  ω_j = R_0j ω_Sj
-  /// the joint's screw ξ_j = Ad_{T_0j} S_j taken at the frame's point (= R_0F × the linear rows
-  /// of the body Jacobian's column j).
-  Vec3 evaluate(const VecX& q, Mat3& JJt) {
-    SE3 T;  // T_0k = T_0,parent · M_k · exp([S_k] q_k), as forwardKinematics
-    for (std::size_t n = 0; n < path_.size(); ++n) {
-      const int k = path_[n], i = m_.link_q[k];
-      T = i < 0 ? T * m_.link_M[k] : T * m_.link_motion[k].at(q[i]);
-      pose_[n] = T;
-    }
-    const Vec3 p = T.act(frame_pose_.p);
-    JJt.setZero();
-    for (std::size_t n = 0; n < path_.size(); ++n) {
-      const int k = path_[n];
-      if (m_.link_q[k] < 0) continue;
-      const Vec3 w = pose_[n].R * m_.link_S[k].head<3>();
-      const Vec3 c = pose_[n].R * m_.link_S[k].tail<3>() + w.cross(p - pose_[n].p);
-      JJt.noalias() += c * c.transpose();
-    }
-    return p;
-  }
-
- private:
-  const Model& m_;
-  SE3 frame_pose_;
-  std::vector<int> path_;   // links ground → frame
-  std::vector<SE3> pose_;   // T_0k along the path
-};
+  Mat3 S;
+  S << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+  return S;
+}
 
 /// w = σ_1 ⋯ σ_m from JJt = J_p J_pᵀ, and whether σ_m < threshold. For m = 3
 ///   w = sqrt(det JJt),  σ_3² = λ_min = det / (λ_2 λ_3) ≥ det / e_2,
 ///   e_2 = λ_1λ_2 + λ_1λ_3 + λ_2λ_3 (the sum of the principal 2 × 2 minors),
-/// so det > t² e_2 says σ_3 > t without the eigenvalues; they are computed only otherwise.
+/// so det > t² e_2 says σ_3 > t without the eigenvalues; and as e_2 ≤ 3 λ_2λ_3 (λ_1 smallest),
+/// σ_3² ≤ 3 det / e_2: 3 det < t² e_2 says σ_3 < t. The eigenvalues are computed only between.
 void manipulability(const Mat3& JJt, int m, double threshold, double& w, bool& below) {
   if (m == 3) {
     const double det = JJt.determinant();
     w = std::sqrt(std::max(0.0, det));
     const double e2 = JJt(0, 0) * JJt(1, 1) - JJt(0, 1) * JJt(1, 0) + JJt(0, 0) * JJt(2, 2) - JJt(0, 2) * JJt(2, 0) +
                       JJt(1, 1) * JJt(2, 2) - JJt(1, 2) * JJt(2, 1);
-    if (det > threshold * threshold * e2 * (1.0 + 1e-9)) {
+    const double t2e2 = threshold * threshold * e2;
+    if (det > t2e2 * (1.0 + 1e-9)) {
       below = false;
+      return;
+    }
+    if (3.0 * det < t2e2 * (1.0 - 1e-9)) {
+      below = true;
       return;
     }
   }
@@ -351,6 +388,7 @@ WorkspaceResult computeWorkspace(const Model& model, const WorkspaceOptions& o) 
     std::uint64_t rng = chunkState(o.seed, -1);
     VecX q = m.q_init;
     const long long n = std::min(o.samples, kPilot);
+    int ranked = 0;
     for (long long s = 0; s < n; ++s) {
       for (std::size_t c = 0; c < cols.size(); ++c) q[cols[c]] = lo[c] + (hi[c] - lo[c]) * uniform(rng);
       if (pilot.close(q) != PositionEvaluator::Closure::Ok) continue;
@@ -358,11 +396,14 @@ WorkspaceResult computeWorkspace(const Model& model, const WorkspaceOptions& o) 
       lo_p = lo_p.cwiseMin(p);
       hi_p = hi_p.cwiseMax(p);
       pilot_reach = std::max(pilot_reach, axisDistance(p, r.axis_point, r.axis));
-      Eigen::JacobiSVD<MatX> svd(pilot.jacobian());
-      const auto sv = svd.singularValues();
-      int rk = 0;
-      for (int i = 0; i < sv.size(); ++i) rk += sv[i] > 1e-9 * std::max(1.0, sv[0]) ? 1 : 0;
-      rank = std::max(rank, std::min(rk, 3));
+      if (ranked < kPilotRank && rank < 3) {  // the generic rank, almost surely at the first sample already
+        ++ranked;
+        Eigen::JacobiSVD<Mat3X> svd(pilot.jacobian());
+        const auto sv = svd.singularValues();
+        int rk = 0;
+        for (int i = 0; i < sv.size(); ++i) rk += sv[i] > 1e-9 * std::max(1.0, sv[0]) ? 1 : 0;
+        rank = std::max(rank, std::min(rk, 3));
+      }
       column_norm = column_norm.cwiseMax(pilot.jacobian().colwise().norm().transpose());
       scatter += pilot.jacobian() * pilot.jacobian().transpose();
     }
@@ -385,26 +426,55 @@ WorkspaceResult computeWorkspace(const Model& model, const WorkspaceOptions& o) 
   std::vector<Accumulator> acc(threads);
   std::vector<std::vector<VecX>> candidates(nchunks);
   std::atomic<long long> next{0};
-  const bool use_chain = !loops && ChainSampler::applies(m, r.frame_index);  // open tree: one pass along the path
+  // Open tree: one pass along the path (ChainKinematics), and without a filter only the
+  // coordinates that move the frame are drawn, the others when a sample is kept for refinement
+  // (the generator is a counter: sample s, coordinate c is draw s · cols + c either way).
+  const bool use_chain = ChainKinematics::applies(m, r.frame_index);
+  std::vector<int> chain_cols;  // indices into cols of the chain's coordinates
+  if (use_chain) {
+    const ChainKinematics chain(m, r.frame_index);
+    for (int i : chain.coordinates()) chain_cols.push_back(static_cast<int>(std::find(cols.begin(), cols.end(), i) - cols.begin()));
+  }
+  const bool lazy = use_chain && !o.filter;
+  const std::uint64_t ncols = cols.size();
+  // The dense box: the pilot's, padded by 4 % of the extent and two voxels on every side.
+  long long box_lo[3], box_hi[3];
+  for (int a = 0; a < 3; ++a) {
+    const double pad = 0.04 * extent + 2.0 * v;
+    box_lo[a] = latticeIndex(Vec3::Constant(lo_p[a] - pad), Vec3::Constant(anchor[a]), v, a);
+    box_hi[a] = latticeIndex(Vec3::Constant(hi_p[a] + pad), Vec3::Constant(anchor[a]), v, a);
+  }
+  const DenseCells dense(box_lo, box_hi, kDenseCells);
+  const bool atomic = threads > 1;
   runThreads(threads, [&](int t) {
     PositionEvaluator ev(problem);
-    ChainSampler chain(m, r.frame_index);
+    ChainKinematics chain(m, r.frame_index);
     Mat3 JJt;
     Accumulator& a = acc[t];
-    a.cells.reserve(1 << 16);
+    if (dense.empty()) a.cells.reserve(1 << 16);
+    double reach2 = 0.0, reach_origin2 = 0.0;  // squared: the square root once at the end
+    Cell* pending = nullptr;                   // the dense cell of the last sample, not yet added
+    float pending_w = 0.0f;
     VecX q = m.q_init;
     for (long long chunk = next++; chunk < nchunks; chunk = next++) {
-      std::uint64_t rng = chunkState(o.seed, chunk);
+      const std::uint64_t rng = chunkState(o.seed, chunk);
       const long long n = std::min(kChunk, o.samples - chunk * kChunk);
       for (long long s = 0; s < n; ++s) {
-        for (std::size_t c = 0; c < cols.size(); ++c) q[cols[c]] = lo[c] + (hi[c] - lo[c]) * uniform(rng);
+        const std::uint64_t t0 = static_cast<std::uint64_t>(s) * ncols;
+        auto draw = [&](std::size_t c) { q[cols[c]] = lo[c] + (hi[c] - lo[c]) * uniformAt(rng, t0 + c); };
+        if (lazy) {
+          for (int c : chain_cols) draw(c);
+        } else {
+          for (std::size_t c = 0; c < cols.size(); ++c) draw(c);
+        }
         const PositionEvaluator::Closure closure = ev.close(q);
         if (closure == PositionEvaluator::Closure::NoClose) { ++a.rejected_loops; continue; }
         if (closure == PositionEvaluator::Closure::Limits) { ++a.rejected_limits; continue; }
         if (o.filter && !o.filter(q)) { ++a.rejected_filter; continue; }
         Vec3 p;
         if (use_chain) {
-          p = chain.evaluate(q, JJt);
+          p = chain.evaluate(q);
+          JJt = outerSum(chain.columns());
         } else {
           p = ev.evaluate(q);
           JJt.noalias() = ev.jacobian() * ev.jacobian().transpose();
@@ -413,22 +483,45 @@ WorkspaceResult computeWorkspace(const Model& model, const WorkspaceOptions& o) 
         bool below = false;
         manipulability(JJt, rank, r.singular_threshold, w, below);
         ++a.accepted;
-        Cell& cell = a.cells[voxelKey(p, anchor, v)];
-        ++cell.hits;
-        cell.w = std::max(cell.w, static_cast<float>(w));
+        long long key[3];
+        for (int x = 0; x < 3; ++x) {
+          key[x] = latticeIndex(p, anchor, v, x);
+          a.kmin[x] = std::min(a.kmin[x], key[x]), a.kmax[x] = std::max(a.kmax[x], key[x]);
+        }
+        if (Cell* cell = dense.at(key)) {
+          // Added with the next sample's: its cache line is fetched meanwhile (a random voxel
+          // of a box of megabytes is a cache miss).
+          __builtin_prefetch(cell, 1);
+          if (pending) DenseCells::add(*pending, pending_w, atomic);
+          pending = cell, pending_w = static_cast<float>(w);
+        } else {
+          Cell& c = a.cells[voxelKey(key)];
+          ++c.hits;
+          c.w = std::max(c.w, static_cast<float>(w));
+        }
         a.w_max = std::max(a.w_max, w);
-        a.reach = std::max(a.reach, axisDistance(p, r.axis_point, r.axis));
-        a.reach_origin = std::max(a.reach_origin, p.norm());
+        const Vec3 d = p - r.axis_point;
+        reach2 = std::max(reach2, (d - d.dot(r.axis) * r.axis).squaredNorm());
+        reach_origin2 = std::max(reach_origin2, p.squaredNorm());
         if (below) {
           ++a.candidates;
-          if (static_cast<long long>(candidates[chunk].size()) < cap) candidates[chunk].push_back(q);
+          if (static_cast<long long>(candidates[chunk].size()) < cap) {
+            if (lazy)
+              for (std::size_t c = 0; c < cols.size(); ++c) draw(c);
+            candidates[chunk].push_back(q);
+          }
         }
       }
     }
+    if (pending) DenseCells::add(*pending, pending_w, atomic);
+    a.reach = std::sqrt(reach2);
+    a.reach_origin = std::sqrt(reach_origin2);
   });
 
-  // ---- merge
-  CellMap cells;
+  // ---- merge: the grid is the lattice box of the hits, filled from the dense box and the
+  // threads' maps of the voxels outside it
+  long long kmin[3], kmax[3];
+  for (int x = 0; x < 3; ++x) kmin[x] = kKeyBias, kmax[x] = -kKeyBias;
   for (Accumulator& a : acc) {
     r.accepted += a.accepted;
     r.rejected_loops += a.rejected_loops;
@@ -438,26 +531,12 @@ WorkspaceResult computeWorkspace(const Model& model, const WorkspaceOptions& o) 
     r.reach = std::max(r.reach, a.reach);
     r.reach_origin = std::max(r.reach_origin, a.reach_origin);
     r.max_manipulability = std::max(r.max_manipulability, a.w_max);
-    if (cells.empty()) {
-      cells.swap(a.cells);
-      continue;
-    }
-    a.cells.forEach([&](std::uint64_t key, const Cell& c) {
-      Cell& to = cells[key];
-      to.hits += c.hits;
-      to.w = std::max(to.w, c.w);
-    });
-    a.cells.clear();
+    for (int x = 0; x < 3; ++x) kmin[x] = std::min(kmin[x], a.kmin[x]), kmax[x] = std::max(kmax[x], a.kmax[x]);
   }
   r.samples = o.samples;
-  if (cells.empty()) throw std::runtime_error("workspace: no sample closes the loops within the limits (or passes the filter)");
+  if (r.accepted == 0) throw std::runtime_error("workspace: no sample closes the loops within the limits (or passes the filter)");
 
   VoxelGrid& g = r.grid;
-  long long kmin[3], kmax[3];
-  for (int a = 0; a < 3; ++a) kmin[a] = std::numeric_limits<long long>::max(), kmax[a] = std::numeric_limits<long long>::min();
-  cells.forEach([&](std::uint64_t key, const Cell&) {
-    for (int a = 0; a < 3; ++a) kmin[a] = std::min(kmin[a], keyAxis(key, a)), kmax[a] = std::max(kmax[a], keyAxis(key, a));
-  });
   g.size = v;
   for (int a = 0; a < 3; ++a) {
     g.dims[a] = static_cast<int>(kmax[a] - kmin[a] + 1);
@@ -466,30 +545,52 @@ WorkspaceResult computeWorkspace(const Model& model, const WorkspaceOptions& o) 
   const std::size_t total = static_cast<std::size_t>(g.dims[0]) * g.dims[1] * g.dims[2];
   g.hits.assign(total, 0);
   g.manipulability.assign(total, 0.0f);
-  cells.forEach([&](std::uint64_t key, const Cell& c) {
-    const std::size_t n = g.index(static_cast<int>(keyAxis(key, 0) - kmin[0]), static_cast<int>(keyAxis(key, 1) - kmin[1]),
-                                  static_cast<int>(keyAxis(key, 2) - kmin[2]));
-    g.hits[n] = c.hits;
-    g.manipulability[n] = c.w;
-  });
-  r.occupied = static_cast<long long>(cells.size());
+  if (!dense.empty()) {
+    // The rows of the dense box inside the grid (all of it holds the hits in the box).
+    long long from[3], to[3];
+    for (int a = 0; a < 3; ++a) from[a] = std::max(kmin[a], dense.base(a)), to[a] = std::min(kmax[a], dense.base(a) + dense.dim(a) - 1);
+    if (from[0] <= to[0] && from[1] <= to[1] && from[2] <= to[2])
+      for (long long k = from[2]; k <= to[2]; ++k)
+        for (long long j = from[1]; j <= to[1]; ++j) {
+          const Cell* src = dense.data() + ((k - dense.base(2)) * dense.dim(1) + (j - dense.base(1))) * dense.dim(0) + (from[0] - dense.base(0));
+          const std::size_t dst = g.index(static_cast<int>(from[0] - kmin[0]), static_cast<int>(j - kmin[1]), static_cast<int>(k - kmin[2]));
+          for (long long i = 0; i <= to[0] - from[0]; ++i) {
+            g.hits[dst + i] = src[i].hits;
+            g.manipulability[dst + i] = src[i].w;
+          }
+        }
+  }
+  for (Accumulator& a : acc) {
+    a.cells.forEach([&](std::uint64_t key, const Cell& c) {
+      const std::size_t n = g.index(static_cast<int>(keyAxis(key, 0) - kmin[0]), static_cast<int>(keyAxis(key, 1) - kmin[1]),
+                                    static_cast<int>(keyAxis(key, 2) - kmin[2]));
+      g.hits[n] += c.hits;
+      g.manipulability[n] = std::max(g.manipulability[n], c.w);
+    });
+    a.cells.clear();
+  }
 
   // Boundary: an occupied voxel with an empty face neighbour; an axis one voxel thick is the
   // plane of a planar workspace and does not count.
   int thin = 0;
   for (int a = 0; a < 3; ++a) thin += g.dims[a] == 1 ? 1 : 0;
   r.dimension = std::min(3 - thin, rank);  // a 1-dof mechanism traces a curve
-  r.volume = static_cast<double>(r.occupied) * std::pow(v, r.dimension);
+  const std::uint32_t* h = g.hits.data();
+  const std::size_t sy = g.dims[0], sz = sy * g.dims[1];  // strides of j and k
   for (int k = 0; k < g.dims[2]; ++k)
-    for (int j = 0; j < g.dims[1]; ++j)
+    for (int j = 0; j < g.dims[1]; ++j) {
+      const std::size_t row = g.index(0, j, k);
       for (int i = 0; i < g.dims[0]; ++i) {
-        if (!g.hits[g.index(i, j, k)]) continue;
-        bool edge = false;
-        if (g.dims[0] > 1) edge = edge || !g.occupied(i - 1, j, k) || !g.occupied(i + 1, j, k);
-        if (g.dims[1] > 1) edge = edge || !g.occupied(i, j - 1, k) || !g.occupied(i, j + 1, k);
-        if (g.dims[2] > 1) edge = edge || !g.occupied(i, j, k - 1) || !g.occupied(i, j, k + 1);
-        if (edge) r.boundary.push_back(g.index(i, j, k));
+        const std::size_t n = row + i;
+        if (!h[n]) continue;
+        ++r.occupied;
+        const bool edge = (g.dims[0] > 1 && (i == 0 || !h[n - 1] || i + 1 == g.dims[0] || !h[n + 1])) ||
+                          (g.dims[1] > 1 && (j == 0 || !h[n - sy] || j + 1 == g.dims[1] || !h[n + sy])) ||
+                          (g.dims[2] > 1 && (k == 0 || !h[n - sz] || k + 1 == g.dims[2] || !h[n + sz]));
+        if (edge) r.boundary.push_back(n);
       }
+    }
+  r.volume = static_cast<double>(r.occupied) * std::pow(v, r.dimension);
 
   // ---- singular set: candidates refined onto it, curves traced from them (singular_set.hpp)
   std::vector<VecX> todo;

@@ -27,9 +27,13 @@
 // at a joint limit, where ∂G/∂x loses rank, or back at its start. The curves map to task space
 // by p(q). Not traced: m = 1, and m = 2 without a fixed plane of motion (a tool point on a
 // sphere).
-// Samples are drawn in fixed chunks, each with its own generator seeded from (seed, chunk), and
-// per-thread accumulators are merged at the end: the result depends on the seed only, not on
-// the number of threads.
+// Samples are drawn in fixed chunks, each with its own generator seeded from (seed, chunk) (a
+// counter: sample s, coordinate c is draw s · n + c, so only the coordinates that move the frame
+// are drawn unless the sample is kept or filtered); the voxels of the pilot run's box, padded,
+// are one array shared by the threads (hits added and w raised atomically), the few outside it
+// per-thread maps merged at the end: the result depends on the seed only, not on the number of
+// threads. On an open tree p and J_p come from one pass along the frame's path
+// (ChainKinematics, singular_set.hpp), only over the joints that move the frame.
 #pragma once
 
 #include "engine/format/model.hpp"

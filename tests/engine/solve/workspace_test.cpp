@@ -7,6 +7,8 @@
 #include "engine/solve/workspace.hpp"
 
 #include "engine/model/scene_io.hpp"
+#include "engine/solve/kinematics.hpp"
+#include "engine/solve/singular_set.hpp"
 
 #include <gtest/gtest.h>
 
@@ -526,6 +528,135 @@ TEST(Hr120SingularSet, WithinTheLimitsTheSetIsOnTheSAxisForTheWristCentreAndTheT
   ASSERT_GT(low.singular_curves.size(), 0u);
   for (const SingularCurve& c : low.singular_curves)
     for (const Vec3& p : c.points) EXPECT_LT(fromSAxis(p), 1e-6) << "low level: traced point " << p.transpose();
+}
+
+}  // namespace
+}  // namespace rs
+
+namespace rs {
+namespace {
+
+// ---- The sampler's fast path (issue 16): one pass along the frame's path, a closed-form
+// derivative of J_p, sin and cos at once, a dense shared voxel box.
+
+// Open chains: the PUMA's wrist centre (q4 leaves it where it is and is folded away: three
+// joints), the two-link tool point and the HR120's tool point at the high level (0.20 m past the
+// wrist centre along R2, so R2 is folded away: five joints). The one-pass position and J_p agree
+// with the product of exponentials over the whole tree and the body Jacobian turned into ground
+// axes (kinematics.hpp) to 1e-12, the folded joints' columns zero.
+TEST(WorkspaceFastPath, OnePassAlongThePathIsTheProductOfExponentialsAndTheBodyJacobian) {
+  const Scene hr = loadScene(kSource + "/scenes/hr120.yaml");
+  const Model hr_high = compile(flatten(hr, {{"", Level::High}, {"base", Level::High}, {"wrist", Level::High}}));
+  const Model models[] = {puma(), twoLink(), hr_high};
+  const char* frames[] = {"L4", "L2.tool", "wrist/flange.tool"};
+  for (int c = 0; c < 3; ++c) {
+    const Model& m = models[c];
+    const int f = m.findFrame(frames[c]);
+    ASSERT_GE(f, 0) << frames[c];
+    ASSERT_TRUE(ChainKinematics::applies(m, f)) << frames[c];
+    ChainKinematics chain(m, f);
+    EXPECT_EQ(chain.coordinates().size(), c == 0 ? 3u : c == 1 ? 2u : 5u) << frames[c];
+    Data data(m);
+    Mat6X J(6, m.nq);
+    std::uint64_t state = 7;
+    for (int trial = 0; trial < 200; ++trial) {
+      VecX q(m.nq);
+      for (int i = 0; i < m.nq; ++i) {
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        const double u = static_cast<double>(state >> 11) * 0x1.0p-53;
+        const double lo = std::isfinite(m.q_lower[i]) ? m.q_lower[i] : -M_PI, hi = std::isfinite(m.q_upper[i]) ? m.q_upper[i] : M_PI;
+        q[i] = lo + (hi - lo) * u;
+      }
+      const Vec3 p = chain.evaluate(q);
+      forwardKinematics(m, data, q);
+      const SE3 T = framePose(m, data, f);
+      frameJacobianBody(m, data, f, J);
+      const Mat3X Jp = T.R * J.bottomRows<3>();
+      EXPECT_LT((p - T.p).norm(), 1e-12) << frames[c];
+      Mat3X Jc = Mat3X::Zero(3, m.nq);
+      for (std::size_t j = 0; j < chain.coordinates().size(); ++j) Jc.col(chain.coordinates()[j]) = chain.columns()[j];
+      EXPECT_LT((Jc - Jp).cwiseAbs().maxCoeff(), 1e-12) << frames[c] << " at trial " << trial;
+    }
+  }
+}
+
+// ∂J_p/∂q_i in closed form (ω_i × c_j outboard of i, ω_j × c_i otherwise) against central
+// differences of J_p (h = 1e-6: agreement to about h² and the rounding over h), on the HR120's
+// tool point: five joints move it, R2 (the last) does not, and its derivative is zero.
+TEST(WorkspaceFastPath, ClosedFormDerivativeOfTheJacobianIsTheCentralDifference) {
+  const Scene hr = loadScene(kSource + "/scenes/hr120.yaml");
+  const Model m = compile(flatten(hr, {{"", Level::High}, {"base", Level::High}, {"wrist", Level::High}}));
+  SingularSetProblem problem;
+  problem.model = &m;
+  problem.frame = m.findFrame("wrist/flange.tool");
+  for (int i = 0; i < m.nq; ++i) problem.cols.push_back(i);
+  PositionEvaluator ev(problem);
+  ASSERT_TRUE(ev.chain());
+  VecX q = m.q_init;
+  for (int i = 0; i < m.nq; ++i) q[i] += 0.3 + 0.1 * i;
+  constexpr double h = 1e-6;
+  Mat3X dJ, Jp(3, m.nq), Jm(3, m.nq);
+  for (int i = 0; i < m.nq; ++i) {
+    VecX a = q, b = q;
+    a[i] += h, b[i] -= h;
+    ev.evaluate(a, Jp);
+    ev.evaluate(b, Jm);
+    const Mat3X fd = (Jp - Jm) / (2.0 * h);
+    ev.evaluate(q);
+    ev.derivative(i, dJ);
+    EXPECT_LT((dJ - fd).cwiseAbs().maxCoeff(), 1e-8) << "coordinate " << i;
+    if (i + 1 < m.nq) {
+      EXPECT_GT(dJ.cwiseAbs().maxCoeff(), 1e-3) << "coordinate " << i;
+    } else {
+      EXPECT_EQ(dJ.cwiseAbs().maxCoeff(), 0.0);
+    }
+  }
+}
+
+// sin and cos at once against the long-double sinl and cosl over joint angles and far beyond:
+// an absolute error below 2.5e-16, sin² + cos² = 1 to 5e-16.
+TEST(WorkspaceFastPath, SinCosIsSinAndCosToTheLastBits) {
+  double worst = 0.0, worst_norm = 0.0;
+  std::uint64_t state = 3;
+  for (int n = 0; n < 200000; ++n) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double u = static_cast<double>(state >> 11) * 0x1.0p-53;
+    const double x = (u - 0.5) * (n % 2 ? 2.0 * M_PI : 2000.0);
+    double s, c;
+    sinCos(x, s, c);
+    worst = std::max({worst, static_cast<double>(std::fabs(s - sinl(x))), static_cast<double>(std::fabs(c - cosl(x)))});
+    worst_norm = std::max(worst_norm, std::abs(s * s + c * c - 1.0));
+  }
+  EXPECT_LT(worst, 2.5e-16);
+  EXPECT_LT(worst_norm, 5e-16);
+  double s, c;
+  sinCos(0.0, s, c);
+  EXPECT_EQ(s, 0.0);
+  EXPECT_EQ(c, 1.0);
+}
+
+// Every accepted sample lands in exactly one voxel, and a voxel keeps the largest w of its
+// samples: the hits add up to the samples accepted and the largest voxel w is the largest w
+// sampled, in the dense box (128 voxels across) and in the maps of voxels outside it (220
+// across: the padded box would pass its limit of 2^23 voxels, and every voxel is in a map), on
+// one and two threads.
+TEST(WorkspaceFastPath, HitsAddUpToTheAcceptedSamplesInTheDenseBoxAndOutsideIt) {
+  const Model m = puma();
+  for (const int divisions : {128, 220})
+    for (const int threads : {1, 2}) {
+      WorkspaceOptions o;
+      o.frame = "L4";
+      o.samples = 30000;
+      o.threads = threads;
+      o.voxel_divisions = divisions;
+      o.max_singular_points = 0;
+      const WorkspaceResult r = computeWorkspace(m, o);
+      long long hits = 0;
+      for (std::uint32_t h : r.grid.hits) hits += h;
+      EXPECT_EQ(hits, r.accepted) << divisions << " voxels across, threads " << threads;
+      EXPECT_EQ(*std::max_element(r.grid.manipulability.begin(), r.grid.manipulability.end()),
+                static_cast<float>(r.max_manipulability));
+    }
 }
 
 }  // namespace
