@@ -334,8 +334,9 @@ void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& t
     matrices_current_ = false;
     return;
   }
-  // h = RNEA(q, q̇, 0), springs' wrenches on the links included; then M.
-  rnea(model, data, q, qd, zero_, &f_ext_);
+  // h = RNEA(q, q̇, 0), springs' wrenches on the links included; then M. With loops the RNEA
+  // runs at q̈ = γ̃ instead and gives h + M γ̃ at once, the bias the reduced system needs.
+  rnea(model, data, q, qd, model.nc > 0 ? gamma_bias_full : zero_, &f_ext_);
   h_ = data.tau;
   massMatrixAtTransforms(model, data, M_, composite_);  // at the RNEA's joint transforms
   matrices_current_ = true;
@@ -360,8 +361,7 @@ void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& t
     column.setZero();
     for (int i : gamma_rows_[a]) column += gamma_full(i, a) * M_.col(i);
   }
-  work_ = h_ - q_force;
-  if (model.nc > 0) work_.noalias() += M_ * gamma_bias_full;
+  work_ = h_ - q_force;  // h − Q + M γ̃
   for (Eigen::Index a = 0; a < nu; ++a) {
     double h = 0.0;
     for (int i : gamma_rows_[a]) h += gamma_full(i, a) * work_[i];

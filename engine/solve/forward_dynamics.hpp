@@ -125,7 +125,7 @@ class ForwardDynamics {
   std::vector<std::vector<int>> gamma_rows_;  // per column a of Γ̃: the coordinates where it may be nonzero
   ArticulatedBodyScratch aba_;
   MatX mg_;
-  VecX zero_, h_, work_, qdd_u_, rhs_, last_q_, last_qd_, tau_full_;
+  VecX zero_, h_, work_, qdd_u_, rhs_, last_q_, last_qd_, tau_full_;  // h_: the RNEA at q̈ = γ̃, h + M γ̃
   Eigen::LLT<MatX> llt_;
 };
 
