@@ -132,14 +132,15 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
 
     const std::vector<LevelSet> sets = levelSets(graph);
     // Worker threads meanwhile, for what needs no OpenGL: the interference check along the
-    // motion (mesh–mesh distances), the workspace's samples, and the vibration section's
-    // simulations, modes and map.
+    // motion (mesh–mesh distances), the workspace's samples, the sizing, and the vibration
+    // section's simulations, modes and map.
     std::future<InterferenceRun> interference_run =
         std::async(std::launch::async, [&scene, &motion] { return interferenceAlongMotion(scene, motion); });
     std::vector<VibrationLevelSet> vibration_sets;
     for (const LevelSet& set : sets) vibration_sets.push_back({set.name, set.key, set.levels});
     std::future<WorkspaceRun> workspace_run =
         std::async(std::launch::async, [&scene] { return workspaceForReport(scene); });
+    std::future<SizingForReport> sizing_run = std::async(std::launch::async, [&scene] { return sizingForReport(scene); });
     std::future<std::shared_ptr<const VibrationResults>> vibration_run = std::async(
         std::launch::async, [&scene, &motion, &vibration_sets] { return computeVibration(scene, motion, vibration_sets); });
     Progress progress(err, static_cast<int>(sets.size()) + 10, o.progress);
@@ -166,7 +167,7 @@ int runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     progress.step("workspace");
     parts.workspace = workspaceSection(workspace_run.get(), dir, warnings);
     progress.step("sizing");
-    parts.sizing = sizingSection(scene, dir);
+    parts.sizing = sizingSection(sizing_run.get(), dir);
     progress.step("vibration");
     parts.vibration = vibrationSection(scene, motion, *vibration_run.get(), dir);
     progress.step("interference");  // last: its worker has had every other section's time

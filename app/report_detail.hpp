@@ -5,6 +5,7 @@
 #pragma once
 
 #include "app/dynamics_command.hpp"
+#include "app/size_command.hpp"
 #include "engine/collide/interference.hpp"
 #include "engine/model/graph.hpp"
 #include "engine/format/model.hpp"
@@ -146,10 +147,18 @@ InterferenceRun interferenceAlongMotion(const Scene& scene, const Motion& motion
 std::string interferenceSection(const InterferenceRun& run, const Motion& motion, const std::filesystem::path& dir,
                                 std::vector<Diagnostic>& warnings);
 
-/// The sizing section: every axis sized over every motion the scene names (each once, at the
-/// intermediate level) against the shipped catalogue, with its pictures (`rstation size` does
-/// more: a duty cycle, other levels, another catalogue, every failing pair).
-std::string sizingSection(const Scene& scene, const std::filesystem::path& dir);
+/// The sizing of every axis over every motion the scene names (each once, at the intermediate
+/// level) against the shipped catalogue, computed apart from its section (no OpenGL) so that it
+/// runs on a worker thread.
+struct SizingForReport {
+  std::optional<SizingRun> run;  ///< the sizing
+  std::string error;             ///< "" or why it was not computed
+};
+/// Sizes the scene for the report.
+SizingForReport sizingForReport(const Scene& scene);
+/// The sizing section with its pictures (`rstation size` does more: a duty cycle, other
+/// levels, another catalogue, every failing pair).
+std::string sizingSection(const SizingForReport& sizing, const std::filesystem::path& dir);
 
 // [SECTION] the documents (report_document.cpp) -----------------------------------------------
 

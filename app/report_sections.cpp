@@ -507,23 +507,36 @@ std::string interferenceSection(const InterferenceRun& run, const Motion& motion
 /// The sizing section: every axis sized over every motion the scene names (each once, at the
 /// intermediate level) against the shipped catalogue, with its pictures (`rstation size` does
 /// more: a duty cycle, other levels, another catalogue, every failing pair).
-std::string sizingSection(const Scene& scene, const fs::path& dir) {
+SizingForReport sizingForReport(const Scene& scene) {
+  SizingForReport out;
+  try {
+    out.run = runSizing(scene, defaultCatalog(), SizingSetup{});
+  } catch (const SceneError& e) {
+    out.error = e.diagnostics().front().str();
+  } catch (const std::exception& e) {
+    out.error = e.what();
+  }
+  return out;
+}
+
+std::string sizingSection(const SizingForReport& sizing, const fs::path& dir) {
   std::ostringstream md;
+  if (!sizing.run) {
+    md << "Not computed: " << sizing.error << "\n";
+    return md.str();
+  }
   try {
     const Catalog& catalog = defaultCatalog();
-    const SizingRun run = runSizing(scene, catalog, SizingSetup{});
     std::vector<SizingPicture> pictures;
     std::string note;
     try {
       render::OffscreenContext context;
       render::Renderer renderer;
-      pictures = writeSizingPictures(run, catalog, dir.string(), renderer);
+      pictures = writeSizingPictures(*sizing.run, catalog, dir.string(), renderer);
     } catch (const render::ContextError& e) {
       note = std::string("No pictures: ") + e.what() + "\n\n";
     }
-    md << note << sizingMarkdown(run, catalog, pictures);
-  } catch (const SceneError& e) {
-    md << "Not computed: " << e.diagnostics().front().str() << "\n";
+    md << note << sizingMarkdown(*sizing.run, catalog, pictures);
   } catch (const std::exception& e) {
     md << "Not computed: " << e.what() << "\n";
   }
