@@ -157,29 +157,55 @@ DynamicsSampler::DynamicsSampler(const Model& m, const Motion& motion, const Dyn
   }
 }
 
-bool DynamicsSampler::deriveModelGamma() {
-  // Row i of Γ̃_d: a unit row for a prescribed coordinate, its row of the driven Γ otherwise.
-  auto fullRow = [&](int i, auto row) {
-    const int u = ddata_.independent_index[i];
-    if (u >= 0) {
-      row.setZero();
-      row[u] = 1.0;
-    } else {
-      row = ddata_.gamma.row(ddata_.dependent_index[i]);
-    }
-  };
-  for (size_t c = 0; c < model.independent.size(); ++c) fullRow(model.independent[c], actuator_rates_.row(c));
+namespace {
+
+/// Row i of Γ̃_d, the driven copy's full map: a unit row for a prescribed coordinate, its row of
+/// the driven Γ otherwise.
+template <typename Row>
+void drivenRow(const Data& ddata, int i, Row row) {
+  const int u = ddata.independent_index[i];
+  if (u >= 0) {
+    row.setZero();
+    row[u] = 1.0;
+  } else {
+    row = ddata.gamma.row(ddata.dependent_index[i]);
+  }
+}
+
+}  // namespace
+
+bool DynamicsSampler::factorActuatorRates() {
+  for (size_t c = 0; c < model.independent.size(); ++c) drivenRow(ddata_, model.independent[c], actuator_rates_.row(c));
   actuator_lu_.compute(actuator_rates_);
   // The motors must determine the motion's joints: U's pivots (the diagonal of its LU factor)
   // within 1e-12 of each other in size, else U⁻¹ is not trusted (rcond() would allocate).
   const auto pivots = actuator_lu_.matrixLU().diagonal().cwiseAbs();
   if (!(pivots.minCoeff() > 1e-12 * pivots.maxCoeff())) return false;
-  actuator_rates_inverse_.noalias() = actuator_lu_.solve(eye_);
-  for (size_t r = 0; r < model.dependent.size(); ++r) fullRow(model.dependent[r], dependent_rates_.row(r));
-  data_.gamma.noalias() = dependent_rates_ * actuator_rates_inverse_;
   // The joint loops' rows of Φ at q, which the gear-force solve reads (the gear rows are constant).
   if (model.ncut > 0) data_.constraint_jacobian.topRows(6 * model.ncut) = ddata_.constraint_jacobian.topRows(6 * model.ncut);
   return true;
+}
+
+void DynamicsSampler::deriveModelGamma() {
+  actuator_rates_inverse_.noalias() = actuator_lu_.solve(eye_);
+  for (size_t r = 0; r < model.dependent.size(); ++r) drivenRow(ddata_, model.dependent[r], dependent_rates_.row(r));
+  data_.gamma.noalias() = dependent_rates_ * actuator_rates_inverse_;
+}
+
+void DynamicsSampler::projectThroughDrivenCopy(const VecX& tau) {
+  // τ_u = Γ̃_mᵀ τ = U⁻ᵀ Γ̃_dᵀ τ: the driven copy's forces of equal power on the prescribed
+  // joints, τ_P = Γ̃_dᵀ τ, then Uᵀ τ_u = τ_P.
+  for (size_t c = 0; c < prescribed.size(); ++c) {
+    double t = tau[prescribed[c]];
+    for (size_t r = 0; r < driven_.dependent.size(); ++r) t += ddata_.gamma(r, c) * tau[driven_.dependent[r]];
+    tau_prescribed_[c] = t;
+  }
+  // With P U = L R (the LU's pivoting, L unit lower, R upper): Uᵀ x = b is Rᵀ Lᵀ (P x) = b,
+  // two triangular solves in place (Eigen's transpose().solve() would allocate).
+  const MatX& lu = actuator_lu_.matrixLU();
+  lu.triangularView<Eigen::Upper>().transpose().solveInPlace(tau_prescribed_);
+  lu.triangularView<Eigen::UnitLower>().transpose().solveInPlace(tau_prescribed_);
+  tau_u.noalias() = actuator_lu_.permutationP().transpose() * tau_prescribed_;
 }
 
 void DynamicsSampler::sample(double t) {
@@ -271,7 +297,8 @@ void DynamicsSampler::sample(double t) {
   // The model's Γ (actuators u) is the driven copy's when both have the same independent set;
   // otherwise it is factored at the same poses.
   Data& data = shares_independent_ ? ddata_ : data_;
-  const bool derived = derive_gamma_ && deriveModelGamma();
+  const bool derived = derive_gamma_ && factorActuatorRates();
+  if (derived && !main_is_prescribed_) deriveModelGamma();  // Γ_D's rows for τ_D below
   if (!shares_independent_ && model.nc > 0 && !derived) {
     data.link_pose = ddata_.link_pose;
     loopVelocityMapAtPoses(model, data, q);
@@ -300,7 +327,8 @@ void DynamicsSampler::sample(double t) {
     // Low level: the meshes' efficiencies by the direction of power (engine/solve/losses.hpp).
     power.transmission = gearLoopForces(model, data, qd, true, gear_forces, &tau_u);
   } else {
-    projectTreeForces(model, data, tau_u);
+    if (derived) projectThroughDrivenCopy(data.tau);
+    else projectTreeForces(model, data, tau_u);
     if (want_gear_forces_) gearLoopForces(model, data, qd, false, gear_forces);
   }
   has_gear_forces = want_gear_forces_;

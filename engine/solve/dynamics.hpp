@@ -116,9 +116,13 @@ class DynamicsSampler {
   Eigen::PartialPivLU<MatX> actuator_lu_; // of U
   VecX tau_prescribed_;                 // Uᵀ τ_u: forces of equal power on the prescribed joints
 
-  /// Γ of the model at the driven copy's Γ (same constraints, other independent set). False when
-  /// U is singular to working precision (the caller factors the model's own Φ instead).
-  bool deriveModelGamma();
+  /// Gathers and factors U = Γ̃_d rows u. False when U is singular to working precision (the
+  /// caller factors the model's own Φ instead).
+  bool factorActuatorRates();
+  /// Γ of the model from the driven copy's (same constraints, other independent set): Γ_m = Γ̃_d,v U⁻¹.
+  void deriveModelGamma();
+  /// τ_u = U⁻ᵀ Γ̃_dᵀ τ, the actuator forces of the tree forces τ, without Γ_m.
+  void projectThroughDrivenCopy(const VecX& tau);
 };
 
 /// Runs inverse dynamics at `samples` evenly spaced times over the motion (at least 2).
