@@ -195,11 +195,7 @@ void DynamicsSampler::deriveModelGamma() {
 void DynamicsSampler::projectThroughDrivenCopy(const VecX& tau) {
   // τ_u = Γ̃_mᵀ τ = U⁻ᵀ Γ̃_dᵀ τ: the driven copy's forces of equal power on the prescribed
   // joints, τ_P = Γ̃_dᵀ τ, then Uᵀ τ_u = τ_P.
-  for (size_t c = 0; c < prescribed.size(); ++c) {
-    double t = tau[prescribed[c]];
-    for (size_t r = 0; r < driven_.dependent.size(); ++r) t += ddata_.gamma(r, c) * tau[driven_.dependent[r]];
-    tau_prescribed_[c] = t;
-  }
+  projectThroughGamma(driven_, ddata_.gamma, tau, tau_prescribed_);
   // With P U = L R (the LU's pivoting, L unit lower, R upper): Uᵀ x = b is Rᵀ Lᵀ (P x) = b,
   // two triangular solves in place (Eigen's transpose().solve() would allocate).
   const MatX& lu = actuator_lu_.matrixLU();
@@ -239,8 +235,7 @@ void DynamicsSampler::sample(double t) {
       // coordinates follow that difference through the last sample's Γ (δq_v = Γ δq_P), which
       // leaves Newton the error of the expansion alone, not the motion's jerk over Δt.
       for (int c = 0; c < np; ++c) qs_[c] = qp_[c] - q[prescribed[c]];
-      qdd_v_.noalias() = ddata_.gamma * qs_;
-      for (size_t r = 0; r < driven_.dependent.size(); ++r) q[driven_.dependent[r]] += qdd_v_[r];
+      followIndependentStep(driven_, ddata_, qs_, q, qdd_v_);  // qs_, qdd_v_ as scratch
     }
   }
   for (int c = 0; c < np; ++c) q[prescribed[c]] = qp_[c];
@@ -295,7 +290,8 @@ void DynamicsSampler::sample(double t) {
   // Actuator forces by RNEA and d'Alembert, then the main-joint torques of equal power.
   // Springs and dampers: link wrenches enter RNEA; torsional ones act on their coordinates.
   // The model's Γ (actuators u) is the driven copy's when both have the same independent set;
-  // otherwise it is factored at the same poses.
+  // otherwise the actuator forces follow from the driven copy's through U (factorActuatorRates),
+  // or, where U is singular, from the model's own Γ factored at the same poses.
   Data& data = shares_independent_ ? ddata_ : data_;
   const bool derived = derive_gamma_ && factorActuatorRates();
   if (derived && !main_is_prescribed_) deriveModelGamma();  // Γ_D's rows for τ_D below

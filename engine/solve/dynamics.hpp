@@ -59,8 +59,9 @@ PeakRms peakAndRms(const std::vector<VecX>& series, size_t column);
 
 /// Inverse dynamics one sample at a time along a motion, every buffer allocated by the
 /// constructor: sample() allocates nothing after the first sample (a sample that needs the
-/// continuation, far from the last one, may). Per sample: one forward kinematics pass per
-/// Newton step, shared by the residual, Γ, γ (velocity pass only) and the model's own Γ.
+/// continuation, far from the last one, may). Per sample: Newton from a predictor that follows
+/// the motion's step through Γ, posing only the links the loops and springs read; Γ and γ at
+/// those poses; the actuators' forces through the driven copy's Γ (no second factorization).
 class DynamicsSampler {
  public:
   /// Prepares the driven copy of the model (the motion's joints independent). Throws

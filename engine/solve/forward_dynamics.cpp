@@ -272,10 +272,7 @@ double ForwardDynamics::closeLoops(VecX& q, VecX& qd) {
       step_u_[c] = q[model.independent[c]] - last_u_[c];
       biggest = std::max(biggest, std::abs(step_u_[c]));
     }
-    if (biggest > 0.0 && biggest <= 0.05) {
-      step_v_.noalias() = data.gamma * step_u_;
-      for (size_t r = 0; r < model.dependent.size(); ++r) q[model.dependent[r]] += step_v_[r];
-    }
+    if (biggest > 0.0 && biggest <= 0.05) followIndependentStep(model, data, step_u_, q, step_v_);
   }
   const LoopSolveResult r = solveLoops(model, data, q, 1e-12, 50, LinkPoses::SolverLinks);
   if (!r.converged) {

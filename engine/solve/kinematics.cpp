@@ -3,23 +3,25 @@
 
 namespace rs {
 
+namespace {
+
+/// T_0k = T_0,parent · M_k · exp([S_k] q_k), the parent already posed.
+inline void poseLink(const Model& model, Data& data, const VecX& q, int k) {
+  const int i = model.link_q[k];
+  const SE3& parent = data.link_pose[model.link_parent[k]];
+  data.link_pose[k] = i < 0 ? parent * model.link_M[k] : parent * model.link_motion[k].at(q[i]);
+}
+
+}  // namespace
+
 void forwardKinematics(const Model& model, Data& data, const VecX& q) {
   data.link_pose[0] = SE3();
-  for (int k = 1; k < model.nlinks; ++k) {
-    const int i = model.link_q[k];
-    // T_0k = T_0,parent · M_k · exp([S_k] q_k)
-    const SE3& parent = data.link_pose[model.link_parent[k]];
-    data.link_pose[k] = i < 0 ? parent * model.link_M[k] : parent * model.link_motion[k].at(q[i]);
-  }
+  for (int k = 1; k < model.nlinks; ++k) poseLink(model, data, q, k);
 }
 
 void forwardKinematicsOf(const Model& model, Data& data, const VecX& q, const std::vector<int>& links) {
   data.link_pose[0] = SE3();
-  for (int k : links) {
-    const int i = model.link_q[k];
-    const SE3& parent = data.link_pose[model.link_parent[k]];
-    data.link_pose[k] = i < 0 ? parent * model.link_M[k] : parent * model.link_motion[k].at(q[i]);
-  }
+  for (int k : links) poseLink(model, data, q, k);
 }
 
 SE3 framePose(const Model& model, const Data& data, int frame) {

@@ -185,6 +185,12 @@ void loopVelocityMapAtPoses(const Model& model, Data& data, const VecX& q) {
   }
 }
 
+void followIndependentStep(const Model& model, const Data& data, const VecX& step_u, VecX& q, VecX& step_v) {
+  if (model.nc == 0) return;
+  step_v.noalias() = data.gamma * step_u;
+  for (size_t r = 0; r < model.dependent.size(); ++r) q[model.dependent[r]] += step_v[r];
+}
+
 void completeVelocity(const Model& model, const Data& data, VecX& qd) {
   if (model.nc == 0) return;
   for (size_t r = 0; r < model.dependent.size(); ++r) {

@@ -56,6 +56,11 @@ void loopVelocityMap(const Model& model, Data& data, const VecX& q);
 /// forwardKinematics at q): no forward kinematics. Leaves Φ_J,v N factored for the bias.
 void loopVelocityMapAtPoses(const Model& model, Data& data, const VecX& q);
 
+/// q_v += Γ δq_u: the dependent coordinates' first-order move for a step δq_u (model.independent
+/// order) of the independent ones, Γ in data.gamma from the last closed configuration; a
+/// predictor for solveLoops. step_v is scratch (nv, sized).
+void followIndependentStep(const Model& model, const Data& data, const VecX& step_u, VecX& q, VecX& step_v);
+
 /// Full q̇ from q̇_u at a closed q: writes the dependent rates; needs loopVelocityMap first.
 void completeVelocity(const Model& model, const Data& data, VecX& qd);
 

@@ -120,10 +120,14 @@ void projectTreeForces(const Model& model, const Data& data, VecX& tau_u) {
     tau_u = Nu.transpose().completeOrthogonalDecomposition().solve(N.transpose() * data.tau);
     return;
   }
+  projectThroughGamma(model, data.gamma, data.tau, tau_u);
+}
+
+void projectThroughGamma(const Model& model, const MatX& gamma, const VecX& tau, VecX& tau_u) {
   // d'Alembert: the virtual work of the tree's torques over δq = [δq_u; Γ δq_u] is that of τ_u.
-  for (int c = 0; c < nu; ++c) {
-    double t = data.tau[model.independent[c]];
-    for (size_t r = 0; r < model.dependent.size(); ++r) t += data.gamma(r, c) * data.tau[model.dependent[r]];
+  for (size_t c = 0; c < model.independent.size(); ++c) {
+    double t = tau[model.independent[c]];
+    for (size_t r = 0; r < model.dependent.size(); ++r) t += gamma(r, c) * tau[model.dependent[r]];
     tau_u[c] = t;
   }
 }

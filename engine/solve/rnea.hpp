@@ -32,6 +32,10 @@ void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const V
 /// null space of Φ_q (needs data.constraint_jacobian at q, as loopVelocityMap leaves it).
 void projectTreeForces(const Model& model, const Data& data, VecX& tau_u);
 
+/// The exact-actuation projection τ_u = τ_r,u + Γᵀ τ_r,v of tree forces tau (nq) through Γ
+/// (nv × nu, for model's independent and dependent sets), into tau_u (sized nu).
+void projectThroughGamma(const Model& model, const MatX& gamma, const VecX& tau, VecX& tau_u);
+
 /// Generalized forces on the independent coordinates of a closed chain,
 /// τ_u = τ_ru + Γᵀ τ_rv, for a motion that satisfies the loops (q̇, q̈ complete, e.g. from
 /// loopVelocityMap, completeVelocity and γ). Writes tau_u (size nu). Needs data.gamma at q.
