@@ -15,6 +15,17 @@ namespace rs::test {
 /// A fresh directory of the running test's own under the system's temp directory, named
 /// `prefix` + pid + the test's name (CTest may run one file's tests at the same time), removed
 /// at the end.
+/// A path under the system's temp directory of the running test's own: `stem` + pid + the
+/// test's name + `extension`. CTest runs one file's tests (and other checkouts' runs) at the same
+/// time, so a fixed name would let one test read a file another is writing.
+inline std::string tempPathOfThisTest(const std::string& stem, const std::string& extension) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string test = info != nullptr ? std::string(info->test_suite_name()) + "." + info->name() : "";
+  return (std::filesystem::temp_directory_path() /
+          (stem + "_" + std::to_string(::getpid()) + "_" + test + extension))
+      .string();
+}
+
 class TempDir {
  public:
   /// Makes (empty) the directory temp/<prefix><pid>_<test name>.

@@ -3,6 +3,8 @@
 #include "app/interference_command.hpp"
 #include "app/workspace_command.hpp"
 
+#include "tests/test_util.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -15,7 +17,7 @@ namespace {
 /// Bars of 1, 0.8 and 0.8 m on parallel z axes, full-turn joints, written to a file of its own
 /// per test (CTest may run the tests of this file at the same time).
 std::string armScene(const std::string& name) {
-  const std::string path = (std::filesystem::temp_directory_path() / (name + ".yaml")).string();
+  const std::string path = rs::test::tempPathOfThisTest(name, ".yaml");
   std::ofstream(path) << R"(
 module: fold
 ground: ground

@@ -5,6 +5,7 @@
 #include "engine/model/scene_io.hpp"
 #include "engine/solve/kinematics.hpp"
 #include "engine/solve/motion.hpp"
+#include "tests/test_util.hpp"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -24,7 +25,7 @@ struct Compiled {
 };
 
 Compiled compileText(const std::string& name, const std::string& yaml) {
-  const std::string path = (std::filesystem::temp_directory_path() / (name + ".yaml")).string();
+  const std::string path = test::tempPathOfThisTest(name, ".yaml");
   std::ofstream(path) << yaml;
   Compiled c;
   c.graph = flatten(loadScene(path), {});
@@ -202,8 +203,8 @@ TEST(Interference, ThePairsTheSceneAllowsToTouchAreExcludedWithTheirReasonAndSur
   for (const ExcludedPair& p : checker.excluded()) found |= p.reason == "allowed contact (scene): hard stop";
   EXPECT_TRUE(found);
   // load → save → load keeps the contact.
-  const std::string in = (std::filesystem::temp_directory_path() / "rs_arm3_allowed.yaml").string();
-  const std::string out = (std::filesystem::temp_directory_path() / "rs_arm3_allowed_saved.yaml").string();
+  const std::string in = test::tempPathOfThisTest("rs_arm3_allowed", ".yaml");
+  const std::string out = test::tempPathOfThisTest("rs_arm3_allowed_saved", ".yaml");
   saveScene(loadScene(in), out);
   const Scene again = loadScene(out);
   ASSERT_EQ(again.top.allowed_contacts.size(), 1u);

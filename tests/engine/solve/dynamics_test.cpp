@@ -8,6 +8,7 @@
 #include "engine/solve/kinematics.hpp"
 #include "engine/solve/loops.hpp"
 #include "tests/engine/solve/lagrangian.hpp"
+#include "tests/test_util.hpp"
 
 #include <gtest/gtest.h>
 
@@ -150,9 +151,9 @@ joints:
 )";
 
 Model gyroscope(Level level) {
-  const auto path = std::filesystem::temp_directory_path() / "rstation_dynamics_test_gyro.yaml";
+  const std::string path = test::tempPathOfThisTest("rstation_dynamics_test_gyro", ".yaml");
   std::ofstream(path) << kGyroscope;
-  Model m = compile(flatten(loadScene(path.string()), {{"", level}}));
+  Model m = compile(flatten(loadScene(path), {{"", level}}));
   m.gravity.setZero();
   return m;
 }

@@ -9,6 +9,7 @@
 #include "engine/model/scene_io.hpp"
 #include "engine/solve/kinematics.hpp"
 #include "engine/solve/singular_set.hpp"
+#include "tests/test_util.hpp"
 
 #include <gtest/gtest.h>
 
@@ -279,11 +280,9 @@ TEST(PumaWorkspace, TracedSingularCurvesAreOnTheElbowOrShoulderSurfaces) {
 }
 
 std::string writeScene(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "rstation_workspace_test";
-  std::filesystem::create_directories(dir);
-  const auto path = dir / name;
+  const std::string path = test::tempPathOfThisTest("rstation_workspace_test", "_" + name);
   std::ofstream(path) << text;
-  return path.string();
+  return path;
 }
 
 TEST(WorkspaceInput, UnknownFrameIsAnErrorWithASuggestion) {
