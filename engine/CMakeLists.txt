@@ -19,6 +19,7 @@ add_library(rstation_engine STATIC
   model/yaml_writer.cpp
   format/formatter.cpp
   format/gears.cpp
+  format/dynamics_tree.cpp
   solve/kinematics.cpp
   solve/ik.cpp
   solve/loops.cpp

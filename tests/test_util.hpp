@@ -1,10 +1,12 @@
 // Shared by the tests that write their own input files: a fresh temporary directory per test.
 #pragma once
 
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -15,6 +17,16 @@ namespace rs::test {
 /// A fresh directory of the running test's own under the system's temp directory, named
 /// `prefix` + pid + the test's name (CTest may run one file's tests at the same time), removed
 /// at the end.
+/// n numbers uniform in [−scale, scale] from a 64-bit LCG (Knuth's MMIX constants) seeded by `state`.
+inline Eigen::VectorXd randomVector(int n, std::uint64_t& state, double scale) {
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    v[i] = scale * (static_cast<double>(state >> 11) * 0x1.0p-53 * 2.0 - 1.0);
+  }
+  return v;
+}
+
 /// A path under the system's temp directory of the running test's own: `stem` + pid + the
 /// test's name + `extension`. CTest runs one file's tests (and other checkouts' runs) at the same
 /// time, so a fixed name would let one test read a file another is writing.

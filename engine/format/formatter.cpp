@@ -60,6 +60,7 @@ Data::Data(const Model& model)
       gamma(MatX::Zero(model.dependent.size(), model.independent.size())),
       gamma_bias(VecX::Zero(model.dependent.size())),
       q_work(VecX::Zero(model.nq)),
+      tree(dynamicsTreeOf(model)),
       joint_rel(model.nlinks),
       body_twist(model.nlinks, Vec6::Zero()),
       body_accel(model.nlinks, Vec6::Zero()),

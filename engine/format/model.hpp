@@ -15,6 +15,7 @@
 // Data: every buffer a solver touches, allocated once by Data(model).
 #pragma once
 
+#include "engine/format/dynamics_tree.hpp"
 #include "engine/format/force_elements.hpp"
 #include "engine/lie/se3.hpp"
 #include "engine/model/graph.hpp"
@@ -312,11 +313,13 @@ struct Data {
   VecX dependent_step;          ///< nv
 
   // ---- dynamics (engine/solve/rnea): body quantities per link in its joint frame
-  //      (model.link_joint_frame[k]), [0] the ground
-  std::vector<SE3> joint_rel;   ///< T_parent,k = M'_k exp([S'_k] q_k) between joint frames
+  //      (model.link_joint_frame[k]), [0] the ground, for the links that are bodies of the
+  //      dynamics tree (tree.bodies[·].link); a link folded into a body or a rotor has none
+  DynamicsTree tree;            ///< the links folded into bodies and rotors (engine/format/dynamics_tree.hpp)
+  std::vector<SE3> joint_rel;   ///< T_parent,k = M_b exp([S'_k] q_k), body k's frame in its parent body's
   std::vector<Vec6> body_twist; ///< V_k in link k's joint frame
   std::vector<Vec6> body_accel; ///< V̇_k in link k's joint frame (gravity included as base acceleration)
-  std::vector<Vec6> body_wrench;///< F_k: wrench the tree joint of k transmits to k, in k's joint frame
+  std::vector<Vec6> body_wrench;///< F_k: wrench the tree joint of k transmits to k (its rotors and folded links included), in k's joint frame
   VecX tau;                     ///< nq: joint forces and torques of the spanning tree
 
   // ---- loads and losses (engine/solve/losses.hpp)

@@ -17,26 +17,26 @@ namespace rs {
 
 namespace {
 
-/// T_pk = M' exp([S'] q) between joint frames, as the RNEA's forward pass forms it.
-void jointTransforms(const Model& model, Data& data, const VecX& q) {
-  for (int k = 1; k < model.nlinks; ++k) {
-    const int i = model.link_q[k];
-    const JointFrame& f = model.link_joint_frame[k];
-    SE3& T = data.joint_rel[k];
-    if (i < 0) {
-      T = f.M;
+/// T_pk = M exp([S'] q) between the dynamics tree's bodies, as the RNEA's forward pass forms it.
+void jointTransforms(Data& data, const VecX& q) {
+  const std::vector<TreeBody>& bodies = data.tree.bodies;
+  for (size_t n = 1; n < bodies.size(); ++n) {
+    const TreeBody& b = bodies[n];
+    SE3& T = data.joint_rel[b.link];
+    if (b.q < 0) {
+      T = b.M;
       continue;
     }
     // R = R_M Rz(w q), p = p_M + v q · (R_M ẑ)
-    if (f.w != 0.0) {
-      const double s = std::sin(f.w * q[i]), c = std::cos(f.w * q[i]);
-      T.R.col(0) = c * f.M.R.col(0) + s * f.M.R.col(1);
-      T.R.col(1) = c * f.M.R.col(1) - s * f.M.R.col(0);
-      T.R.col(2) = f.M.R.col(2);
+    if (b.w != 0.0) {
+      const double s = std::sin(b.w * q[b.q]), c = std::cos(b.w * q[b.q]);
+      T.R.col(0) = c * b.M.R.col(0) + s * b.M.R.col(1);
+      T.R.col(1) = c * b.M.R.col(1) - s * b.M.R.col(0);
+      T.R.col(2) = b.M.R.col(2);
     } else {
-      T.R = f.M.R;
+      T.R = b.M.R;
     }
-    T.p = f.M.p + (f.v * q[i]) * f.M.R.col(2);
+    T.p = b.M.p + (b.v * q[b.q]) * b.M.R.col(2);
   }
 }
 
@@ -91,9 +91,9 @@ std::vector<std::vector<int>> structuralGammaRows(const Model& model) {
 
 }  // namespace
 
-CompositeScratch::CompositeScratch(const Model& model) : link(model.nlinks) {
-  for (int k = 1; k < model.nlinks; ++k)
-    rigidBodyOf(model.link_joint_frame[k].inertia, link[k].body_mass, link[k].body_com, link[k].body_inertia);
+CompositeScratch::CompositeScratch(const DynamicsTree& tree) : body(tree.bodies.size()) {
+  for (size_t n = 1; n < tree.bodies.size(); ++n)
+    rigidBodyOf(tree.bodies[n].inertia, body[n].body_mass, body[n].body_com, body[n].body_inertia);
 }
 
 namespace {
@@ -101,7 +101,7 @@ namespace {
 /// Adds a body of mass m, centre of mass c (joint frame) and rotational inertia I_c about it
 /// (joint-frame axes) to a link's composite, in the ground frame through the joint frame's pose X:
 ///   m,   h = m c₀ (c₀ = X c),   Ī = R I_c Rᵀ + m (|c₀|² 1 − c₀ c₀ᵀ)   (about the ground origin).
-void addBody(CompositeScratch::Link& l, double m, const Vec3& c, const Mat3& I_c) {
+void addBody(CompositeScratch::Body& l, double m, const Vec3& c, const Mat3& I_c) {
   const Vec3 c0 = l.pose.act(c);
   l.mass += m;
   l.moment += m * c0;
@@ -112,21 +112,25 @@ void addBody(CompositeScratch::Link& l, double m, const Vec3& c, const Mat3& I_c
 
 }  // namespace
 
-/// M from the joint transforms already in data.joint_rel (the RNEA's forward pass leaves them).
+/// M from the joint transforms already in data.joint_rel (the RNEA's forward pass leaves them),
+/// over the dynamics tree: a rotor r on body b adds M_rr = Sᵀ J S and, with its momentum per unit
+/// rate b_r carried to the ground, M_jr = S_jᵀ b_r at b's joint and every joint inboard.
 static void massMatrixAtTransforms(const Model& model, const Data& data, MatX& M, CompositeScratch& s) {
   M.setZero(model.nq, model.nq);
   if (model.armature.size() > 0) M = model.armature;
-  CompositeScratch::Link* const L = s.link.data();
+  const std::vector<TreeBody>& bodies = data.tree.bodies;
+  const int nb = static_cast<int>(bodies.size());
+  CompositeScratch::Body* const L = s.body.data();
   L[0].pose = SE3();
   // Outward: each joint frame's pose X_k = X_p T_pk, its screw S_k = Ad_{X_k} (0, 0, w, 0, 0, v)
   // = (w ẑ_k, p_k × w ẑ_k + v ẑ_k), and its body about the ground origin.
-  for (int k = 1; k < model.nlinks; ++k) {
-    CompositeScratch::Link& l = L[k];
-    const JointFrame& f = model.link_joint_frame[k];
-    l.pose = L[model.link_parent[k]].pose * data.joint_rel[k];
+  for (int n = 1; n < nb; ++n) {
+    CompositeScratch::Body& l = L[n];
+    const TreeBody& b = bodies[n];
+    l.pose = L[b.parent].pose * data.joint_rel[b.link];
     const Vec3 z = l.pose.R.col(2);
-    l.S.head<3>() = f.w * z;
-    l.S.tail<3>() = l.pose.p.cross(l.S.head<3>()) + f.v * z;
+    l.S.head<3>() = b.w * z;
+    l.S.tail<3>() = l.pose.p.cross(l.S.head<3>()) + b.v * z;
     l.mass = 0.0;
     l.moment.setZero();
     l.inertia.setZero();
@@ -138,12 +142,28 @@ static void massMatrixAtTransforms(const Model& model, const Data& data, MatX& M
     Vec3 c;
     Mat3 I_c;
     rigidBodyOf(p.joint_inertia, m, c, I_c);
-    addBody(L[p.link], m, c, I_c);
+    addBody(L[data.tree.link_body[p.link]], m, c, I_c);
   }
+  // M_ji += m and M_ij += m at joint i and every joint j inboard of body n (n itself included).
+  auto addInboard = [&](int n, int i, const Vec6& F) {
+    for (int j = n; j > 0; j = bodies[j].parent) {
+      const int c = bodies[j].q;
+      if (c < 0) continue;
+      const double m = L[j].S.dot(F);
+      M(c, i) += m;
+      M(i, c) += m;
+    }
+  };
   // Inward: children come after their parents, so each composite is whole when reached.
-  for (int k = model.nlinks - 1; k > 0; --k) {
-    CompositeScratch::Link& l = L[k];
-    const int i = model.link_q[k];
+  for (int n = nb - 1; n > 0; --n) {
+    CompositeScratch::Body& l = L[n];
+    const TreeBody& b = bodies[n];
+    for (int r = b.first_rotor; r < b.end_rotor; ++r) {
+      const TreeRotor& rotor = data.tree.rotors[r];
+      M(rotor.q, rotor.q) += rotor.inertia;
+      addInboard(n, rotor.q, dAdInv(l.pose, rotor.momentum));  // b_r in the ground frame
+    }
+    const int i = b.q;
     if (i >= 0) {
       // F = I_k^c S_k = (Ī ω + h × v, m v − h × ω), the wrench of a unit rate of joint i on
       // everything outboard of it; M_ji = S_jᵀ F at joint i and each joint j inboard.
@@ -153,31 +173,27 @@ static void massMatrixAtTransforms(const Model& model, const Data& data, MatX& M
       F.head<3>() += l.moment.cross(v);
       F.tail<3>() = l.mass * v - l.moment.cross(w);
       M(i, i) += l.S.dot(F);
-      for (int j = model.link_parent[k]; j > 0; j = model.link_parent[j]) {
-        const int n = model.link_q[j];
-        if (n < 0) continue;
-        const double m = L[j].S.dot(F);
-        M(n, i) += m;
-        M(i, n) += m;
-      }
+      addInboard(b.parent, i, F);
     }
     // I_p^c += I_k^c: in one frame, the sums of masses, first moments and inertias.
-    const int p = model.link_parent[k];
-    if (p > 0) {
-      L[p].mass += l.mass;
-      L[p].moment += l.moment;
-      L[p].inertia += l.inertia;
+    if (b.parent > 0) {
+      L[b.parent].mass += l.mass;
+      L[b.parent].moment += l.moment;
+      L[b.parent].inertia += l.inertia;
     }
   }
+  // Rotors on the ground: their own inertia only.
+  for (int r = bodies[0].first_rotor; r < bodies[0].end_rotor; ++r)
+    M(data.tree.rotors[r].q, data.tree.rotors[r].q) += data.tree.rotors[r].inertia;
 }
 
 void massMatrix(const Model& model, Data& data, const VecX& q, MatX& M, CompositeScratch& composite) {
-  jointTransforms(model, data, q);
+  jointTransforms(data, q);
   massMatrixAtTransforms(model, data, M, composite);
 }
 
 void massMatrix(const Model& model, Data& data, const VecX& q, MatX& M) {
-  CompositeScratch composite(model);
+  CompositeScratch composite(data.tree);
   massMatrix(model, data, q, M, composite);
 }
 
@@ -239,7 +255,7 @@ ForwardDynamics::ForwardDynamics(const Model& m)
   step_u_.setZero(m.independent.size());
   step_v_.setZero(m.dependent.size());
   mg_.setZero(m.nq, m.independent.size());
-  composite_ = CompositeScratch(m);
+  composite_ = CompositeScratch(data.tree);
   gamma_rows_ = structuralGammaRows(m);
   // Independent rows of Γ̃ are unit rows, constant.
   for (size_t c = 0; c < m.independent.size(); ++c) gamma_full(m.independent[c], c) = 1.0;

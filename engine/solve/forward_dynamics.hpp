@@ -27,22 +27,23 @@
 
 namespace rs {
 
-/// Scratch of the composite-rigid-body algorithm, one entry per link, in the ground frame.
+/// Scratch of the composite-rigid-body algorithm, one entry per body of the dynamics tree
+/// (Data::tree), in the ground frame.
 struct CompositeScratch {
-  /// One link: its body (model constants) and the algorithm's quantities for it.
-  struct Link {
+  /// One body: its own inertia (model constants) and the algorithm's quantities for it.
+  struct Body {
     SE3 pose;                          ///< X_k = T_0k of the joint frame
     Vec6 S = Vec6::Zero();             ///< the joint's screw Ad_{X_k} S'
     double mass = 0.0;                 ///< composite: the mass of k and everything outboard of it
     Vec3 moment = Vec3::Zero();        ///< composite: its first moment about the ground origin, Σ m c
     Mat3 inertia = Mat3::Zero();       ///< composite: its rotational inertia about the ground origin
-    double body_mass = 0.0;            ///< the link's own mass
+    double body_mass = 0.0;            ///< the body's own mass (folded links and rotors included)
     Vec3 body_com = Vec3::Zero();      ///< its centre of mass in the joint frame
     Mat3 body_inertia = Mat3::Zero();  ///< its rotational inertia about that centre, joint-frame axes
   };
-  std::vector<Link> link;  ///< one per link, the ground's first
-  /// Sized for the model's links, their bodies read from Model::link_joint_frame.
-  explicit CompositeScratch(const Model& model = Model());
+  std::vector<Body> body;  ///< one per body of the tree, the ground's first
+  /// Sized for the tree's bodies, their inertias read from it.
+  explicit CompositeScratch(const DynamicsTree& tree = DynamicsTree());
 };
 
 /// The joint-space mass matrix M(q) (nq × nq) of the spanning tree, reflected rotor inertia

@@ -10,92 +10,146 @@
 
 namespace rs {
 
-// Every link works in its joint frame (Model::link_joint_frame), where its screw is
+// Every body works in its joint frame (Model::link_joint_frame), where its screw is
 // S' = (0, 0, w, 0, 0, v): exp([S'] q) = (Rz(w q), (0, 0, v q)), S' q̇ adds to two entries,
 // ad_V S' = (w ω × ẑ, v ω × ẑ + w v_lin × ẑ) with a × ẑ = (a_y, −a_x, 0), and τ = w F_z + v f_z.
+// The bodies are those of the dynamics tree (Data::tree): fixed links folded into their carriers,
+// rotors folded in by their closed form (engine/format/dynamics_tree.hpp).
+namespace {
+
+/// An external wrench f on link k (k's frame) into its carrier: F_b −= f in body b's frame, and for
+/// a link in a rotor also its joint torque τ_r −= S'ᵀ f (the rotor turned to q).
+void applyLinkWrench(const Model& model, Data& data, const VecX& q, int k, const Vec6& f) {
+  const DynamicsTree& tree = data.tree;
+  const Vec6 F = dAd(tree.link_to_frame[k], f);  // in the body's or the rotor's joint frame
+  const int r = tree.link_rotor[k];
+  if (r < 0) {
+    data.body_wrench[tree.bodies[tree.link_body[k]].link] -= F;
+    return;
+  }
+  const TreeRotor& rotor = tree.rotors[r];
+  data.tau[rotor.q] -= rotor.w * F[2] + rotor.v * F[5];
+  // T_{carrier, rotor}(q) = M exp([S'] q)
+  SE3 T = rotor.M;
+  double s, c;
+  sincos(rotor.w * q[rotor.q], &s, &c);
+  T.R.col(0) = c * rotor.M.R.col(0) + s * rotor.M.R.col(1);
+  T.R.col(1) = c * rotor.M.R.col(1) - s * rotor.M.R.col(0);
+  T.p = rotor.M.p + (rotor.v * q[rotor.q]) * rotor.M.R.col(2);
+  const int b = rotor.body;
+  if (b > 0) data.body_wrench[tree.bodies[b].link] -= dAdInv(T, F);
+}
+
+}  // namespace
+
 void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const VecX& qdd,
           const std::vector<Vec6>* f_ext) {
+  const std::vector<TreeBody>& bodies = data.tree.bodies;
+  const std::vector<TreeRotor>& rotors = data.tree.rotors;
+  const int nb = static_cast<int>(bodies.size());
   // Gravity enters as an upward acceleration of the ground: V̇_0 = (0, −g).
   data.body_twist[0].setZero();
   data.body_accel[0].head<3>().setZero();
   data.body_accel[0].tail<3>() = -model.gravity;
 
   // Forward pass: twists and accelerations from the ground outwards.
-  for (int k = 1; k < model.nlinks; ++k) {
-    const int p = model.link_parent[k];
-    const int i = model.link_q[k];
-    const JointFrame& f = model.link_joint_frame[k];
+  for (int n = 1; n < nb; ++n) {
+    const TreeBody& b = bodies[n];
+    const int k = b.link, p = bodies[b.parent].link;
+    const int i = b.q;
     SE3& T = data.joint_rel[k];
     if (i < 0) {
-      T = f.M;
+      T = b.M;
       data.body_twist[k] = AdInv(T, data.body_twist[p]);
       data.body_accel[k] = AdInv(T, data.body_accel[p]);
       continue;
     }
-    // T_pk = M' exp([S'] q): R = R_M Rz(w q), p = p_M + v q · (R_M ẑ)
+    // T_pk = M exp([S'] q): R = R_M Rz(w q), p = p_M + v q · (R_M ẑ)
     const double qi = q[i], qdi = qd[i], qddi = qdd[i];
-    if (f.w != 0.0) {
+    if (b.w != 0.0) {
       double s, c;
-      sincos(f.w * qi, &s, &c);
-      T.R.col(0) = c * f.M.R.col(0) + s * f.M.R.col(1);
-      T.R.col(1) = c * f.M.R.col(1) - s * f.M.R.col(0);
-      T.R.col(2) = f.M.R.col(2);
+      sincos(b.w * qi, &s, &c);
+      T.R.col(0) = c * b.M.R.col(0) + s * b.M.R.col(1);
+      T.R.col(1) = c * b.M.R.col(1) - s * b.M.R.col(0);
+      T.R.col(2) = b.M.R.col(2);
     } else {
-      T.R = f.M.R;
+      T.R = b.M.R;
     }
-    T.p = f.M.p + (f.v * qi) * f.M.R.col(2);
+    T.p = b.M.p + (b.v * qi) * b.M.R.col(2);
     // V_k = Ad_{T⁻¹} V_p + S' q̇
     Vec6& V = data.body_twist[k];
     V = AdInv(T, data.body_twist[p]);
-    V[2] += f.w * qdi;
-    V[5] += f.v * qdi;
+    V[2] += b.w * qdi;
+    V[5] += b.v * qdi;
     // V̇_k = Ad_{T⁻¹} V̇_p + ad_{V_k} S' q̇ + S' q̈
     Vec6& A = data.body_accel[k];
     A = AdInv(T, data.body_accel[p]);
-    const double wq = f.w * qdi, vq = f.v * qdi;
+    const double wq = b.w * qdi, vq = b.v * qdi;
     A[0] += wq * V[1];
     A[1] -= wq * V[0];
-    A[2] += f.w * qddi;
+    A[2] += b.w * qddi;
     A[3] += vq * V[1] + wq * V[4];
     A[4] -= vq * V[0] + wq * V[3];
-    A[5] += f.v * qddi;
+    A[5] += b.v * qddi;
   }
 
-  // Backward pass: wrenches from the tips inwards; each child's wrench is carried to its parent.
-  // The ground's own wrench is never used: start at link 1.
-  data.body_wrench[0].setZero();
-  for (int k = 1; k < model.nlinks; ++k) {
-    const JointFrame& f = model.link_joint_frame[k];
-    const Mat6& J = f.inertia;
-    const Vec6 momentum = J * data.body_twist[k];
-    // F_k = J V̇ − ad*_V (J V) − F_ext  (Eigen's vectorized 6×6 product beats the structured one here)
-    data.body_wrench[k].noalias() = J * data.body_accel[k];
-    data.body_wrench[k] -= dad(data.body_twist[k], momentum);
-    // F_ext is given in the link's frame: in the joint frame it is Ad_Xᵀ F_ext.
-    if (f_ext && ((*f_ext)[k].array() != 0.0).any()) data.body_wrench[k] -= dAd(f.X, (*f_ext)[k]);
-  }
-  // The payload carried rides on its link: F_k += J_p V̇_k − ad*_{V_k}(J_p V_k), J_p in k's joint frame.
-  if (data.payload >= 0) {
-    const PayloadBody& p = model.payloads[data.payload];
-    const int k = p.link;
-    data.body_wrench[k].noalias() += p.joint_inertia * data.body_accel[k];
-    data.body_wrench[k] -= dad(data.body_twist[k], p.joint_inertia * data.body_twist[k]);
-  }
   // Reflected rotor inertia (intermediate level): τ += A q̈.
   if (model.armature.size() > 0) {
     data.tau.noalias() = model.armature * qdd;
   } else {
     data.tau.setZero();
   }
-  for (int k = model.nlinks - 1; k > 0; --k) {
-    const int i = model.link_q[k];
-    const JointFrame& f = model.link_joint_frame[k];
+  // Each body's own wrench, its rotors' included (the ground's is never used: only its rotors'
+  // torques are taken):
+  //   F_k = J V̇ + Σ_r b_r q̈_r − ad*_V (J V + Σ_r b_r q̇_r),
+  //   τ_r = b_rᵀ V̇ + (S_rᵀ b_r) q̈_r − q̇_r (ad_V S_r)ᵀ b_r.
+  for (int n = 0; n < nb; ++n) {
+    const TreeBody& b = bodies[n];
+    const int k = b.link;
+    const Vec6& V = data.body_twist[k];
+    const Vec6& A = data.body_accel[k];
+    Vec6 spin_momentum = Vec6::Zero(), spin_accel = Vec6::Zero();
+    for (int r = b.first_rotor; r < b.end_rotor; ++r) {
+      const TreeRotor& rotor = rotors[r];
+      const double rate = qd[rotor.q], accel = qdd[rotor.q];
+      spin_momentum += rate * rotor.momentum;
+      spin_accel += accel * rotor.momentum;
+      data.tau[rotor.q] += rotor.momentum.dot(A) + rotor.inertia * accel - rate * ad(V, rotor.S).dot(rotor.momentum);
+    }
+    if (n == 0) continue;
+    const Mat6& J = b.inertia;
+    Vec6 momentum = spin_momentum;
+    momentum.noalias() += J * V;
+    // (Eigen's vectorized 6×6 product beats the structured one here)
+    Vec6& F = data.body_wrench[k];
+    F = spin_accel;
+    F.noalias() += J * A;
+    F -= dad(V, momentum);
+  }
+  // F_ext is given in its link's frame: in its body's frame (and on a rotor's torque) by applyLinkWrench.
+  if (f_ext) {
+    for (int k = 1; k < model.nlinks; ++k) {
+      const Vec6& f = (*f_ext)[k];
+      if ((f.array() != 0.0).any()) applyLinkWrench(model, data, q, k, f);
+    }
+  }
+  // The payload carried rides on its link (a body of its own): F_k += J_p V̇_k − ad*_{V_k}(J_p V_k),
+  // J_p in k's joint frame.
+  if (data.payload >= 0) {
+    const PayloadBody& p = model.payloads[data.payload];
+    const int k = p.link;
+    data.body_wrench[k].noalias() += p.joint_inertia * data.body_accel[k];
+    data.body_wrench[k] -= dad(data.body_twist[k], p.joint_inertia * data.body_twist[k]);
+  }
+  // Backward pass: each body's wrench is carried to its parent body.
+  for (int n = nb - 1; n > 0; --n) {
+    const TreeBody& b = bodies[n];
+    const int k = b.link;
     const Vec6& F = data.body_wrench[k];
-    if (i >= 0) data.tau[i] += f.w * F[2] + f.v * F[5];  // τ = S'ᵀ F
+    if (b.q >= 0) data.tau[b.q] += b.w * F[2] + b.v * F[5];  // τ = S'ᵀ F
     // F_p += Ad*_{T_pk⁻¹} F_k: the child's wrench re-expressed in the parent's frame (the
     // ground takes the reaction; nothing reads it).
-    const int p = model.link_parent[k];
-    if (p > 0) data.body_wrench[p] += dAdInv(data.joint_rel[k], F);
+    if (b.parent > 0) data.body_wrench[bodies[b.parent].link] += dAdInv(data.joint_rel[k], F);
   }
 }
 

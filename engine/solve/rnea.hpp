@@ -9,6 +9,10 @@
 //   τ_k = S_kᵀ F_k
 // Both passes run in each link's joint frame (Model::link_joint_frame: z along the joint's
 // screw axis), where S_k = (0, 0, w, 0, 0, v) and every product with it is a few scalars.
+// They walk the bodies of the dynamics tree (Data::tree, engine/format/dynamics_tree.hpp): fixed
+// links are folded into their carriers, and a rotor (a gear, shaft or motor rotor whose inertia
+// does not change as it turns) adds its wrench and torque in closed form in its carrier's frame,
+// gyroscopic terms included. The HR120's low level walks 10 bodies and 17 rotors, not 40 links.
 // Closed chains (DESIGN.md §4): the tree's τ_r projected by d'Alembert,
 //   τ_u = τ_ru + Γᵀ τ_rv.
 #pragma once
@@ -22,7 +26,8 @@ namespace rs {
 /// Tree inverse dynamics: writes data.tau (size nq; zero for cut joints) for the motion
 /// (q, q̇, q̈) of every coordinate, with gravity model.gravity. f_ext, when given, holds one
 /// wrench per link (nlinks) acting on the link, in the link's frame. The payload data.payload
-/// names (−1: none) adds its inertia to its link's. Allocation-free.
+/// names (−1: none) adds its inertia to its link's. Writes data.body_wrench and data.joint_rel
+/// for the tree's bodies only. Allocation-free.
 void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const VecX& qdd,
           const std::vector<Vec6>* f_ext = nullptr);
 

@@ -4,6 +4,7 @@
 
 #include "engine/exchange/export_tree.hpp"
 #include "engine/model/scene_io.hpp"
+#include "tests/test_util.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -33,15 +34,7 @@ inline CompiledScene compileAt(const std::string& name, Level level) {
   return c;
 }
 
-/// Uniform numbers in [−scale, scale] from a 64-bit LCG.
-inline VecX randomVector(int n, std::uint64_t& state, double scale) {
-  VecX v(n);
-  for (int i = 0; i < n; ++i) {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    v[i] = scale * (static_cast<double>(state >> 11) * 0x1.0p-53 * 2.0 - 1.0);
-  }
-  return v;
-}
+using test::randomVector;  // uniform numbers in [−scale, scale] (tests/test_util.hpp)
 
 /// A fresh directory under the build tree for one test's files.
 inline std::string scratchDir(const std::string& name) {

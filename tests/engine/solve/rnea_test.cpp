@@ -8,6 +8,7 @@
 #include "engine/solve/kinematics.hpp"
 #include "engine/solve/loops.hpp"
 #include "tests/engine/solve/lagrangian.hpp"
+#include "tests/test_util.hpp"
 
 #include <Eigen/SVD>
 #include <gtest/gtest.h>
@@ -21,14 +22,7 @@ Model loadModel(const std::string& name, const LevelOverrides& levels = {}) {
   return compile(flatten(loadScene(std::string(RSTATION_SOURCE_DIR) + "/scenes/" + name), levels));
 }
 
-VecX randomVector(int n, std::uint64_t& state, double scale) {
-  VecX v(n);
-  for (int i = 0; i < n; ++i) {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    v[i] = scale * (static_cast<double>(state >> 11) * 0x1.0p-53 * 2.0 - 1.0);
-  }
-  return v;
-}
+using test::randomVector;
 
 TEST(PumaRnea, EqualsTheLagrangianFromKineticAndPotentialEnergyAtRandomStates) {
   const Model m = loadModel("puma560.yaml");
