@@ -60,6 +60,14 @@ DynamicsTree dynamicsTreeOf(const Model& model) {
     if (model.link_q[k] >= 0 || kept[k] || !carries_only_fixed[k]) carries_only_fixed[p] = false;
   }
 
+  // own_and_fixed[k]: the inertia of k and the fixed links it carries, in k's joint frame (whole
+  // where carries_only_fixed[k]: a rotor candidate's).
+  std::vector<Mat6> own_and_fixed(n);
+  for (int k = 0; k < n; ++k) own_and_fixed[k] = model.link_joint_frame[k].inertia;
+  for (int k = n - 1; k > 0; --k)
+    if (model.link_q[k] < 0 && !kept[k])
+      own_and_fixed[model.link_parent[k]] += transformInertia(model.link_joint_frame[k].M, own_and_fixed[k]);
+
   // frame[k]: T_{carrier frame, k's joint frame}, the carrier being k's body's or rotor's frame.
   std::vector<SE3> frame(n);
   std::vector<Mat6> rotor_inertia;  // per rotor, about its own joint frame
@@ -83,17 +91,7 @@ DynamicsTree dynamicsTreeOf(const Model& model) {
     // A rotor when it turns, carries only fixed links and keeps its inertia as it turns: its
     // inertia with theirs, in its joint frame, tested.
     if (model.link_q[k] >= 0 && !kept[k] && carries_only_fixed[k]) {
-      Mat6 J = f.inertia;
-      std::vector<SE3> offset(n);
-      std::vector<bool> inside(n, false);
-      inside[k] = true;
-      for (int d = k + 1; d < n; ++d) {
-        const int dp = model.link_parent[d];
-        if (!inside[dp]) continue;
-        inside[d] = true;
-        offset[d] = offset[dp] * model.link_joint_frame[d].M;
-        J += transformInertia(offset[d], model.link_joint_frame[d].inertia);
-      }
+      const Mat6& J = own_and_fixed[k];
       if (invariantUnder(J, f.w, f.v)) {
         TreeRotor r;
         r.link = k;
@@ -122,9 +120,11 @@ DynamicsTree dynamicsTreeOf(const Model& model) {
   }
 
   // Inertias: each link's into its body, each rotor's (constant in its carrier's frame) into its carrier.
-  for (int k = 1; k < n; ++k)
-    if (tree.link_body[k] >= 0)
-      tree.bodies[tree.link_body[k]].inertia += transformInertia(frame[k], model.link_joint_frame[k].inertia);
+  for (int k = 1; k < n; ++k) {
+    if (tree.link_body[k] < 0) continue;
+    TreeBody& b = tree.bodies[tree.link_body[k]];
+    b.inertia += b.link == k ? model.link_joint_frame[k].inertia : transformInertia(frame[k], model.link_joint_frame[k].inertia);
+  }
   for (size_t i = 0; i < tree.rotors.size(); ++i) {
     TreeRotor& r = tree.rotors[i];
     const Mat6 J = transformInertia(r.M, rotor_inertia[i]);

@@ -380,6 +380,16 @@ DynamicsRun inverseDynamicsAt(const Model& model, const Motion& motion, const st
   for (int i : model.independent) run.actuators.push_back(model.q_name[i]);
   for (const GatewayJoint& gj : model.gateway_joints) run.gateways.push_back(gj.name);
   const int nu = static_cast<int>(model.independent.size());
+  // Sized once: no series is copied as it grows.
+  const size_t n = times.size();
+  for (auto* series : {&run.q, &run.qd, &run.qdd, &run.tau, &run.tau_actuator, &run.qd_actuator, &run.q_all, &run.qd_all,
+                       &run.tau_friction})
+    series->reserve(n);
+  run.t.reserve(n);
+  run.gateway_wrench.reserve(n);
+  run.power.reserve(n);
+  run.payload.reserve(n);
+  if (sampler.has_gear_forces) run.gear_forces.reserve(n);
   for (double t : times) {
     sampler.sample(t);
     run.t.push_back(t);

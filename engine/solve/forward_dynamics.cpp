@@ -313,9 +313,11 @@ void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& t
     if (!gamma_current_) loopVelocityMap(model, data, q);
     gamma_current_ = false;
     loopAccelerationBiasAtPoses(model, data, q, qd);
-    for (size_t r = 0; r < model.dependent.size(); ++r) {
-      gamma_full.row(model.dependent[r]) = data.gamma.row(r);
-      gamma_bias_full[model.dependent[r]] = data.gamma_bias[r];
+    const Eigen::Index nv = static_cast<Eigen::Index>(model.dependent.size()), nu = data.gamma.cols();
+    for (Eigen::Index r = 0; r < nv; ++r) {
+      const int i = model.dependent[r];
+      for (Eigen::Index c = 0; c < nu; ++c) gamma_full(i, c) = data.gamma(r, c);
+      gamma_bias_full[i] = data.gamma_bias[r];
     }
   }
   // Q: springs, dampers and friction, as the inverse dynamics applies them (a model with none
@@ -368,20 +370,30 @@ void ForwardDynamics::accelerations(const VecX& q, const VecX& qd, const VecX& t
   }
   // M_r = Γ̃ᵀ M Γ̃, h_r = Γ̃ᵀ (h − Q + M γ̃), over the entries of Γ̃ that can be nonzero (gamma_rows_:
   // with its five elastic meshes, the HR120's low level has 59 such entries of 11 × 26).
+  // Plain loops on the column-major storage: at these sizes Eigen's per-column block expressions
+  // cost more than their arithmetic.
   const Eigen::Index nu = static_cast<Eigen::Index>(model.independent.size());
+  const Eigen::Index n = model.nq;
+  const double* const M = M_.data();
+  const double* const G = gamma_full.data();
   for (Eigen::Index a = 0; a < nu; ++a) {
-    auto column = mg_.col(a);  // (M Γ̃)_a = Σ_i M_i Γ̃_ia
-    column.setZero();
-    for (int i : gamma_rows_[a]) column += gamma_full(i, a) * M_.col(i);
+    double* const column = mg_.data() + a * n;  // (M Γ̃)_a = Σ_i M_i Γ̃_ia
+    std::fill(column, column + n, 0.0);
+    for (int i : gamma_rows_[a]) {
+      const double g = G[i + a * n];
+      const double* const Mi = M + i * n;
+      for (Eigen::Index r = 0; r < n; ++r) column[r] += g * Mi[r];
+    }
   }
   work_ = h_ - q_force;  // h − Q + M γ̃
+  const double* const MG = mg_.data();
   for (Eigen::Index a = 0; a < nu; ++a) {
     double h = 0.0;
-    for (int i : gamma_rows_[a]) h += gamma_full(i, a) * work_[i];
+    for (int i : gamma_rows_[a]) h += G[i + a * n] * work_[i];
     h_r_[a] = h;
     for (Eigen::Index b = a; b < nu; ++b) {
       double m = 0.0;
-      for (int i : gamma_rows_[a]) m += gamma_full(i, a) * mg_(i, b);
+      for (int i : gamma_rows_[a]) m += G[i + a * n] * MG[i + b * n];
       M_r_(a, b) = m;
       M_r_(b, a) = m;
     }

@@ -54,14 +54,31 @@ class MinNormLeastSquares {
       return;
     }
     const Matrix& qtz = cod_.matrixQTZ();
-    // c = Qᵀ b: the first r Householder reflections of the QR step, H_k = 1 − τ_k v_k v_kᵀ.
-    qtb_ = b;
+    // The loops' systems are a few rows and columns (the HR120's: 6 × 3 to 6 × 8), where Eigen's
+    // block-expression reflections and triangular solve cost several times their arithmetic: the
+    // two steps below run as plain loops on the factors.
+    // c = Qᵀ b: the first r Householder reflections of the QR step, H_k = 1 − τ_k v_k v_kᵀ with
+    // v_k = (0, …, 0, 1, qtz(k+1.., k)).
+    for (Eigen::Index i = 0; i < rows_; ++i) qtb_[i] = b[i];
     const auto& h = cod_.hCoeffs();
-    for (Eigen::Index k = 0; k < r; ++k)
-      qtb_.tail(rows_ - k).applyHouseholderOnTheLeft(qtz.col(k).tail(rows_ - k - 1), h(k), work_.data());
-    // T y₁ = c₁ (T upper triangular, r × r), y₂ = 0.
-    y_.head(r) = qtb_.head(r);
-    qtz.topLeftCorner(r, r).template triangularView<Eigen::Upper>().solveInPlace(y_.head(r));
+    const double* const f = qtz.data();
+    const Eigen::Index ld = qtz.outerStride();
+    double* const c = qtb_.data();
+    for (Eigen::Index k = 0; k < r; ++k) {
+      const double* v = f + k * ld;
+      double s = c[k];
+      for (Eigen::Index i = k + 1; i < rows_; ++i) s += v[i] * c[i];
+      s *= h(k);
+      c[k] -= s;
+      for (Eigen::Index i = k + 1; i < rows_; ++i) c[i] -= s * v[i];
+    }
+    // T y₁ = c₁ (T upper triangular, r × r, in qtz's upper triangle) by back substitution, y₂ = 0.
+    double* const y = y_.data();
+    for (Eigen::Index i = r - 1; i >= 0; --i) {
+      double t = c[i];
+      for (Eigen::Index j = i + 1; j < r; ++j) t -= f[i + j * ld] * y[j];
+      y[i] = t / f[i + i * ld];
+    }
     if (r < cols_) {
       y_.tail(cols_ - r).setZero();
       // y ← Zᵀ y (Eigen's applyZAdjointOnTheLeftInPlace, with our workspace).
