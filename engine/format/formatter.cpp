@@ -332,6 +332,7 @@ static Model compileStructure(const FlatGraph& g) {
     c.link_b = compiled_index[fj.child_link];
     c.port_b = fj.child_port;
     c.S = portScrew(fj);
+    c.motion = JointMotion::of(c.port_a, c.S);
     c.joint = j;
     c.q = isMovable(fj) ? addCoordinate(j, -1) : -1;
     m.cuts.push_back(c);

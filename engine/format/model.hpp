@@ -32,17 +32,6 @@ using VecX = Eigen::VectorXd;
 using MatX = Eigen::MatrixXd;
 using Mat6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
-/// A joint not on the spanning tree; it closes one loop.
-struct CutJoint {
-  int link_a = 0;          ///< link on the joint's parent side
-  SE3 port_a;              ///< T_a_port of the parent-side port
-  int link_b = 0;          ///< link on the joint's child side
-  SE3 port_b;              ///< T_b_port of the child-side port
-  Vec6 S = Vec6::Zero();   ///< joint screw in the parent-side port frame (zero when fixed)
-  int q = -1;              ///< its coordinate, -1 when fixed
-  int joint = -1;          ///< index into FlatGraph::joints
-};
-
 /// One loop: its cut joint and the tree coordinates on its two sides, with signs.
 struct LoopMap {
   int cut = -1;                  ///< index into Model::cuts
@@ -166,6 +155,18 @@ struct JointMotion {
     T.p = p0 + q * a + (1.0 - c) * b + (q - s) * d;
     return T;
   }
+};
+
+/// A joint not on the spanning tree; it closes one loop.
+struct CutJoint {
+  int link_a = 0;          ///< link on the joint's parent side
+  SE3 port_a;              ///< T_a_port of the parent-side port
+  int link_b = 0;          ///< link on the joint's child side
+  SE3 port_b;              ///< T_b_port of the child-side port
+  Vec6 S = Vec6::Zero();   ///< joint screw in the parent-side port frame (zero when fixed)
+  JointMotion motion;      ///< P_a exp([S] q) expanded (JointMotion::of(port_a, S)), for the parent-side frame
+  int q = -1;              ///< its coordinate, -1 when fixed
+  int joint = -1;          ///< index into FlatGraph::joints
 };
 
 /// A tree joint seen from its joint frame: a frame on the link whose z axis is the joint's

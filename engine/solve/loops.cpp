@@ -16,8 +16,7 @@ namespace {
 
 /// X_a = T_a · P_a · exp([S_c] q_c): the parent-side frame of a cut joint after its motion.
 SE3 parentSide(const CutJoint& c, const Data& data, const VecX& q) {
-  const SE3 base = data.link_pose[c.link_a] * c.port_a;
-  return c.q < 0 ? base : base * expUnitScrew(c.S, q[c.q]);
+  return c.q < 0 ? data.link_pose[c.link_a] * c.port_a : data.link_pose[c.link_a] * c.motion.at(q[c.q]);
 }
 
 /// X_b = T_b · P_b: the child-side frame.

@@ -193,8 +193,10 @@ TEST(Allocation, LoopSolveVelocityAndAccelerationMapsAllocateNothing) {
 
 TEST(MinNormLeastSquares, GivesTheLeastNormLeastSquaresSolutionOfEigensDecomposition) {
   std::srand(7);
-  for (int trial = 0; trial < 40; ++trial) {
-    const int rows = 1 + trial % 7, cols = 1 + (trial / 7) % 6;
+  // Every shape from 1 × 1 to 9 × 8, so that tall matrices of full column rank (its own pivoted QR)
+  // and wide or deficient ones (Eigen's decomposition) are all met.
+  for (int trial = 0; trial < 72; ++trial) {
+    const int rows = 1 + trial % 9, cols = 1 + (trial / 9) % 8;
     // Rank-deficient on purpose for a third of the trials: A = B C with an inner size below both.
     const int inner = trial % 3 == 0 ? std::max(1, std::min(rows, cols) - 1) : std::max(rows, cols);
     const MatX A = MatX::Random(rows, inner) * MatX::Random(inner, cols);
