@@ -146,7 +146,8 @@ DynamicsSampler::DynamicsSampler(const Model& m, const Motion& motion, const Dyn
     actuator_rates_inverse_.setZero(np, nu);
     eye_ = MatX::Identity(nu, nu);
     dependent_rates_.setZero(m.dependent.size(), np);
-    actuator_lu_ = Eigen::PartialPivLU<MatX>(nu);
+    actuator_lu_ = SmallLu(nu);
+    lu_work_.setZero(nu);
     tau_prescribed_.setZero(np);
     main_is_prescribed_ = main_driven.size() == prescribed.size();
     for (int i : main_driven) {
@@ -179,7 +180,7 @@ bool DynamicsSampler::factorActuatorRates() {
   actuator_lu_.compute(actuator_rates_);
   // The motors must determine the motion's joints: U's pivots (the diagonal of its LU factor)
   // within 1e-12 of each other in size, else U⁻¹ is not trusted (rcond() would allocate).
-  const auto pivots = actuator_lu_.matrixLU().diagonal().cwiseAbs();
+  const auto pivots = actuator_lu_.pivots().cwiseAbs();
   if (!(pivots.minCoeff() > 1e-12 * pivots.maxCoeff())) return false;
   // The joint loops' rows of Φ at q, which the gear-force solve reads (the gear rows are constant).
   if (model.ncut > 0) data_.constraint_jacobian.topRows(6 * model.ncut) = ddata_.constraint_jacobian.topRows(6 * model.ncut);
@@ -187,7 +188,11 @@ bool DynamicsSampler::factorActuatorRates() {
 }
 
 void DynamicsSampler::deriveModelGamma() {
-  actuator_rates_inverse_.noalias() = actuator_lu_.solve(eye_);
+  for (Eigen::Index c = 0; c < eye_.cols(); ++c) {
+    auto column = actuator_rates_inverse_.col(c);  // U⁻¹ e_c
+    column = eye_.col(c);
+    actuator_lu_.solveInPlace(column, lu_work_);
+  }
   for (size_t r = 0; r < model.dependent.size(); ++r) drivenRow(ddata_, model.dependent[r], dependent_rates_.row(r));
   data_.gamma.noalias() = dependent_rates_ * actuator_rates_inverse_;
 }
@@ -196,12 +201,9 @@ void DynamicsSampler::projectThroughDrivenCopy(const VecX& tau) {
   // τ_u = Γ̃_mᵀ τ = U⁻ᵀ Γ̃_dᵀ τ: the driven copy's forces of equal power on the prescribed
   // joints, τ_P = Γ̃_dᵀ τ, then Uᵀ τ_u = τ_P.
   projectThroughGamma(driven_, ddata_.gamma, tau, tau_prescribed_);
-  // With P U = L R (the LU's pivoting, L unit lower, R upper): Uᵀ x = b is Rᵀ Lᵀ (P x) = b,
-  // two triangular solves in place (Eigen's transpose().solve() would allocate).
-  const MatX& lu = actuator_lu_.matrixLU();
-  lu.triangularView<Eigen::Upper>().transpose().solveInPlace(tau_prescribed_);
-  lu.triangularView<Eigen::UnitLower>().transpose().solveInPlace(tau_prescribed_);
-  tau_u.noalias() = actuator_lu_.permutationP().transpose() * tau_prescribed_;
+  // With P U = L R: Uᵀ x = b is Rᵀ Lᵀ (P x) = b, two triangular solves in place.
+  actuator_lu_.solveTransposeInPlace(tau_prescribed_, lu_work_);
+  tau_u = tau_prescribed_;
 }
 
 void DynamicsSampler::sample(double t) {

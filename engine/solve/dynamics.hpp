@@ -16,8 +16,8 @@
 #include "engine/format/model.hpp"
 #include "engine/solve/losses.hpp"
 #include "engine/solve/motion.hpp"
+#include "engine/solve/small_lu.hpp"
 
-#include <Eigen/LU>
 
 #include <string>
 #include <vector>
@@ -114,7 +114,8 @@ class DynamicsSampler {
   std::vector<int> main_in_prescribed_; // per D: its column in the prescribed set
   MatX actuator_rates_;                 // U (nu × np): q̇_u = U q̇_P
   MatX actuator_rates_inverse_, eye_, dependent_rates_;  // U⁻¹; 1; Γ̃_d rows v (nv × np)
-  Eigen::PartialPivLU<MatX> actuator_lu_; // of U
+  SmallLu actuator_lu_;                 // of U
+  VecX lu_work_;                        // its solves' scratch
   VecX tau_prescribed_;                 // Uᵀ τ_u: forces of equal power on the prescribed joints
 
   /// Gathers and factors U = Γ̃_d rows u. False when U is singular to working precision (the
