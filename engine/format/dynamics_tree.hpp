@@ -22,11 +22,30 @@
 
 #include "engine/lie/se3.hpp"
 
+#include <cmath>
 #include <vector>
 
 namespace rs {
 
 struct Model;
+
+/// T = M exp([S'] q) for a screw along z, S' = (0, 0, w, 0, 0, v): R = R_M Rz(w q),
+/// p = p_M + v q · (R_M ẑ). The joint transform of a body or a rotor in its carrier's frame.
+inline void zScrewMotion(const SE3& M, double w, double v, double q, SE3& T) {
+  // M read into locals first: T and M could alias, and the compiler would reload M after each write.
+  const Vec3 x = M.R.col(0), y = M.R.col(1), z = M.R.col(2), p = M.p;
+  if (w != 0.0) {
+    double s, c;
+    sincos(w * q, &s, &c);
+    T.R.col(0) = c * x + s * y;
+    T.R.col(1) = c * y - s * x;
+  } else {
+    T.R.col(0) = x;
+    T.R.col(1) = y;
+  }
+  T.R.col(2) = z;
+  T.p = p + (v * q) * z;
+}
 
 /// A body of the dynamics tree: a compiled link, the fixed links folded into it and its rotors'
 /// inertia. Its frame is its link's joint frame (Model::link_joint_frame).

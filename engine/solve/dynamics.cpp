@@ -144,7 +144,6 @@ DynamicsSampler::DynamicsSampler(const Model& m, const Motion& motion, const Dyn
   if (derive_gamma_) {
     actuator_rates_.setZero(nu, np);
     actuator_rates_inverse_.setZero(np, nu);
-    eye_ = MatX::Identity(nu, nu);
     dependent_rates_.setZero(m.dependent.size(), np);
     actuator_lu_ = SmallLu(nu);
     lu_work_.setZero(nu);
@@ -188,9 +187,9 @@ bool DynamicsSampler::factorActuatorRates() {
 }
 
 void DynamicsSampler::deriveModelGamma() {
-  for (Eigen::Index c = 0; c < eye_.cols(); ++c) {
+  actuator_rates_inverse_.setIdentity();
+  for (Eigen::Index c = 0; c < actuator_rates_inverse_.cols(); ++c) {
     auto column = actuator_rates_inverse_.col(c);  // U⁻¹ e_c
-    column = eye_.col(c);
     actuator_lu_.solveInPlace(column, lu_work_);
   }
   for (size_t r = 0; r < model.dependent.size(); ++r) drivenRow(ddata_, model.dependent[r], dependent_rates_.row(r));

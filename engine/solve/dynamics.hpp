@@ -113,7 +113,7 @@ class DynamicsSampler {
   bool main_is_prescribed_ = false;     // D is a reordering of the prescribed set: τ_D = Uᵀ τ_u
   std::vector<int> main_in_prescribed_; // per D: its column in the prescribed set
   MatX actuator_rates_;                 // U (nu × np): q̇_u = U q̇_P
-  MatX actuator_rates_inverse_, eye_, dependent_rates_;  // U⁻¹; 1; Γ̃_d rows v (nv × np)
+  MatX actuator_rates_inverse_, dependent_rates_;  // U⁻¹; Γ̃_d rows v (nv × np)
   SmallLu actuator_lu_;                 // of U
   VecX lu_work_;                        // its solves' scratch
   VecX tau_prescribed_;                 // Uᵀ τ_u: forces of equal power on the prescribed joints

@@ -27,16 +27,7 @@ void jointTransforms(Data& data, const VecX& q) {
       T = b.M;
       continue;
     }
-    // R = R_M Rz(w q), p = p_M + v q · (R_M ẑ)
-    if (b.w != 0.0) {
-      const double s = std::sin(b.w * q[b.q]), c = std::cos(b.w * q[b.q]);
-      T.R.col(0) = c * b.M.R.col(0) + s * b.M.R.col(1);
-      T.R.col(1) = c * b.M.R.col(1) - s * b.M.R.col(0);
-      T.R.col(2) = b.M.R.col(2);
-    } else {
-      T.R = b.M.R;
-    }
-    T.p = b.M.p + (b.v * q[b.q]) * b.M.R.col(2);
+    zScrewMotion(b.M, b.w, b.v, q[b.q], T);
   }
 }
 

@@ -40,7 +40,6 @@ class MinNormLeastSquares {
     work_.setZero(std::max<Eigen::Index>(1, std::max(rows, cols)));
     qr_.setZero(rows, cols);
     tau_.setZero(cols);
-    norms_.setZero(cols);
     perm_.setZero(cols);
     threshold_ = threshold;
     rows_ = rows;
@@ -122,11 +121,14 @@ class MinNormLeastSquares {
     for (Eigen::Index k = 0; k < steps; ++k) {
       // The remaining column of largest norm below row k goes to column k.
       Eigen::Index p = k;
+      double largest = -1.0;
       for (Eigen::Index j = k; j < n; ++j) {
         double norm = 0.0;
         for (Eigen::Index i = k; i < m; ++i) norm += F[i + j * m] * F[i + j * m];
-        norms_[j] = norm;
-        if (norm > norms_[p]) p = j;
+        if (norm > largest) {
+          largest = norm;
+          p = j;
+        }
       }
       if (p != k) {
         for (Eigen::Index i = 0; i < m; ++i) std::swap(F[i + k * m], F[i + p * m]);
@@ -164,7 +166,7 @@ class MinNormLeastSquares {
   Eigen::CompleteOrthogonalDecomposition<Matrix> cod_;
   Vector qtb_, y_, work_;
   Matrix qr_;                 // pivotedQr's factors
-  Vector tau_, norms_;
+  Vector tau_;
   Eigen::VectorXi perm_;
   double threshold_ = 1e-10;
   bool own_ = false;          // the last factor() is pivotedQr's (full column rank)

@@ -19,25 +19,21 @@ namespace {
 
 /// An external wrench f on link k (k's frame) into its carrier: F_b −= f in body b's frame, and for
 /// a link in a rotor also its joint torque τ_r −= S'ᵀ f (the rotor turned to q).
-void applyLinkWrench(const Model& model, Data& data, const VecX& q, int k, const Vec6& f) {
+/// The ground (body 0) takes what is folded into it; nothing reads its wrench.
+void applyLinkWrench(Data& data, const VecX& q, int k, const Vec6& f) {
   const DynamicsTree& tree = data.tree;
   const Vec6 F = dAd(tree.link_to_frame[k], f);  // in the body's or the rotor's joint frame
   const int r = tree.link_rotor[k];
   if (r < 0) {
-    data.body_wrench[tree.bodies[tree.link_body[k]].link] -= F;
+    const int b = tree.link_body[k];
+    if (b > 0) data.body_wrench[tree.bodies[b].link] -= F;
     return;
   }
   const TreeRotor& rotor = tree.rotors[r];
   data.tau[rotor.q] -= rotor.w * F[2] + rotor.v * F[5];
-  // T_{carrier, rotor}(q) = M exp([S'] q)
-  SE3 T = rotor.M;
-  double s, c;
-  sincos(rotor.w * q[rotor.q], &s, &c);
-  T.R.col(0) = c * rotor.M.R.col(0) + s * rotor.M.R.col(1);
-  T.R.col(1) = c * rotor.M.R.col(1) - s * rotor.M.R.col(0);
-  T.p = rotor.M.p + (rotor.v * q[rotor.q]) * rotor.M.R.col(2);
-  const int b = rotor.body;
-  if (b > 0) data.body_wrench[tree.bodies[b].link] -= dAdInv(T, F);
+  SE3 T;  // T_{carrier, rotor}(q) = M exp([S'] q)
+  zScrewMotion(rotor.M, rotor.w, rotor.v, q[rotor.q], T);
+  if (rotor.body > 0) data.body_wrench[tree.bodies[rotor.body].link] -= dAdInv(T, F);
 }
 
 }  // namespace
@@ -64,7 +60,8 @@ void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const V
       data.body_accel[k] = AdInv(T, data.body_accel[p]);
       continue;
     }
-    // T_pk = M exp([S'] q): R = R_M Rz(w q), p = p_M + v q · (R_M ẑ)
+    // T_pk = M exp([S'] q): R = R_M Rz(w q), p = p_M + v q · (R_M ẑ). Written out, not by
+    // zScrewMotion: in this loop the call costs 4 % more instructions (callgrind).
     const double qi = q[i], qdi = qd[i], qddi = qdd[i];
     if (b.w != 0.0) {
       double s, c;
@@ -130,7 +127,7 @@ void rnea(const Model& model, Data& data, const VecX& q, const VecX& qd, const V
   if (f_ext) {
     for (int k = 1; k < model.nlinks; ++k) {
       const Vec6& f = (*f_ext)[k];
-      if ((f.array() != 0.0).any()) applyLinkWrench(model, data, q, k, f);
+      if ((f.array() != 0.0).any()) applyLinkWrench(data, q, k, f);
     }
   }
   // The payload carried rides on its link (a body of its own): F_k += J_p V̇_k − ad*_{V_k}(J_p V_k),
